@@ -1,0 +1,69 @@
+"""Linear spring mooring line (the 1200-ton crane's lines in the paper, Section 5).
+
+A straight, weightless, tension-only spring from anchor to fairlead:
+T = k (l - l0) for l > l0, else 0.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .types import LineSolution, MooringInputError, check_finite, check_point
+
+
+@dataclass(frozen=True)
+class SpringLine:
+    """Linear, tension-only spring line.
+
+    Parameters
+    ----------
+    stiffness : float
+        Spring constant k, N/m.
+    unstretched_length : float
+        Length l0 at zero tension, m.
+    """
+
+    stiffness: float
+    unstretched_length: float
+
+    def __post_init__(self):
+        check_finite("stiffness", self.stiffness, positive=True)
+        check_finite("unstretched_length", self.unstretched_length, positive=True)
+
+    @classmethod
+    def from_pretension(cls, stiffness: float, pretension: float, anchor, fairlead) -> "SpringLine":
+        """Spring whose tension is ``pretension`` (N) when stretched from ``anchor`` to ``fairlead``."""
+        k = check_finite("stiffness", stiffness, positive=True)
+        t0 = check_finite("pretension", pretension, nonnegative=True)
+        length = float(np.linalg.norm(check_point("fairlead", fairlead) - check_point("anchor", anchor)))
+        l0 = length - t0 / k
+        if not l0 > 0:
+            raise MooringInputError(
+                f"pretension={pretension!r} N with stiffness={stiffness!r} N/m needs a stretch of "
+                f"{t0 / k:.4g} m, more than the anchor-fairlead distance {length:.4g} m")
+        return cls(stiffness=k, unstretched_length=l0)
+
+    def solve(self, anchor, fairlead, initial: LineSolution | None = None) -> LineSolution:
+        """Force and tangent stiffness of the spring between ``anchor`` and ``fairlead`` (m)."""
+        a = check_point("anchor", anchor)
+        b = check_point("fairlead", fairlead)
+        d = b - a
+        length = float(np.linalg.norm(d))
+        if length == 0.0:
+            raise MooringInputError(f"fairlead={b.tolist()!r} coincides with anchor={a.tolist()!r}")
+        e = d / length
+        k = float(self.stiffness)
+        tension = max(k * (length - self.unstretched_length), 0.0)
+        if tension > 0.0:
+            # d(-T e)/db = -(k e e^T + T/l (I - e e^T))
+            stiffness = -(k * np.outer(e, e) + tension / length * (np.eye(3) - np.outer(e, e)))
+        else:
+            stiffness = np.zeros((3, 3))
+        return LineSolution(
+            nodes=np.vstack([a, b]),
+            tensions=np.array([tension]),
+            fairlead_force=-tension * e,
+            anchor_force=tension * e,
+            stiffness=stiffness,
+        )

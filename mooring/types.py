@@ -1,0 +1,223 @@
+"""Input and result types of the mooring package: line types, seabed, errors, solutions.
+
+Units are SI throughout (m, kg, s, N). The global frame has z up, still water at
+z = 0 and the seabed at z = -depth.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+GRAVITY = 9.81
+"""Gravitational acceleration used throughout the package, m/s^2."""
+
+
+class MooringInputError(ValueError):
+    """Bad input to a mooring function; the message names the parameter and its value."""
+
+
+class ConvergenceError(RuntimeError):
+    """The Newton iteration did not converge.
+
+    Attributes
+    ----------
+    residual : float
+        Last scaled residual norm (dimensionless).
+    iterations : int
+        Newton iterations spent.
+    """
+
+    def __init__(self, message: str, *, residual: float, iterations: int):
+        super().__init__(f"{message} (scaled residual {residual:.3e} after {iterations} iterations)")
+        self.residual = residual
+        self.iterations = iterations
+
+
+def check_finite(name: str, value, *, positive: bool = False, nonnegative: bool = False,
+                 allow_inf: bool = False) -> float:
+    """Return ``value`` as a float after checking it; raise MooringInputError naming ``name``."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise MooringInputError(f"{name} must be a number, got {value!r}") from None
+    if math.isnan(v) or (math.isinf(v) and not allow_inf):
+        raise MooringInputError(f"{name} must be finite, got {value!r}")
+    if positive and not v > 0:
+        raise MooringInputError(f"{name} must be positive, got {value!r}")
+    if nonnegative and v < 0:
+        raise MooringInputError(f"{name} must be non-negative, got {value!r}")
+    return v
+
+
+def check_point(name: str, value) -> np.ndarray:
+    """Return a finite (3,) float array; raise MooringInputError naming ``name`` otherwise."""
+    try:
+        p = np.array(value, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise MooringInputError(f"{name} must be a point (x, y, z), got {value!r}") from None
+    if p.shape != (3,):
+        raise MooringInputError(f"{name} must have 3 coordinates, got {value!r}")
+    if not np.all(np.isfinite(p)):
+        raise MooringInputError(f"{name} must be finite, got {value!r}")
+    return p
+
+
+@dataclass(frozen=True)
+class LineType:
+    """Cross-section properties of a mooring line.
+
+    Give either the mass per length in air with the volume-equivalent diameter
+    (MoorDyn/MoorPy convention) or the submerged weight per length directly.
+
+    Parameters
+    ----------
+    ea : float
+        Axial stiffness EA, N. ``math.inf`` makes the line inextensible.
+    mass_per_length : float, optional
+        Mass per unstretched length in air, kg/m.
+    diameter : float
+        Volume-equivalent diameter for buoyancy, m (default 0: no buoyancy).
+    submerged_weight : float, optional
+        Submerged weight per unstretched length, N/m; overrides the mass and diameter.
+    """
+
+    ea: float
+    mass_per_length: float | None = None
+    diameter: float = 0.0
+    submerged_weight: float | None = None
+
+    def __post_init__(self):
+        check_finite("ea", self.ea, positive=True, allow_inf=True)
+        if (self.mass_per_length is None) == (self.submerged_weight is None):
+            raise MooringInputError(
+                "give exactly one of mass_per_length and submerged_weight, got "
+                f"mass_per_length={self.mass_per_length!r}, submerged_weight={self.submerged_weight!r}")
+        if self.mass_per_length is not None:
+            check_finite("mass_per_length", self.mass_per_length, positive=True)
+        if self.submerged_weight is not None:
+            check_finite("submerged_weight", self.submerged_weight, positive=True)
+        check_finite("diameter", self.diameter, nonnegative=True)
+
+    def weight_in_water(self, water_density: float = 1025.0) -> float:
+        """Submerged weight per unstretched length w = (m - rho pi d^2 / 4) g, N/m."""
+        rho = check_finite("water_density", water_density, nonnegative=True)
+        if self.submerged_weight is not None:
+            return float(self.submerged_weight)
+        w = (self.mass_per_length - rho * math.pi * self.diameter ** 2 / 4.0) * GRAVITY
+        if not w > 0:
+            raise MooringInputError(
+                f"the line is buoyant: submerged weight {w:.4g} N/m from mass_per_length="
+                f"{self.mass_per_length!r}, diameter={self.diameter!r}, water_density={water_density!r}")
+        return w
+
+    def mass_in_air(self, water_density: float = 1025.0) -> float:
+        """Structural mass per length, kg/m (from the submerged weight if no mass was given)."""
+        if self.mass_per_length is not None:
+            return float(self.mass_per_length)
+        return float(self.submerged_weight) / GRAVITY + water_density * math.pi * self.diameter ** 2 / 4.0
+
+
+@dataclass(frozen=True)
+class Seabed:
+    """A flat seabed at z = -depth with penalty contact (paper Eqs. 19-20) and Coulomb friction.
+
+    Parameters
+    ----------
+    depth : float
+        Water depth, m (seabed plane at z = -depth).
+    friction : float
+        Coulomb friction coefficient along the line (quasi-static, mobilised toward the
+        lower end, capped by friction times the normal force, as MAP++/MoorPy).
+    penetration : float, optional
+        Reference penetration delta_c of Eq. 19, m: a node resting on the seabed under its own
+        weight w_c sinks by this much, so k_c = w_c / delta_c. Default 1e-4 * depth, which
+        biases tensions by about 1e-4 (DESIGN.md section 3).
+    damping_ratio : float
+        Contact damping ratio eps_c of Eq. 20 (dynamics only; default 0.1).
+    """
+
+    depth: float
+    friction: float = 0.0
+    penetration: float | None = None
+    damping_ratio: float = 0.1
+
+    def __post_init__(self):
+        check_finite("depth", self.depth, positive=True)
+        check_finite("friction", self.friction, nonnegative=True)
+        if self.penetration is not None:
+            check_finite("penetration", self.penetration, positive=True)
+        check_finite("damping_ratio", self.damping_ratio, nonnegative=True)
+
+    @property
+    def z(self) -> float:
+        """Height of the seabed plane, m."""
+        return -float(self.depth)
+
+    @property
+    def reference_penetration(self) -> float:
+        """delta_c of Eq. 19, m."""
+        return float(self.penetration) if self.penetration is not None else 1e-4 * float(self.depth)
+
+
+def _frozen_array(a) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True)
+class LineSolution:
+    """Static solution of one mooring line (any line model).
+
+    Attributes
+    ----------
+    nodes : ndarray, shape (N+1, 3)
+        Node positions, anchor first, m.
+    tensions : ndarray, shape (N,)
+        Element tensions (the Lagrange multipliers), N.
+    fairlead_force : ndarray, shape (3,)
+        Force of the line ON the fairlead, global frame, N.
+    anchor_force : ndarray, shape (3,)
+        Force of the line on the anchor, N.
+    stiffness : ndarray, shape (3, 3)
+        d(fairlead_force)/d(fairlead position), N/m (anchor fixed).
+    grounded_length : float
+        Unstretched length lying on the seabed, m.
+    iterations : int
+        Newton iterations used (0 for closed-form models).
+    state : ndarray
+        Solver state for warm starts (model specific; treat as opaque).
+    """
+
+    nodes: np.ndarray
+    tensions: np.ndarray
+    fairlead_force: np.ndarray
+    anchor_force: np.ndarray
+    stiffness: np.ndarray
+    grounded_length: float = 0.0
+    iterations: int = 0
+    state: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
+
+    def __post_init__(self):
+        for name in ("nodes", "tensions", "fairlead_force", "anchor_force", "stiffness", "state"):
+            object.__setattr__(self, name, _frozen_array(getattr(self, name)))
+
+    @property
+    def fairlead_tension(self) -> float:
+        """Magnitude of the fairlead force, N."""
+        return float(np.linalg.norm(self.fairlead_force))
+
+    @property
+    def anchor_tension(self) -> float:
+        """Magnitude of the anchor force, N."""
+        return float(np.linalg.norm(self.anchor_force))
+
+    @property
+    def anchor(self) -> np.ndarray:
+        return self.nodes[0]
+
+    @property
+    def fairlead(self) -> np.ndarray:
+        return self.nodes[-1]
