@@ -1,6 +1,8 @@
 """Mooring-line statics: the Kim nonlinear FEM, linear springs and the closed-form catenary."""
 from .types import GRAVITY, ConvergenceError, LineSolution, LineType, MooringInputError, Seabed
 from .spring import SpringLine
+from .fem import CatenaryLine, solve_static
+from . import catenary
 
 __all__ = ["GRAVITY", "ConvergenceError", "LineSolution", "LineType", "MooringInputError", "Seabed",
-           "SpringLine"]
+           "SpringLine", "CatenaryLine", "solve_static", "catenary"]

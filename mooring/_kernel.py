@@ -1,0 +1,356 @@
+"""Compiled Newton kernel of the Kim FEM line (assembly, banded LU, Newton with line search).
+
+Unknowns, interleaved so the system is banded with 6 sub- and 6 super-diagonals:
+    u = [lam_0, x_1, y_1, z_1, lam_1, x_2, ..., z_{N-1}, lam_{N-1}],  n = 4N - 3
+lam_e is the axial tension of element e (between nodes e and e+1); node 0 (anchor) and
+node N (fairlead) are prescribed. Rows follow the same layout: three force-balance rows per
+free node and one constraint row per element,
+
+    node i:    sum_e lam_e e_hat_e - w (s0_{i-1} + s0_i) / 2 z_hat + contact + friction = 0
+    element e: |x_{e+1} - x_e| - s0_e (1 + lam_e / EA) = 0
+
+The tangent is the consistent one: the geometric block of an element is
+lam / l (I - e e^T) (= 2 lam C of the paper's Eq. 14 with l = l0 (J+1)/2, DESIGN.md sec. 3).
+
+Written for numba; runs as plain Python with NUMBA_DISABLE_JIT=1.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+KL = 6
+KU = 6
+KV = KL + KU
+LDAB = 2 * KL + KU + 1
+
+# Status codes returned by newton()
+CONVERGED = 0
+MAX_ITER = 1
+SINGULAR = 2
+LINE_SEARCH = 3
+
+
+@njit(cache=True)
+def _col(i):
+    """Column of node i's x coordinate (node must be free: 1 <= i <= N-1)."""
+    return 4 * i - 3
+
+
+@njit(cache=True)
+def _add(ab, i, j, val):
+    ab[KV + i - j, j] += val
+
+
+@njit(cache=True)
+def nodes_from(u, xa, xb):
+    n_el = (u.shape[0] + 3) // 4
+    x = np.empty((n_el + 1, 3))
+    x[0] = xa
+    x[n_el] = xb
+    for i in range(1, n_el):
+        c = _col(i)
+        x[i, 0] = u[c]
+        x[i, 1] = u[c + 1]
+        x[i, 2] = u[c + 2]
+    return x
+
+
+@njit(cache=True)
+def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, jacobian):
+    """Residual r (n,) and, if ``jacobian``, the band ab and the end columns acol, bcol (n, 3):
+    the derivatives of r with respect to the anchor and fairlead positions.
+
+    zc = -inf disables the seabed. kc (N+1,) is the contact stiffness of each node,
+    contact_onset the penetration over which it ramps up quadratically, mu the friction coefficient
+    acting along the unit horizontal direction ex from anchor to fairlead (horizontal span xf), ks the tangent-only sideways stiffness of slack grounded nodes.
+    """
+    n = u.shape[0]
+    n_el = (n + 3) // 4
+    x = nodes_from(u, xa, xb)
+    r[:] = 0.0
+    if jacobian:
+        ab[:, :] = 0.0
+        acol[:, :] = 0.0
+        bcol[:, :] = 0.0
+    ehat = np.empty((n_el, 3))
+    length = np.empty(n_el)
+    for e in range(n_el):
+        a = e
+        b = e + 1
+        dx = x[b, 0] - x[a, 0]
+        dy = x[b, 1] - x[a, 1]
+        dz = x[b, 2] - x[a, 2]
+        le = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if le < 1e-300:
+            le = 1e-300
+        length[e] = le
+        ehat[e, 0] = dx / le
+        ehat[e, 1] = dy / le
+        ehat[e, 2] = dz / le
+        lam = u[4 * e]
+        g = lam / le
+        ce = 4 * e
+        r[ce] = le - s0[e] * (1.0 + lam * ea_inv)
+        if a >= 1:
+            ca = _col(a)
+            for k in range(3):
+                r[ca + k] += lam * ehat[e, k]
+        if b <= n_el - 1:
+            cb = _col(b)
+            for k in range(3):
+                r[cb + k] -= lam * ehat[e, k]
+        if not jacobian:
+            continue
+        _add(ab, ce, ce, -s0[e] * ea_inv)
+        for k in range(3):
+            for m in range(3):
+                gkm = g * ((1.0 if k == m else 0.0) - ehat[e, k] * ehat[e, m])
+                if a >= 1:
+                    _add(ab, _col(a) + k, _col(a) + m, -gkm)
+                    if b <= n_el - 1:
+                        _add(ab, _col(a) + k, _col(b) + m, gkm)
+                    else:
+                        bcol[_col(a) + k, m] += gkm
+                if b <= n_el - 1:
+                    _add(ab, _col(b) + k, _col(b) + m, -gkm)
+                    if a >= 1:
+                        _add(ab, _col(b) + k, _col(a) + m, gkm)
+                    else:
+                        acol[_col(b) + k, m] += gkm
+            if a >= 1:
+                _add(ab, _col(a) + k, ce, ehat[e, k])
+                _add(ab, ce, _col(a) + k, -ehat[e, k])
+            else:
+                acol[ce, k] -= ehat[e, k]
+            if b <= n_el - 1:
+                _add(ab, _col(b) + k, ce, -ehat[e, k])
+                _add(ab, ce, _col(b) + k, ehat[e, k])
+            else:
+                bcol[ce, k] += ehat[e, k]
+    for i in range(1, n_el):
+        c = _col(i)
+        r[c + 2] -= w * (s0[i - 1] + s0[i]) / 2.0
+        pen = zc - x[i, 2]
+        if pen <= 0.0:
+            continue
+        # one-sided penalty contact, Eq. 19, with a quadratic onset over the first eps of
+        # penetration so that the residual is C1 and Newton does not cycle at touchdown
+        eps = contact_onset
+        if pen < eps:
+            fc = kc[i] * pen * pen / (2.0 * eps)
+            dfc = kc[i] * pen / eps
+        else:
+            fc = kc[i] * (pen - eps / 2.0)
+            dfc = kc[i]
+        r[c + 2] += fc
+        if jacobian:
+            _add(ab, c + 2, c + 2, -dfc)
+            # sideways stiffness of a grounded node: (lam_{i-1} + lam_i)/l without friction,
+            # down to 2 lam_{i-1}/l with friction mobilised; regularise it where it vanishes
+            if 2.0 * max(u[4 * (i - 1)], 0.0) / length[i - 1] < ks:
+                _add(ab, c, c, -ks)
+                _add(ab, c + 1, c + 1, -ks)
+        if mu <= 0.0:
+            continue
+        # Coulomb friction (quasi-static, as MAP++/MoorPy): along the horizontal anchor-to-fairlead
+        # direction ex, mobilised toward the anchor, capped so that the anchor-side element's
+        # tension does not go below zero: f = -min(mu N, P) ex with P = lam_i (e_i . ex) the pull of
+        # the fairlead-side element i on node i. ex depends on the end positions (xf = horizontal
+        # span): those derivatives go into acol/bcol.
+        lam = u[4 * i]
+        ep = ehat[i, 0] * ex[0] + ehat[i, 1] * ex[1]
+        fn = mu * fc
+        if lam * ep <= fn:
+            f = lam * ep                    # sticking: friction takes the whole pull
+            r[c] -= f * ex[0]
+            r[c + 1] -= f * ex[1]
+            if jacobian:
+                g = lam / length[i]
+                for k in range(2):
+                    _add(ab, c + k, 4 * i, -ep * ex[k])
+                    for m in range(3):
+                        # d(e . ex)/dx_{i+1} = ex^T (I - e e^T) / l
+                        gm = g * (ex[m] - ep * ehat[i, m])
+                        _add(ab, c + k, c + m, ex[k] * gm)
+                        if i + 1 <= n_el - 1:
+                            _add(ab, c + k, _col(i + 1) + m, -ex[k] * gm)
+                        else:
+                            bcol[c + k, m] -= ex[k] * gm
+                    # through ex: d f_k / d ex_j = lam (e_j ex_k + ep delta_kj)
+                    for m in range(2):
+                        dsum = 0.0
+                        for jj in range(2):
+                            dfe = lam * (ehat[i, jj] * ex[k] + (ep if jj == k else 0.0))
+                            dsum += dfe * ((1.0 if jj == m else 0.0) - ex[jj] * ex[m]) / xf
+                        bcol[c + k, m] -= dsum
+                        acol[c + k, m] += dsum
+        else:
+            r[c] -= fn * ex[0]
+            r[c + 1] -= fn * ex[1]
+            if jacobian:
+                _add(ab, c, c + 2, mu * dfc * ex[0])
+                _add(ab, c + 1, c + 2, mu * dfc * ex[1])
+                for k in range(2):
+                    for m in range(2):
+                        q = fn * ((1.0 if k == m else 0.0) - ex[k] * ex[m]) / xf
+                        bcol[c + k, m] -= q
+                        acol[c + k, m] += q
+
+
+@njit(cache=True)
+def band_lu(ab, ipiv):
+    """In-place banded LU with partial pivoting (the LAPACK dgbtf2 algorithm). False if singular."""
+    n = ab.shape[1]
+    ju = 0
+    for j in range(n):
+        km = min(KL, n - 1 - j)
+        jp = 0
+        best = abs(ab[KV, j])
+        for rr in range(1, km + 1):
+            v = abs(ab[KV + rr, j])
+            if v > best:
+                best = v
+                jp = rr
+        ipiv[j] = j + jp
+        if best == 0.0:
+            return False
+        ju = max(ju, min(j + KU + jp, n - 1))
+        if jp != 0:
+            for c in range(j, ju + 1):
+                t = ab[KV + jp + j - c, c]
+                ab[KV + jp + j - c, c] = ab[KV + j - c, c]
+                ab[KV + j - c, c] = t
+        piv = ab[KV, j]
+        for rr in range(1, km + 1):
+            ab[KV + rr, j] /= piv
+        for c in range(j + 1, ju + 1):
+            t = ab[KV + j - c, c]
+            if t != 0.0:
+                for rr in range(1, km + 1):
+                    ab[KV + rr + j - c, c] -= ab[KV + rr, j] * t
+    return True
+
+
+@njit(cache=True)
+def band_solve(ab, ipiv, b):
+    """Solve A x = b in place with the factors from band_lu."""
+    n = ab.shape[1]
+    for j in range(n - 1):
+        lm = min(KL, n - 1 - j)
+        p = ipiv[j]
+        if p != j:
+            t = b[p]
+            b[p] = b[j]
+            b[j] = t
+        for rr in range(1, lm + 1):
+            b[j + rr] -= ab[KV + rr, j] * b[j]
+    for j in range(n - 1, -1, -1):
+        b[j] /= ab[KV, j]
+        t = b[j]
+        for i in range(max(0, j - KV), j):
+            b[i] -= ab[KV + i - j, j] * t
+
+
+@njit(cache=True)
+def scaled_norm(r, f_scale, l_scale):
+    """Max-norm of the residual with force rows / f_scale and constraint rows / l_scale."""
+    m = 0.0
+    for i in range(r.shape[0]):
+        s = l_scale if i % 4 == 0 else f_scale
+        v = abs(r[i]) / s
+        if v > m:
+            m = v
+    return m
+
+
+@njit(cache=True)
+def _merit(r, f_scale, l_scale):
+    m = 0.0
+    for i in range(r.shape[0]):
+        s = l_scale if i % 4 == 0 else f_scale
+        m += (r[i] / s) ** 2
+    return m
+
+
+@njit(cache=True)
+def newton(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter, max_step):
+    """Safeguarded Newton-Raphson on u (modified in place).
+
+    Backtracking line search on the scaled residual, node moves limited to ``max_step`` (m)
+    per iteration. Returns (status, iterations, scaled residual norm, ab, ipiv, acol, bcol) with
+    the factorised tangent at the converged point and the end columns, for the sensitivity solves.
+    """
+    n = u.shape[0]
+    r = np.empty(n)
+    ab = np.empty((LDAB, n))
+    bcol = np.empty((n, 3))
+    ipiv = np.empty(n, dtype=np.int64)
+    du = np.empty(n)
+    trial = np.empty(n)
+    rt = np.empty(n)
+    acol = np.empty((n, 3))
+    dummy_ab = np.empty((1, 1))
+    dummy_c = np.empty((1, 3))
+    it = 0
+    while True:
+        assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True)
+        norm = scaled_norm(r, f_scale, l_scale)
+        if not band_lu(ab, ipiv):
+            return SINGULAR, it, norm, ab, ipiv, acol, bcol
+        if norm < tol:
+            return CONVERGED, it, norm, ab, ipiv, acol, bcol
+        if it >= max_iter:
+            return MAX_ITER, it, norm, ab, ipiv, acol, bcol
+        it += 1
+        for i in range(n):
+            du[i] = -r[i]
+        band_solve(ab, ipiv, du)
+        big = 0.0
+        for i in range(n):
+            if i % 4 != 0 and abs(du[i]) > big:
+                big = abs(du[i])
+        alpha = 1.0
+        if big > max_step:
+            alpha = max_step / big
+        # Contact-aware step limit: a node that is not yet pressing on the seabed may land on it
+        # but not plunge through it (the penalty force there would swamp the merit function).
+        n_el = (n + 3) // 4
+        rest = zc - 5.0 * contact_onset
+        for i in range(1, n_el):
+            cz = _col(i) + 2
+            if u[cz] > zc - contact_onset and u[cz] + alpha * du[cz] < rest:
+                alpha = max((zc - 2.5 * contact_onset - u[cz]) / du[cz], 1e-3 * alpha)
+        merit0 = _merit(r, f_scale, l_scale)
+        accepted = False
+        for _ls in range(30):
+            for i in range(n):
+                trial[i] = u[i] + alpha * du[i]
+            assemble(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, dummy_ab, dummy_c, dummy_c, False)
+            m = _merit(rt, f_scale, l_scale)
+            if m <= (1.0 - 1e-4 * alpha) * merit0 or scaled_norm(rt, f_scale, l_scale) < tol:
+                accepted = True
+                break
+            alpha *= 0.5
+        if not accepted:
+            return LINE_SEARCH, it, norm, ab, ipiv, acol, bcol
+        for i in range(n):
+            u[i] = trial[i]
+
+
+@njit(cache=True)
+def sensitivity(ab, ipiv, bcol):
+    """du/d(end position), shape (n, 3): solves A S = -bcol with the factorised tangent
+    (bcol: the end's columns from assemble, acol for the anchor or bcol for the fairlead)."""
+    n = bcol.shape[0]
+    s = np.empty((n, 3))
+    col = np.empty(n)
+    for m in range(3):
+        for i in range(n):
+            col[i] = -bcol[i, m]
+        band_solve(ab, ipiv, col)
+        for i in range(n):
+            s[i, m] = col[i]
+    return s

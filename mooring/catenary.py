@@ -1,0 +1,254 @@
+"""Closed-form elastic catenary (Irvine 1981; Jonkman 2007, NREL/TP-500-41958, Sec. 4.1.2).
+
+A line of unstretched length L, axial stiffness EA and submerged weight w per unstretched
+length hangs in a vertical plane from its anchor (origin) to its fairlead at horizontal
+span ``xf`` and height ``zf`` above the anchor. With a seabed at the anchor's level the
+lower part may lie on it, where Coulomb friction (coefficient ``friction``) lowers the
+tension toward the anchor at the rate friction * w, never below zero.
+
+``solve`` finds the fairlead force components (H, V) from the two span equations;
+``CatenarySolution.profile`` gives the shape and tension along the line. This module is the
+verification reference for the FEM and gives it its starting shape.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .types import ConvergenceError, MooringInputError, check_finite
+
+_MAX_ITER = 100
+
+
+def _asinh(x):
+    return np.arcsinh(x)
+
+
+def _spans(h: float, v: float, L: float, ea_inv: float, w: float, cb: float, grounded_ok: bool):
+    """Horizontal and vertical spans (xf, zf) produced by fairlead forces h > 0, v."""
+    if grounded_ok and v < w * L:
+        lb = L - v / w                      # grounded length
+        xf = lb + h / w * _asinh(v / h) + h * L * ea_inv
+        if cb > 0.0 and ea_inv > 0.0:
+            s_star = lb - h / (cb * w)
+            xf += cb * w / 2.0 * ea_inv * (-lb * lb + s_star * max(s_star, 0.0))
+        zf = h / w * (math.sqrt(1.0 + (v / h) ** 2) - 1.0) + v * v / (2.0 * w) * ea_inv
+        return xf, zf
+    va = v - w * L
+    xf = h / w * (_asinh(v / h) - _asinh(va / h)) + h * L * ea_inv
+    zf = h / w * (math.sqrt(1.0 + (v / h) ** 2) - math.sqrt(1.0 + (va / h) ** 2)) \
+        + (v * L - w * L * L / 2.0) * ea_inv
+    return xf, zf
+
+
+@dataclass(frozen=True)
+class CatenarySolution:
+    """Closed-form catenary solution in the line's vertical plane (anchor at the origin).
+
+    Attributes
+    ----------
+    horizontal_force, vertical_force : float
+        Horizontal and vertical components of the line tension at the fairlead, N
+        (the line pulls the fairlead toward the anchor and down).
+    anchor_horizontal_force, anchor_vertical_force : float
+        Components of the line tension at the anchor, N (pulling the anchor toward the
+        fairlead and up; zero vertical force where the line lies on the seabed).
+    grounded_length : float
+        Unstretched length resting on the seabed, m.
+    horizontal_span, vertical_span, length, ea, weight, friction : float
+        The inputs.
+    """
+
+    horizontal_force: float
+    vertical_force: float
+    anchor_horizontal_force: float
+    anchor_vertical_force: float
+    grounded_length: float
+    horizontal_span: float
+    vertical_span: float
+    length: float
+    ea: float
+    weight: float
+    friction: float
+
+    @property
+    def fairlead_tension(self) -> float:
+        return math.hypot(self.horizontal_force, self.vertical_force)
+
+    @property
+    def anchor_tension(self) -> float:
+        return math.hypot(self.anchor_horizontal_force, self.anchor_vertical_force)
+
+    def profile(self, s):
+        """Shape and tension at unstretched arc lengths ``s`` from the anchor (m).
+
+        Returns
+        -------
+        x, z, tension : ndarray
+            Horizontal distance from the anchor (m), height above it (m), tension (N).
+        """
+        s = np.clip(np.asarray(s, dtype=float), 0.0, self.length)
+        h, v, w, L = self.horizontal_force, self.vertical_force, self.weight, self.length
+        ea_inv = 0.0 if math.isinf(self.ea) else 1.0 / self.ea
+        lb = self.grounded_length
+        x = np.empty_like(s)
+        z = np.empty_like(s)
+        t = np.empty_like(s)
+        on = (s <= lb) & (lb > 0.0)
+        if np.any(on):
+            sg = s[on]
+            cb = self.friction
+            if cb > 0.0:
+                s_star = max(lb - h / (cb * w), 0.0)
+                hs = np.maximum(h - cb * w * (lb - sg), 0.0)
+                taut = sg > s_star
+                stretch = np.where(
+                    taut, (h - cb * w * lb) * (sg - s_star) + cb * w * (sg * sg - s_star * s_star) / 2.0, 0.0)
+            else:
+                hs = np.full_like(sg, h)
+                stretch = h * sg
+            x[on] = sg + stretch * ea_inv
+            z[on] = 0.0
+            t[on] = hs
+        sus = ~on
+        if np.any(sus):
+            if lb > 0.0:
+                x0 = lb + (self._grounded_stretch() * ea_inv)
+                ss = s[sus] - lb
+                va = 0.0
+            else:
+                x0, ss, va = 0.0, s[sus], v - w * L
+            if h > 0.0:
+                x[sus] = x0 + h / w * (_asinh((va + w * ss) / h) - _asinh(va / h)) + h * ss * ea_inv
+                z[sus] = h / w * (np.sqrt(1.0 + ((va + w * ss) / h) ** 2) - math.sqrt(1.0 + (va / h) ** 2)) \
+                    + (va * ss + w * ss * ss / 2.0) * ea_inv
+            else:  # hanging vertically from a slack grounded part
+                x[sus] = x0
+                z[sus] = ss + w * ss * ss / 2.0 * ea_inv
+            t[sus] = np.sqrt(h * h + (va + w * ss) ** 2)
+        return x, z, t
+
+    def _grounded_stretch(self) -> float:
+        """Elastic elongation x EA of the grounded part."""
+        h, w, lb, cb = self.horizontal_force, self.weight, self.grounded_length, self.friction
+        if cb > 0.0:
+            s_star = max(lb - h / (cb * w), 0.0)
+            return (h - cb * w * lb) * (lb - s_star) + cb * w * (lb * lb - s_star * s_star) / 2.0
+        return h * lb
+
+
+def solve(horizontal_span: float, vertical_span: float, length: float, ea: float, weight: float,
+          *, friction: float = 0.0, seabed: bool = True, tol: float = 1e-12) -> CatenarySolution:
+    """Solve the elastic catenary for the fairlead force.
+
+    Parameters
+    ----------
+    horizontal_span : float
+        Horizontal distance from anchor to fairlead, m (>= 0).
+    vertical_span : float
+        Height of the fairlead above the anchor, m (may be negative only without seabed).
+    length : float
+        Unstretched line length, m.
+    ea : float
+        Axial stiffness, N (``math.inf`` for an inextensible line).
+    weight : float
+        Submerged weight per unstretched length, N/m.
+    friction : float
+        Seabed Coulomb friction coefficient (used only where the line is grounded).
+    seabed : bool
+        Whether a seabed lies at the anchor's level (the line may rest on it).
+    tol : float
+        Tolerance on the span residuals relative to ``length``.
+
+    Returns
+    -------
+    CatenarySolution
+    """
+    xf = check_finite("horizontal_span", horizontal_span, nonnegative=True)
+    zf = check_finite("vertical_span", vertical_span)
+    L = check_finite("length", length, positive=True)
+    ea = check_finite("ea", ea, positive=True, allow_inf=True)
+    w = check_finite("weight", weight, positive=True)
+    cb = check_finite("friction", friction, nonnegative=True)
+    if seabed and zf < 0.0:
+        raise MooringInputError(
+            f"vertical_span={vertical_span!r}: with a seabed at the anchor the fairlead must not be below it")
+    ea_inv = 0.0 if math.isinf(ea) else 1.0 / ea
+    chord = math.hypot(xf, zf)
+    if ea_inv == 0.0 and chord >= L:
+        raise MooringInputError(
+            f"an inextensible line of length={length!r} m cannot span the chord {chord:.6g} m")
+
+    def result(h, v):
+        lb = max(L - v / w, 0.0) if seabed else 0.0
+        if lb > 0.0:
+            ha, va = (max(h - cb * w * lb, 0.0), 0.0)
+        else:
+            ha, va = h, v - w * L
+        return CatenarySolution(h, v, ha, va, lb, xf, zf, L, ea, w, cb)
+
+    # Slack on the seabed: a vertical hanging part and a grounded part with no tension.
+    if seabed:
+        hang = zf if ea_inv == 0.0 else (math.sqrt(1.0 + 2.0 * w * ea_inv * zf) - 1.0) / (w * ea_inv)
+        if L - hang >= xf:
+            return result(0.0, w * hang)
+    if xf == 0.0 and not seabed:
+        raise MooringInputError("horizontal_span=0: a vertical line without seabed is not a catenary")
+
+    # Initial guess (Peyrot & Goulois 1979, as in Jonkman 2007), then a sweep of H if it fails.
+    if xf == 0.0:
+        lam0 = 1e6
+    elif chord >= L:
+        lam0 = 0.2
+    else:
+        lam0 = math.sqrt(3.0 * ((L * L - zf * zf) / (xf * xf) - 1.0))
+    v0 = w / 2.0 * (zf / math.tanh(lam0) + L)
+    guesses = [(max(abs(w * xf / (2.0 * lam0)), 1e-6 * w * L), v0)]
+    guesses += [(w * L * 10.0 ** k, w * min(zf, L)) for k in (-3, -2, -1, 0, 1, 2)]
+    best = (math.inf, 0)
+    for h0, vv0 in guesses:
+        p, norm, it = _newton(np.array([math.log(h0), vv0 / (w * L)]), xf, zf, L, ea_inv, w, cb, seabed, tol)
+        if norm < tol * 1e3:
+            return result(math.exp(p[0]), p[1] * w * L)
+        best = min(best, (norm, it))
+    norm, it = best
+    raise ConvergenceError("closed-form catenary did not converge", residual=norm, iterations=it)
+
+
+def _newton(p, xf, zf, L, ea_inv, w, cb, seabed, tol):
+    """Newton on p = (ln H, V / (w L)) with a line search; returns (p, residual norm, iterations)."""
+    def residual(q):
+        sx, sz = _spans(math.exp(q[0]), q[1] * w * L, L, ea_inv, w, cb, seabed)
+        return np.array([(sx - xf) / L, (sz - zf) / L])
+
+    r = residual(p)
+    norm = float(np.max(np.abs(r)))
+    it = 0
+    for it in range(1, _MAX_ITER + 1):
+        if norm < tol:
+            break
+        jac = np.empty((2, 2))
+        for k in range(2):
+            step = 1e-7 * max(1.0, abs(p[k]))
+            dp = np.zeros(2)
+            dp[k] = step
+            jac[:, k] = (residual(p + dp) - residual(p - dp)) / (2.0 * step)
+        try:
+            delta = np.linalg.solve(jac, -r)
+        except np.linalg.LinAlgError:
+            break
+        delta[0] = np.clip(delta[0], -2.0, 2.0)     # at most a factor e^2 in H per step
+        alpha = 1.0
+        while alpha > 1e-6:
+            trial = p + alpha * delta
+            rt = residual(trial)
+            nt = float(np.max(np.abs(rt)))
+            if np.all(np.isfinite(rt)) and nt < norm * (1.0 - 1e-4 * alpha) or nt < tol:
+                break
+            alpha *= 0.5
+        else:
+            break
+        p, r, norm = trial, rt, nt
+    return p, norm, it

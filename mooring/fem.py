@@ -1,0 +1,309 @@
+"""Kim's nonlinear FEM for a stretchable catenary line (paper Sec. 3.2, Eqs. 5-20).
+
+Each element carries one Lagrange multiplier, its axial tension; the free nodes carry their
+positions. Weight is lumped per unstretched length (w s0 / 2 on each end node), not with the
+stretched length of the paper's Eq. 18, so that mass is conserved as the line stretches (the
+convention of MoorPy, MoorDyn and OrcaFlex; DESIGN.md section 3). The seabed is a one-sided
+penalty (Eq. 19, k_c = w_c / delta_c) with quasi-static Coulomb friction.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import _kernel
+from . import catenary as _catenary
+from .types import (ConvergenceError, LineSolution, LineType, MooringInputError, Seabed,
+                    check_finite, check_point)
+
+TOLERANCE = 1e-11
+"""Newton tolerance on the scaled residual (forces / total weight, lengths / line length)."""
+MAX_ITERATIONS = 100
+SIDEWAYS_FRACTION = 1e-9
+"""Tangent-only sideways stiffness of slack grounded nodes, as a fraction of k_c.
+
+It only removes the exact singularity of zero-tension grounded nodes; DESIGN.md suggested 1e-3,
+which leaves the forces unchanged but biases the lateral fairlead stiffness by ~10 % on lines
+whose friction drives part of the grounded tension to zero (tests/test_fem.py checks 1e-4)."""
+_STATUS = {_kernel.MAX_ITER: "iteration limit reached", _kernel.SINGULAR: "singular tangent",
+           _kernel.LINE_SEARCH: "line search failed"}
+
+
+def _frame(anchor: np.ndarray, fairlead: np.ndarray):
+    """Unit horizontal direction from anchor to fairlead (x if vertical) and the spans."""
+    d = fairlead - anchor
+    xf = math.hypot(d[0], d[1])
+    ex = np.array([d[0], d[1], 0.0]) / xf if xf > 0.0 else np.array([1.0, 0.0, 0.0])
+    return ex, xf, float(d[2])
+
+
+@dataclass(frozen=True)
+class CatenaryLine:
+    """A mooring line solved by the Kim FEM; interchangeable with :class:`mooring.SpringLine`.
+
+    Parameters
+    ----------
+    line_type : LineType
+    length : float
+        Unstretched length, m.
+    n_elements : int
+        Number of finite elements (>= 1).
+    seabed : Seabed, optional
+        Flat seabed with contact and friction; None for a fully suspended line.
+    water_density : float
+        For the submerged weight, kg/m^3.
+    """
+
+    line_type: LineType
+    length: float
+    n_elements: int = 20
+    seabed: Seabed | None = None
+    water_density: float = 1025.0
+
+    def __post_init__(self):
+        if not isinstance(self.line_type, LineType):
+            raise MooringInputError(f"line_type must be a mooring.LineType, got {self.line_type!r}")
+        check_finite("length", self.length, positive=True)
+        if isinstance(self.n_elements, bool) or not isinstance(self.n_elements, (int, np.integer)) \
+                or self.n_elements < 1:
+            raise MooringInputError(f"n_elements must be a positive integer, got {self.n_elements!r}")
+        if self.seabed is not None and not isinstance(self.seabed, Seabed):
+            raise MooringInputError(f"seabed must be a mooring.Seabed or None, got {self.seabed!r}")
+        check_finite("water_density", self.water_density, nonnegative=True)
+        self.line_type.weight_in_water(self.water_density)   # raises for a buoyant line
+
+    @property
+    def weight(self) -> float:
+        """Submerged weight per unstretched length, N/m."""
+        return self.line_type.weight_in_water(self.water_density)
+
+    def solve(self, anchor, fairlead, initial: LineSolution | None = None) -> LineSolution:
+        """Static equilibrium between a fixed ``anchor`` and ``fairlead`` (m, global frame).
+
+        ``initial`` is a previous solution of this line (warm start). Raises
+        MooringInputError for bad geometry, ConvergenceError if Newton fails.
+        """
+        a = check_point("anchor", anchor)
+        b = check_point("fairlead", fairlead)
+        if initial is not None and not isinstance(initial, LineSolution):
+            raise MooringInputError(f"initial must be a LineSolution or None, got {type(initial).__name__}")
+        if np.array_equal(a, b):
+            raise MooringInputError(f"fairlead={b.tolist()!r} coincides with anchor={a.tolist()!r}")
+        chord = float(np.linalg.norm(b - a))
+        if math.isinf(float(self.line_type.ea)) and chord >= self.length:
+            raise MooringInputError(
+                f"an inextensible line of length={self.length!r} m cannot span the chord {chord:.6g} m "
+                f"from anchor={a.tolist()!r} to fairlead={b.tolist()!r}")
+        if self.seabed is not None:
+            for name, p in (("anchor", a), ("fairlead", b)):
+                if p[2] < self.seabed.z - 10 * self.seabed.reference_penetration:
+                    raise MooringInputError(
+                        f"{name}={p.tolist()!r} lies below the seabed at z={self.seabed.z!r}")
+        # Friction is mobilised toward the lower end, which the kernel takes as node 0.
+        flip = self.seabed is not None and self.seabed.friction > 0.0 and b[2] < a[2]
+        lo, hi = (b, a) if flip else (a, b)
+        s0 = np.full(int(self.n_elements), float(self.length) / int(self.n_elements))
+        u, factors, iterations = self._newton(lo, hi, s0, _warm_start(initial, lo, hi, flip, s0.shape[0]))
+        return self._result(u, lo, hi, s0, factors, iterations, flip)
+
+    def _contact(self, s0):
+        """(z_c, k_c per node, contact onset, mu, sideways stiffness); z_c = -inf without seabed.
+
+        k_c = w_c / delta_c (Eq. 19); the penalty ramps up quadratically over the first
+        delta_c / 2 of penetration (C1 contact), so a node resting under its own weight sinks
+        by 1.25 delta_c.
+        """
+        if self.seabed is None:
+            return -math.inf, np.zeros(s0.shape[0] + 1), 1.0, 0.0, 0.0
+        w = self.weight
+        node_weight = w * np.concatenate([[s0[0] / 2.0], (s0[:-1] + s0[1:]) / 2.0, [s0[-1] / 2.0]])
+        delta = self.seabed.reference_penetration
+        kc = node_weight / delta
+        return (self.seabed.z, kc, delta / 2.0, float(self.seabed.friction),
+                SIDEWAYS_FRACTION * float(np.max(kc)))
+
+    def _newton(self, lo, hi, s0, warm):
+        L = float(self.length)
+        w = self.weight
+        ea = float(self.line_type.ea)
+        ea_inv = 0.0 if math.isinf(ea) else 1.0 / ea
+        zc, kc, onset, mu, ks = self._contact(s0)
+        ex, xf, _ = _frame(lo, hi)
+        if xf == 0.0:
+            mu = 0.0       # a vertical line has no direction to slide along
+        args = (lo, hi, s0, w, ea_inv, zc, kc, onset, mu, ex, max(xf, 1e-300), ks, w * L, L, TOLERANCE, MAX_ITERATIONS)
+        starts = [warm] if warm is not None else []
+        starts.append(self._cold_start(lo, hi, s0))
+        status, total, norm = None, 0, math.inf
+        for u0 in starts:
+            for max_step in (math.inf, L / s0.shape[0]):
+                u = u0.copy()
+                status, it, norm, ab, ipiv, acol, bcol = _kernel.newton(u, *args, max_step)
+                total += it
+                if status == _kernel.CONVERGED:
+                    return u, (ab, ipiv, acol, bcol), total
+        hint = ""
+        ex, xf, zf = _frame(lo, hi)
+        if self.seabed is not None and self.length > xf + abs(zf):
+            hint = (f"; the line (length={self.length!r} m) is longer than the horizontal plus vertical "
+                    f"span ({xf + abs(zf):.6g} m): it lies slack on the seabed, which a line in one plane "
+                    "cannot represent")
+        raise ConvergenceError(f"line solve failed: {_STATUS.get(status, status)}{hint}",
+                               residual=float(norm), iterations=total)
+
+    def _lower_end_grounded(self, lo) -> bool:
+        return self.seabed is not None and lo[2] <= self.seabed.z + 10 * self.seabed.reference_penetration
+
+    def _cold_start(self, lo, hi, s0):
+        """Initial shape and tensions from the closed-form catenary (grounded nodes just below the seabed)."""
+        n_el = s0.shape[0]
+        L = float(self.length)
+        w = self.weight
+        ex, xf, zf = _frame(lo, hi)
+        grounded = self._lower_end_grounded(lo) and zf >= 0.0
+        try:
+            cat = _catenary.solve(xf, zf, L, self.line_type.ea, w,
+                                  friction=self.seabed.friction if grounded else 0.0, seabed=grounded)
+            s_nodes = np.concatenate([[0.0], np.cumsum(s0)])
+            x, z, _ = cat.profile(s_nodes)
+            on_bed = s_nodes < cat.grounded_length
+            _, _, t_mid = cat.profile(s_nodes[:-1] + s0 / 2.0)
+            if xf > 0.0 and x[-1] > 0.0:
+                x = x * (xf / x[-1])            # a slack grounded line: squeeze it into the span
+        except (ConvergenceError, MooringInputError):
+            t = np.linspace(0.0, 1.0, n_el + 1)   # fall back to the straight chord
+            x, z = t * xf, t * zf
+            t_mid = np.full(n_el, w * L)
+            on_bed = np.zeros(n_el + 1, dtype=bool)
+        nodes = lo + np.outer(x, ex) + np.outer(z, [0.0, 0.0, 1.0])
+        if self.seabed is not None:
+            # grounded nodes start just below the seabed plane (DESIGN.md section 3)
+            floor = self.seabed.z - 1.25 * self.seabed.reference_penetration
+            inner = nodes[1:-1, 2]
+            nodes[1:-1, 2] = np.where((inner <= self.seabed.z) | on_bed[1:-1], floor, inner)
+        u = np.empty(4 * n_el - 3)
+        u[0::4] = np.maximum(t_mid, 0.0)
+        for i in range(1, n_el):
+            u[4 * i - 3:4 * i] = nodes[i]
+        return u
+
+    def _result(self, u, lo, hi, s0, factors, iterations, flip):
+        ab, ipiv, acol, bcol = factors
+        w = self.weight
+        n_el = s0.shape[0]
+        nodes = _kernel.nodes_from(u, lo, hi)
+        lam = u[0::4].copy()
+        # force on the upper end (node N): -lam e - w s0/2 z (its lumped half-element weight)
+        f_hi, dhi_end, dhi_next, dhi_lam, _ = _end_force(lam[-1], nodes[-1], nodes[-2], w * s0[-1] / 2.0)
+        # force on the lower end (node 0); where the line lies on the seabed there (node 1 in
+        # contact too) the seabed carries node 0's lumped weight and friction share
+        grounded = self._lower_end_grounded(lo) and nodes[1, 2] < self.seabed.z
+        mu = float(self.seabed.friction) if self.seabed is not None else 0.0
+        ex, xf, _ = _frame(lo, hi)
+        f_lo, dlo_end, dlo_next, dlo_lam, dlo_ex = _end_force(
+            lam[0], nodes[0], nodes[1], 0.0 if grounded else w * s0[0] / 2.0,
+            friction_cap=mu * w * s0[0] / 2.0 if grounded and xf > 0.0 else 0.0, ex=ex)
+        # stiffness of the moving end: explicit part + chain rule through the interior unknowns
+        if flip:
+            sens = _kernel.sensitivity(ab, ipiv, acol)
+            dex_dlo = -(np.diag([1.0, 1.0, 0.0]) - np.outer(ex, ex)) / xf
+            stiffness = dlo_end + dlo_ex @ dex_dlo + dlo_lam[:, None] * sens[None, 0, :]
+            if n_el > 1:
+                stiffness = stiffness + dlo_next @ sens[1:4, :]
+        else:
+            sens = _kernel.sensitivity(ab, ipiv, bcol)
+            stiffness = dhi_end + dhi_lam[:, None] * sens[None, 4 * (n_el - 1), :]
+            if n_el > 1:
+                c = 4 * (n_el - 1) - 3
+                stiffness = stiffness + dhi_next @ sens[c:c + 3, :]
+        grounded_length = 0.0
+        if self.seabed is not None:
+            # elements with both ends on the seabed (resolution: one element)
+            contact = nodes[:, 2] < self.seabed.z
+            contact[0] |= grounded
+            grounded_length = float(np.sum(s0[contact[:-1] & contact[1:]]))
+        state = np.concatenate([[1.0 if flip else 0.0], lo, hi, u, sens.ravel()])
+        if flip:
+            nodes, lam, f_hi, f_lo = nodes[::-1], lam[::-1], f_lo, f_hi
+        return LineSolution(nodes=nodes, tensions=lam, fairlead_force=f_hi, anchor_force=f_lo,
+                            stiffness=stiffness, grounded_length=grounded_length,
+                            iterations=iterations, state=state)
+
+
+def _end_force(lam, x_end, x_next, weight_share, friction_cap=0.0, ex=None):
+    """Force of the line on an end node and its partials.
+
+    F = lam e - weight_share z_hat - min(friction_cap, lam e.ex) ex, with e the unit vector from
+    the end node toward its neighbour and ex the friction direction. Returns F, dF/dx_end,
+    dF/dx_next (3x3), dF/dlam (3,) and dF/dex (3x3).
+    """
+    d = x_next - x_end
+    length = float(np.linalg.norm(d))
+    e = d / length
+    g = lam / length * (np.eye(3) - np.outer(e, e))       # d(lam e)/dx_next
+    force = lam * e - np.array([0.0, 0.0, weight_share])
+    d_next, d_lam, d_ex = g.copy(), e.copy(), np.zeros((3, 3))
+    if friction_cap > 0.0:
+        ep = float(e @ ex)
+        if lam * ep <= friction_cap:      # friction takes the whole pull along ex
+            force = force - lam * ep * ex
+            d_next -= np.outer(ex, ex @ g)
+            d_lam -= ep * ex
+            d_ex = -(lam * np.outer(ex, e) + lam * ep * np.eye(3))
+        else:                             # friction fully mobilised: mu N along -ex
+            force = force - friction_cap * ex
+            d_ex = -friction_cap * np.eye(3)
+    return force, -d_next, d_next, d_lam, d_ex
+
+
+def _warm_start(initial: LineSolution | None, lo, hi, flip, n_el):
+    """Predict the unknowns from a previous solution: u_prev + du/dx_moving (x_moving - previous)."""
+    if initial is None:
+        return None
+    st = initial.state
+    n = 4 * n_el - 3
+    if st.shape[0] != 7 + 4 * n or bool(st[0]) != flip:
+        return None      # another model, discretisation or orientation: start cold
+    lo_prev, hi_prev, u_prev = st[1:4], st[4:7], st[7:7 + n]
+    sens = st[7 + n:].reshape(n, 3)
+    fixed, fixed_prev = (hi, hi_prev) if flip else (lo, lo_prev)
+    moving, moving_prev = (lo, lo_prev) if flip else (hi, hi_prev)
+    u = u_prev + sens @ (moving - moving_prev)
+    if not np.array_equal(fixed, fixed_prev):
+        # the fixed end moved too (a new anchor): shift the interior nodes linearly along the line
+        t = np.arange(1, n_el) / n_el
+        weight = t if flip else 1.0 - t
+        for i in range(1, n_el):
+            u[4 * i - 3:4 * i] += weight[i - 1] * (fixed - fixed_prev)
+    return u
+
+
+def solve_static(line_type: LineType, *, length: float, anchor, fairlead, n_elements: int = 20,
+                 seabed: Seabed | None = None, water_density: float = 1025.0,
+                 initial: LineSolution | None = None) -> LineSolution:
+    """Static equilibrium of one mooring line by the Kim FEM.
+
+    Parameters
+    ----------
+    line_type : LineType
+    length : float
+        Unstretched length, m.
+    anchor, fairlead : array_like, shape (3,)
+        End positions in the global frame, m (z up, still water z = 0).
+    n_elements : int
+        Number of finite elements.
+    seabed : Seabed, optional
+        Flat seabed with penalty contact and Coulomb friction.
+    water_density : float
+        kg/m^3 (sea water 1025; the model basin is fresh water, 1000).
+    initial : LineSolution, optional
+        A previous solution of the same line for a warm start.
+
+    Returns
+    -------
+    LineSolution
+    """
+    line = CatenaryLine(line_type, length, n_elements, seabed, water_density)
+    return line.solve(anchor, fairlead, initial)
