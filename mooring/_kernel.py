@@ -354,3 +354,81 @@ def sensitivity(ab, ipiv, bcol):
         for i in range(n):
             s[i, m] = col[i]
     return s
+
+
+@njit(cache=True)
+def end_force(lam, x_end, x_next, weight_share, friction_cap, ex):
+    """Force of the line on an end node and its partials.
+
+    F = lam e - weight_share z_hat - min(friction_cap, lam e.ex) ex, with e the unit vector from
+    the end node toward its neighbour and ex the friction direction. Returns F (3,),
+    dF/dx_next (3, 3) (dF/dx_end is its negative), dF/dlam (3,) and dF/dex (3, 3).
+    """
+    d = x_next - x_end
+    length = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    e = d / length
+    g = np.empty((3, 3))
+    for k in range(3):
+        for m in range(3):
+            g[k, m] = lam / length * ((1.0 if k == m else 0.0) - e[k] * e[m])
+    force = lam * e
+    force[2] -= weight_share
+    d_next = g.copy()
+    d_lam = e.copy()
+    d_ex = np.zeros((3, 3))
+    if friction_cap > 0.0:
+        ep = e[0] * ex[0] + e[1] * ex[1] + e[2] * ex[2]
+        if lam * ep <= friction_cap:          # friction takes the whole pull along ex
+            for k in range(3):
+                force[k] -= lam * ep * ex[k]
+                d_lam[k] -= ep * ex[k]
+                for m in range(3):
+                    exg = ex[0] * g[0, m] + ex[1] * g[1, m] + ex[2] * g[2, m]
+                    d_next[k, m] -= ex[k] * exg
+                    d_ex[k, m] = -(lam * ex[k] * e[m] + (lam * ep if k == m else 0.0))
+        else:                                 # friction fully mobilised: mu N along -ex
+            for k in range(3):
+                force[k] -= friction_cap * ex[k]
+                d_ex[k, k] = -friction_cap
+    return force, d_next, d_lam, d_ex
+
+
+@njit(cache=True)
+def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, ex, xf):
+    """End forces of both ends and the stiffness of the moving end (hi, or lo if ``flip``).
+
+    The stiffness is the explicit partial of the end force plus the chain rule through the
+    interior unknowns, whose sensitivity to the moving end comes from one 3-column solve with
+    the factorised tangent. Returns nodes, f_hi, f_lo, stiffness, sensitivity.
+    """
+    n = u.shape[0]
+    n_el = (n + 3) // 4
+    nodes = nodes_from(u, lo, hi)
+    f_hi, dhi_next, dhi_lam, _ = end_force(u[4 * (n_el - 1)], nodes[n_el], nodes[n_el - 1],
+                                           w * s0[n_el - 1] / 2.0, 0.0, ex)
+    f_lo, dlo_next, dlo_lam, dlo_ex = end_force(u[0], nodes[0], nodes[1], lo_share, lo_cap, ex)
+    k = np.empty((3, 3))
+    if flip:
+        sens = sensitivity(ab, ipiv, acol)
+        # d ex / d lo = -(I_h - ex ex^T) / xf
+        for i in range(3):
+            for j in range(3):
+                v = -dlo_next[i, j] + dlo_lam[i] * sens[0, j]
+                for m in range(2):
+                    dex = -((1.0 if m == j else 0.0) - ex[m] * ex[j]) / xf if j < 2 else 0.0
+                    v += dlo_ex[i, m] * dex
+                if n_el > 1:
+                    for m in range(3):
+                        v += dlo_next[i, m] * sens[1 + m, j]
+                k[i, j] = v
+    else:
+        sens = sensitivity(ab, ipiv, bcol)
+        c = 4 * (n_el - 1) - 3
+        for i in range(3):
+            for j in range(3):
+                v = -dhi_next[i, j] + dhi_lam[i] * sens[4 * (n_el - 1), j]
+                if n_el > 1:
+                    for m in range(3):
+                        v += dhi_next[i, m] * sens[c + m, j]
+                k[i, j] = v
+    return nodes, f_hi, f_lo, k, sens

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -77,7 +78,7 @@ class CatenaryLine:
     @property
     def weight(self) -> float:
         """Submerged weight per unstretched length, N/m."""
-        return self.line_type.weight_in_water(self.water_density)
+        return self._weight
 
     def solve(self, anchor, fairlead, initial: LineSolution | None = None) -> LineSolution:
         """Static equilibrium between a fixed ``anchor`` and ``fairlead`` (m, global frame).
@@ -104,9 +105,22 @@ class CatenaryLine:
         # Friction is mobilised toward the lower end, which the kernel takes as node 0.
         flip = self.seabed is not None and self.seabed.friction > 0.0 and b[2] < a[2]
         lo, hi = (b, a) if flip else (a, b)
-        s0 = np.full(int(self.n_elements), float(self.length) / int(self.n_elements))
+        s0 = self._s0
         u, factors, iterations = self._newton(lo, hi, s0, _warm_start(initial, lo, hi, flip, s0.shape[0]))
         return self._result(u, lo, hi, s0, factors, iterations, flip)
+
+    @cached_property
+    def _s0(self) -> np.ndarray:
+        """Unstretched element lengths, m."""
+        return np.full(int(self.n_elements), float(self.length) / int(self.n_elements))
+
+    @cached_property
+    def _weight(self) -> float:
+        return self.line_type.weight_in_water(self.water_density)
+
+    @cached_property
+    def _contact_parameters(self):
+        return self._contact(self._s0)
 
     def _contact(self, s0):
         """(z_c, k_c per node, contact onset, mu, sideways stiffness); z_c = -inf without seabed.
@@ -129,15 +143,16 @@ class CatenaryLine:
         w = self.weight
         ea = float(self.line_type.ea)
         ea_inv = 0.0 if math.isinf(ea) else 1.0 / ea
-        zc, kc, onset, mu, ks = self._contact(s0)
+        zc, kc, onset, mu, ks = self._contact_parameters
         ex, xf, _ = _frame(lo, hi)
         if xf == 0.0:
             mu = 0.0       # a vertical line has no direction to slide along
         args = (lo, hi, s0, w, ea_inv, zc, kc, onset, mu, ex, max(xf, 1e-300), ks, w * L, L, TOLERANCE, MAX_ITERATIONS)
-        starts = [warm] if warm is not None else []
-        starts.append(self._cold_start(lo, hi, s0))
+        starts = [lambda: warm] if warm is not None else []
+        starts.append(lambda: self._cold_start(lo, hi, s0))     # built only if needed
         status, total, norm = None, 0, math.inf
-        for u0 in starts:
+        for start in starts:
+            u0 = start()
             for max_step in (math.inf, L / s0.shape[0]):
                 u = u0.copy()
                 status, it, norm, ab, ipiv, acol, bcol = _kernel.newton(u, *args, max_step)
@@ -192,70 +207,28 @@ class CatenaryLine:
     def _result(self, u, lo, hi, s0, factors, iterations, flip):
         ab, ipiv, acol, bcol = factors
         w = self.weight
-        n_el = s0.shape[0]
-        nodes = _kernel.nodes_from(u, lo, hi)
-        lam = u[0::4].copy()
-        # force on the upper end (node N): -lam e - w s0/2 z (its lumped half-element weight)
-        f_hi, dhi_end, dhi_next, dhi_lam, _ = _end_force(lam[-1], nodes[-1], nodes[-2], w * s0[-1] / 2.0)
-        # force on the lower end (node 0); where the line lies on the seabed there (node 1 in
-        # contact too) the seabed carries node 0's lumped weight and friction share
-        grounded = self._lower_end_grounded(lo) and nodes[1, 2] < self.seabed.z
-        mu = float(self.seabed.friction) if self.seabed is not None else 0.0
+        seabed = self.seabed
+        # Where the line lies on the seabed at the lower end (node 1 in contact too) the seabed
+        # carries node 0's lumped weight and friction share; otherwise the end node does.
+        on_bed = self._lower_end_grounded(lo) and u[3] < seabed.z if u.shape[0] > 1 else False
         ex, xf, _ = _frame(lo, hi)
-        f_lo, dlo_end, dlo_next, dlo_lam, dlo_ex = _end_force(
-            lam[0], nodes[0], nodes[1], 0.0 if grounded else w * s0[0] / 2.0,
-            friction_cap=mu * w * s0[0] / 2.0 if grounded and xf > 0.0 else 0.0, ex=ex)
-        # stiffness of the moving end: explicit part + chain rule through the interior unknowns
-        if flip:
-            sens = _kernel.sensitivity(ab, ipiv, acol)
-            dex_dlo = -(np.diag([1.0, 1.0, 0.0]) - np.outer(ex, ex)) / xf
-            stiffness = dlo_end + dlo_ex @ dex_dlo + dlo_lam[:, None] * sens[None, 0, :]
-            if n_el > 1:
-                stiffness = stiffness + dlo_next @ sens[1:4, :]
-        else:
-            sens = _kernel.sensitivity(ab, ipiv, bcol)
-            stiffness = dhi_end + dhi_lam[:, None] * sens[None, 4 * (n_el - 1), :]
-            if n_el > 1:
-                c = 4 * (n_el - 1) - 3
-                stiffness = stiffness + dhi_next @ sens[c:c + 3, :]
+        share = 0.0 if on_bed else w * s0[0] / 2.0
+        cap = float(seabed.friction) * w * s0[0] / 2.0 if on_bed and xf > 0.0 else 0.0
+        nodes, f_hi, f_lo, stiffness, sens = _kernel.postprocess(
+            u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, share, cap, ex, max(xf, 1e-300))
         grounded_length = 0.0
-        if self.seabed is not None:
+        if seabed is not None:
             # elements with both ends on the seabed (resolution: one element)
-            contact = nodes[:, 2] < self.seabed.z
-            contact[0] |= grounded
+            contact = nodes[:, 2] < seabed.z
+            contact[0] |= on_bed
             grounded_length = float(np.sum(s0[contact[:-1] & contact[1:]]))
         state = np.concatenate([[1.0 if flip else 0.0], lo, hi, u, sens.ravel()])
+        lam = u[0::4]
         if flip:
             nodes, lam, f_hi, f_lo = nodes[::-1], lam[::-1], f_lo, f_hi
         return LineSolution(nodes=nodes, tensions=lam, fairlead_force=f_hi, anchor_force=f_lo,
                             stiffness=stiffness, grounded_length=grounded_length,
                             iterations=iterations, state=state)
-
-
-def _end_force(lam, x_end, x_next, weight_share, friction_cap=0.0, ex=None):
-    """Force of the line on an end node and its partials.
-
-    F = lam e - weight_share z_hat - min(friction_cap, lam e.ex) ex, with e the unit vector from
-    the end node toward its neighbour and ex the friction direction. Returns F, dF/dx_end,
-    dF/dx_next (3x3), dF/dlam (3,) and dF/dex (3x3).
-    """
-    d = x_next - x_end
-    length = float(np.linalg.norm(d))
-    e = d / length
-    g = lam / length * (np.eye(3) - np.outer(e, e))       # d(lam e)/dx_next
-    force = lam * e - np.array([0.0, 0.0, weight_share])
-    d_next, d_lam, d_ex = g.copy(), e.copy(), np.zeros((3, 3))
-    if friction_cap > 0.0:
-        ep = float(e @ ex)
-        if lam * ep <= friction_cap:      # friction takes the whole pull along ex
-            force = force - lam * ep * ex
-            d_next -= np.outer(ex, ex @ g)
-            d_lam -= ep * ex
-            d_ex = -(lam * np.outer(ex, e) + lam * ep * np.eye(3))
-        else:                             # friction fully mobilised: mu N along -ex
-            force = force - friction_cap * ex
-            d_ex = -friction_cap * np.eye(3)
-    return force, -d_next, d_next, d_lam, d_ex
 
 
 def _warm_start(initial: LineSolution | None, lo, hi, flip, n_el):

@@ -1,0 +1,138 @@
+"""Benchmark of the mooring line solver against MoorPy's analytic catenary (not a test).
+
+Runs every timing in one process, interleaved, and reports medians of repeated rounds and
+their ratios, because this machine is shared and noisy. Writes bench/results.md.
+
+    python bench/bench_mooring.py [--rounds 7]
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import statistics
+import time
+from pathlib import Path
+
+os.environ.setdefault("PYTHONBREAKPOINT", "0")
+
+import numpy as np  # noqa: E402
+
+import mooring  # noqa: E402
+
+LINE = dict(ea=500e6, w=1000.0, length=690.0, anchor=np.array([-600.0, 0.0, -300.0]))
+MOTION = 200          # fairlead positions per round (time-stepping-like, a few cm apart)
+
+
+def motion(k):
+    return np.array([0.05 * math.sin(0.05 * k), 0.03 * math.cos(0.07 * k), 0.02 * math.sin(0.11 * k)])
+
+
+def ours_round(n_elements=20, warm=True):
+    line = mooring.CatenaryLine(mooring.LineType(ea=LINE["ea"], submerged_weight=LINE["w"]), LINE["length"],
+                                n_elements, mooring.Seabed(depth=300.0))
+    sol = line.solve(LINE["anchor"], motion(0))
+    t0 = time.perf_counter()
+    for k in range(1, MOTION + 1):
+        sol = line.solve(LINE["anchor"], motion(k), initial=sol if warm else None)
+    return (time.perf_counter() - t0) / MOTION
+
+
+def moorpy_round(warm=True):
+    from moorpy.Catenary import catenary
+    a = LINE["anchor"]
+    hf = vf = 0.0
+    t0 = time.perf_counter()
+    for k in range(1, MOTION + 1):
+        d = motion(k) - a
+        xf, zf = math.hypot(d[0], d[1]), d[2]
+        out = catenary(xf, zf, LINE["length"], LINE["ea"], LINE["w"], CB=0.0,
+                       HF0=hf if warm else 0.0, VF0=vf if warm else 0.0, Tol=1e-10, MaxIter=100)
+        hf, vf = -out[2], -out[3]
+    return (time.perf_counter() - t0) / MOTION
+
+
+def sweep_ours():
+    """Paper Case 1 pulling test: two opposite lines, fairlead -55..55 m in 1 m steps."""
+    lt = mooring.LineType(ea=500e6, submerged_weight=1000.0)
+    seabed = mooring.Seabed(depth=300.0)
+    left = mooring.CatenaryLine(lt, 690.0, 20, seabed)
+    right = mooring.CatenaryLine(lt, 690.0, 20, seabed)
+    a_l, a_r = np.array([-600.0, 0, -300.0]), np.array([600.0, 0, -300.0])
+    sl = sr = None
+    t0 = time.perf_counter()
+    for x in np.arange(-55.0, 55.5, 1.0):
+        b = np.array([x, 0.0, 0.0])
+        sl = left.solve(a_l, b, initial=sl)
+        sr = right.solve(a_r, b, initial=sr)
+    return time.perf_counter() - t0
+
+
+def sweep_moorpy():
+    from moorpy.Catenary import catenary
+    t0 = time.perf_counter()
+    hl = vl = hr = vr = 0.0
+    for x in np.arange(-55.0, 55.5, 1.0):
+        out = catenary(600.0 + x, 300.0, 690.0, 500e6, 1000.0, HF0=hl, VF0=vl, Tol=1e-10, MaxIter=100)
+        hl, vl = -out[2], -out[3]
+        out = catenary(600.0 - x, 300.0, 690.0, 500e6, 1000.0, HF0=hr, VF0=vr, Tol=1e-10, MaxIter=100)
+        hr, vr = -out[2], -out[3]
+    return time.perf_counter() - t0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=7)
+    parser.add_argument("--out", default=str(Path(__file__).with_name("results.md")))
+    args = parser.parse_args()
+    ours_round()                       # compile / warm caches
+    moorpy_round()
+    rows = {"ours warm": [], "ours cold": [], "moorpy warm": [], "moorpy cold": [],
+            "sweep ours": [], "sweep moorpy": []}
+    ns = [10, 20, 50, 100, 200, 500, 1000]
+    scale = {n: [] for n in ns}
+    for _ in range(args.rounds):
+        rows["ours warm"].append(ours_round(warm=True))
+        rows["moorpy warm"].append(moorpy_round(warm=True))
+        rows["ours cold"].append(ours_round(warm=False))
+        rows["moorpy cold"].append(moorpy_round(warm=False))
+        rows["sweep ours"].append(sweep_ours())
+        rows["sweep moorpy"].append(sweep_moorpy())
+        for n in ns:
+            scale[n].append(ours_round(n_elements=n, warm=True))
+    med = {k: statistics.median(v) for k, v in rows.items()}
+    smed = {n: statistics.median(v) for n, v in scale.items()}
+    import moorpy
+    import numba
+    lines = [
+        "# Mooring solver benchmark",
+        "",
+        f"Machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores; Python "
+        f"{platform.python_version()}, numpy {np.__version__}, numba {numba.__version__}, "
+        f"MoorPy {getattr(moorpy, '__version__', '1.3')}. Medians of {args.rounds} interleaved rounds; "
+        f"{MOTION} fairlead positions a few cm apart per round. Line: EA 500 MN, w 1000 N/m, 690 m, "
+        "anchor 600 m away and 300 m down on a frictionless seabed (paper Case 1).",
+        "",
+        "| case | ours (us/solve) | MoorPy (us/solve) | ratio ours/MoorPy |",
+        "|---|---|---|---|",
+        f"| 20 elements, warm start | {med['ours warm'] * 1e6:.1f} | {med['moorpy warm'] * 1e6:.1f} "
+        f"| {med['ours warm'] / med['moorpy warm']:.2f} |",
+        f"| 20 elements, cold start | {med['ours cold'] * 1e6:.1f} | {med['moorpy cold'] * 1e6:.1f} "
+        f"| {med['ours cold'] / med['moorpy cold']:.2f} |",
+        f"| pulling sweep, 111 positions x 2 lines (ms) | {med['sweep ours'] * 1e3:.2f} | "
+        f"{med['sweep moorpy'] * 1e3:.2f} | {med['sweep ours'] / med['sweep moorpy']:.2f} |",
+        "",
+        "Warm solve time against the number of elements (same motion):",
+        "",
+        "| elements | us/solve | per element (us) |",
+        "|---|---|---|",
+    ]
+    lines += [f"| {n} | {smed[n] * 1e6:.1f} | {smed[n] * 1e6 / n:.2f} |" for n in ns]
+    lines += ["", f"Linearity: t(1000) / (10 t(100)) = {smed[1000] / (10 * smed[100]):.2f} (target <= 1.5).", ""]
+    Path(args.out).write_text("\n".join(lines))
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
