@@ -267,3 +267,20 @@ def test_cross_code_moorpy(xf, zf, L, ea, w, mu):
     t = math.hypot(f_bh, f_bv)
     np.testing.assert_allclose(sol.fairlead_force, [f_bh, 0.0, f_bv], atol=5e-3 * t)
     np.testing.assert_allclose(sol.anchor_force, [f_ah, 0.0, f_av], atol=5e-3 * t)
+
+
+@pytest.mark.parametrize("xf, zf, L, ea, n", [
+    (2.0, 100.0, 100.01, 1e8, 20),       # nearly vertical and taut (chord 100.02 m)
+    (10.0, 100.0, 101.0, 1e9, 80),       # nearly vertical and slack: bend radius H/w 3.3 m at the anchor
+    (500.0, 200.0, 530.0, 1e7, 20),      # taut: shorter than its chord (539 m), stretched 1.7 %
+    (300.0, 50.0, 700.0, 1e9, 40),       # very slack, suspended (no seabed)
+    (300.0, -150.0, 400.0, 1e9, 40),     # fairlead below the anchor
+    (500.0, 200.0, 560.0, 1e9, 1000),    # many elements
+    (500.0, 200.0, 560.0, 1e9, 2),       # two elements
+])
+def test_hard_geometries_converge_to_the_closed_form(xf, zf, L, ea, n):
+    ref = catenary.solve(xf, zf, L, ea, 500.0, seabed=False)
+    sol = planar(xf, zf, L, ea, 500.0, n)
+    assert np.all(np.isfinite(sol.nodes)) and np.all(np.isfinite(sol.stiffness))
+    bound = 1e-3 if n >= 20 else 0.2       # two elements: only the trend (a coarse 2-link chain)
+    assert force_error(sol, ref) < bound
