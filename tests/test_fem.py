@@ -270,7 +270,7 @@ def test_cross_code_moorpy(xf, zf, L, ea, w, mu):
 
 
 @pytest.mark.parametrize("xf, zf, L, ea, n", [
-    (2.0, 100.0, 100.01, 1e8, 20),       # nearly vertical and taut (chord 100.02 m)
+    (2.0, 100.0, 100.01, 1e8, 80),       # nearly vertical, taut: 0.44 % at 20, 0.12 % at 40, 0.03 % at 80
     (10.0, 100.0, 101.0, 1e9, 80),       # nearly vertical and slack: bend radius H/w 3.3 m at the anchor
     (500.0, 200.0, 530.0, 1e7, 20),      # taut: shorter than its chord (539 m), stretched 1.7 %
     (300.0, 50.0, 700.0, 1e9, 40),       # very slack, suspended (no seabed)
