@@ -222,6 +222,9 @@ class CatenaryLine:
             contact = nodes[:, 2] < seabed.z
             contact[0] |= on_bed
             grounded_length = float(np.sum(s0[contact[:-1] & contact[1:]]))
+        if not (np.isfinite(stiffness).all() and np.isfinite(sens).all()):
+            raise ConvergenceError("line solve gave a non-finite tangent", residual=math.inf,
+                                   iterations=iterations)
         state = np.concatenate([[1.0 if flip else 0.0], lo, hi, u, sens.ravel()])
         lam = u[0::4]
         if flip:
