@@ -1,0 +1,57 @@
+"""Exceptions of the cranes package."""
+from __future__ import annotations
+
+import math
+
+__all__ = ["CraneInputError", "EquilibriumError", "SimulationError", "check_number", "check_vector"]
+
+
+class CraneInputError(ValueError):
+    """Bad scenario input; the message names the parameter and its value."""
+
+
+class EquilibriumError(RuntimeError):
+    """The static equilibrium iteration did not converge.
+
+    Attributes
+    ----------
+    residual : float
+        Last change of the fairlead positions between outer iterations, m.
+    iterations : int
+        Outer iterations spent.
+    """
+
+    def __init__(self, message: str, *, residual: float, iterations: int):
+        super().__init__(f"{message} (last fairlead change {residual:.3e} m after {iterations} iterations)")
+        self.residual = residual
+        self.iterations = iterations
+
+
+class SimulationError(RuntimeError):
+    """The time integration failed (the Newton iteration of a step did not converge)."""
+
+
+def check_number(name: str, value, *, positive: bool = False, nonnegative: bool = False) -> float:
+    """Return ``value`` as a finite float; raise CraneInputError naming ``name`` otherwise."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise CraneInputError(f"{name} must be a number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise CraneInputError(f"{name} must be finite, got {value!r}")
+    if positive and not v > 0:
+        raise CraneInputError(f"{name} must be positive, got {value!r}")
+    if nonnegative and v < 0:
+        raise CraneInputError(f"{name} must be non-negative, got {value!r}")
+    return v
+
+
+def check_vector(name: str, value, size: int = 3) -> tuple:
+    """Return ``value`` as a tuple of ``size`` finite floats; raise CraneInputError otherwise."""
+    try:
+        items = tuple(float(x) for x in value)
+    except (TypeError, ValueError):
+        raise CraneInputError(f"{name} must be a sequence of {size} numbers, got {value!r}") from None
+    if len(items) != size or not all(math.isfinite(x) for x in items):
+        raise CraneInputError(f"{name} must be {size} finite numbers, got {value!r}")
+    return items

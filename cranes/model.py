@@ -1,0 +1,726 @@
+"""The Exudyn adapter: the only module of the project that imports exudyn.
+
+A :class:`Model` is built from a :class:`cranes.Scenario` by :func:`build`. Nothing Exudyn leaks out:
+the public methods take and return plain floats, numpy arrays and frozen dataclasses.
+
+How the physics maps onto Exudyn items (see DESIGN.md section 4):
+
+- every body is a rigid body on a Lie-group rotation-vector node placed at its centre of mass, with
+  gravity as a mass-proportional load;
+- each barge gets one ``RigidBodySpringDamper`` between a ground frame at the nominal waterplane
+  centre (heading frame) and the hull's waterplane centre O: heave stiffness rho g A_wp, roll and pitch
+  stiffness rho g V (KM - KO) and an offset that makes it carry the buoyancy rho g V; its 6x6 damping
+  matrix is the linear hydrodynamic damping. The translational added mass (heading frame) is a
+  constant ``GenericODE2`` mass matrix on the barge node; the rotational added mass is added to the
+  body's inertia tensor;
+- crane members hang on ``JointGeneric`` joints (all six axes constrained) whose rotation offset about
+  the hinge axis follows the prescribed elevation schedule: a driven revolute joint, whose reaction
+  force and torque are outputs;
+- the tower is hinged to ground by a revolute joint; each hoisting wire is a ``SpringDamper`` whose
+  reference length (and stiffness EA / length) follows its schedule, switched off while slack;
+- each mooring line is a ``RigidBodySpringDamper`` from a ground point to the fairlead with the 3x3
+  translational stiffness -K and an offset chosen so that its force is F0 + K (x - x0): a pre-step
+  user function solves the line once per step at the current fairlead x0 (warm started) and updates
+  stiffness and offset, so the line's tangent acts inside the implicit Newton iterations (paper Fig. 2).
+"""
+from __future__ import annotations
+
+import logging
+import math
+import sys
+import time as _time
+from dataclasses import dataclass, replace
+
+import numpy as np
+import exudyn as exu
+import exudyn.itemInterface as eii
+from exudyn.rigidBodyUtilities import HomogeneousTransformation, RigidBodyInertia, RotationMatrix2EulerParameters
+
+from . import hydro
+from .errors import CraneInputError, EquilibriumError, SimulationError, check_number
+from .kinematics import roll_pitch_yaw, rot_x, rot_y, rot_z, rotation_vector
+from .results import Results
+from .scenario import Scenario
+
+__all__ = ["Model", "build", "Equilibrium", "BargeHydrostatics"]
+
+log = logging.getLogger(__name__)
+
+_CURRENT = exu.ConfigurationType.Current
+_POS = exu.OutputVariableType.Position
+_ROT = exu.OutputVariableType.RotationMatrix
+
+_NODE_TYPE = exu.NodeType.RotationEulerParameters
+"""Rigid-body nodes with Euler parameters. DESIGN.md suggests Lie-group rotation-vector nodes, but
+Exudyn 1.13.6's static solver does not converge with them once a body (the tower) rotates by a finite
+angle from a rotated reference (it adds rotation-vector increments; checked on a hinged tower: Euler
+parameters converge in 4 Newton iterations, rotation vectors diverge)."""
+
+_STATIC_REGULARISATION = 0.05
+"""Surge/sway (N/m) and yaw (N m/rad) stiffness added during the static solve only, with its zero
+moved to the current pose at every outer iteration, so that the converged equilibrium carries no
+force from it (an unmoored barge is otherwise neutrally stable and the static matrix singular)."""
+
+
+@dataclass(frozen=True)
+class BargeHydrostatics:
+    """Derived hydrostatic and inertia data of one barge (for reports and tests).
+
+    Attributes
+    ----------
+    mass : float
+        Vessel mass rho V (hull, crane and members), kg.
+    body_mass : float
+        Barge body (hull with the fixed crane parts) mass, kg.
+    body_com : ndarray (3,)
+        Barge body centre of mass in the hull frame, m.
+    kb, kg, gm_transverse, gm_longitudinal : float
+        m.
+    restoring : ndarray (3,)
+        Total c33 (N/m), c44, c55 (N m/rad).
+    added_mass : ndarray (6,)
+        kg, kg m^2.
+    vessel_inertia : ndarray (3,)
+        Roll, pitch, yaw inertia of the whole vessel about its centre of gravity (members included,
+        added mass excluded), kg m^2.
+    damping : ndarray (6,)
+        Linear damping coefficients used (N s/m, N m s/rad).
+    """
+
+    mass: float
+    body_mass: float
+    body_com: np.ndarray
+    kb: float
+    kg: float
+    gm_transverse: float
+    gm_longitudinal: float
+    restoring: np.ndarray
+    added_mass: np.ndarray
+    vessel_inertia: np.ndarray
+    damping: np.ndarray
+
+    def natural_periods(self) -> np.ndarray:
+        """Uncoupled heave, roll, pitch periods 2 pi sqrt((m + a) / c), s."""
+        m = [self.mass + self.added_mass[2], self.vessel_inertia[0] + self.added_mass[3],
+             self.vessel_inertia[1] + self.added_mass[4]]
+        return np.array([hydro.natural_period(mi, ci) for mi, ci in zip(m, self.restoring)])
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """Static equilibrium of the moored system.
+
+    Attributes
+    ----------
+    iterations : int
+        Outer (line re-linearisation) iterations.
+    residual : float
+        Last fairlead position change, m.
+    line_names : tuple
+    fairlead_tension, anchor_tension : ndarray (n_lines,)
+        N.
+    fairlead_position : ndarray (n_lines, 3)
+        m.
+    wire_names : tuple
+    wire_tension : ndarray (n_wires,)
+        N.
+    body_names : tuple
+    motion : ndarray (n_bodies, 6)
+        Offsets from the nominal pose (see :class:`Results`).
+    """
+
+    iterations: int
+    residual: float
+    line_names: tuple
+    fairlead_tension: np.ndarray
+    anchor_tension: np.ndarray
+    fairlead_position: np.ndarray
+    wire_names: tuple
+    wire_tension: np.ndarray
+    body_names: tuple
+    motion: np.ndarray
+
+
+class _Body:
+    __slots__ = ("name", "node", "obj", "com", "R", "heading", "mass", "barge")
+
+    def __init__(self, name, node, obj, com, R, heading, mass, barge):
+        self.name, self.node, self.obj, self.com, self.R = name, node, obj, com, R
+        self.heading, self.mass, self.barge = heading, mass, barge
+
+
+def _vessel_mass_properties(barge, water_density):
+    """Barge-body mass and centre of mass (hull frame) that give the Table-2 totals."""
+    hull = barge.hull
+    m_total = water_density * hull.displacement
+    m_members = sum(m.mass for m in barge.members)
+    m_body = m_total - m_members
+    if not m_body > 0:
+        raise CraneInputError(f"members of barge {barge.name!r} weigh {m_members!r} kg, more than the "
+                              f"vessel mass rho V = {m_total!r} kg")
+    moment = np.zeros(3)
+    for m in barge.members:
+        th = m.angle(0.0)
+        moment += m.mass * (np.array(m.foot) + 0.5 * m.length * np.array([math.cos(th), 0.0, math.sin(th)]))
+    com = np.array([0.0 - moment[0], 0.0 - moment[1], m_total * hull.kg - moment[2]]) / m_body
+    return m_total, m_body, com
+
+
+def _member_inertia(m):
+    axial = 0.5 * m.mass * m.radius ** 2
+    transverse = m.mass * (m.length ** 2 / 12.0 + m.radius ** 2 / 4.0)
+    return np.diag([axial, transverse, transverse])
+
+
+class Model:
+    """A built scenario: static equilibrium, eigen-analysis and time integration.
+
+    Do not construct directly; use :func:`cranes.build`.
+    """
+
+    def __init__(self, scenario: Scenario):
+        if not isinstance(scenario, Scenario):
+            raise CraneInputError(f"build needs a cranes.Scenario, got {type(scenario).__name__}")
+        self.scenario = scenario
+        self._sc = exu.SystemContainer()
+        self._mbs = self._sc.AddSystem()
+        self._bodies = []
+        self._barges = []
+        self._lines = []
+        self._wires = []
+        self._joints = []
+        self._static = True
+        self._dt = 0.0
+        self._line_seconds = 0.0
+        self._build()
+
+    # ------------------------------------------------------------------ building
+    def _build(self):
+        s, mbs = self.scenario, self._mbs
+        rho, g = s.water_density, s.gravity
+        grav = [0.0, 0.0, -g]
+        self._ground = mbs.AddObject(eii.ObjectGround())
+        for bi, barge in enumerate(s.barges):
+            hull = barge.hull
+            Rh = rot_z(barge.heading)
+            origin = np.array([barge.position[0], barge.position[1], -hull.draft])
+            m_total, m_body, com = _vessel_mass_properties(barge, rho)
+            kb = hull.kb if hull.kb is not None else hydro.morrish_kb(hull.draft, hull.displacement,
+                                                                      hull.waterplane_area)
+            i_long = hull.waterplane_inertia_longitudinal
+            if i_long is None:
+                i_long = hull.breadth * (hull.waterplane_area / hull.breadth) ** 3 / 12.0
+            km_t = hull.kg + hull.gm_transverse
+            km_l = kb + i_long / hull.displacement
+            gm_l = km_l - hull.kg
+            c33, c44, c55 = hydro.restoring_coefficients(
+                water_density=rho, gravity=g, displacement=hull.displacement,
+                waterplane_area=hull.waterplane_area, gm_transverse=hull.gm_transverse, gm_longitudinal=gm_l)
+            k44 = hydro.buoyancy_spring_stiffness(water_density=rho, gravity=g, displacement=hull.displacement,
+                                                  km=km_t, reference_height=hull.draft)
+            k55 = hydro.buoyancy_spring_stiffness(water_density=rho, gravity=g, displacement=hull.displacement,
+                                                  km=km_l, reference_height=hull.draft)
+            added = np.array(hull.added_mass) if hull.added_mass is not None else hydro.barge_added_mass(
+                hull.length, hull.breadth, hull.draft, rho)
+            kr = np.array(hull.radii_of_gyration)
+            body_inertia = RigidBodyInertia(mass=m_body, inertiaTensor=np.diag(m_body * kr ** 2))
+            # the rotational added mass (about the body axes) need not satisfy the triangle inequality
+            # of a physical inertia tensor: add it after RigidBodyInertia's check
+            body_inertia.inertiaTensor = body_inertia.inertiaTensor + np.diag(added[3:])
+            node_type = _NODE_TYPE
+            b = mbs.CreateRigidBody(referencePosition=(origin + Rh @ com).tolist(), referenceRotationMatrix=Rh,
+                                    inertia=body_inertia,
+                                    gravity=grav, nodeType=node_type, returnDict=True)
+            self._bodies.append(_Body(barge.name, b["nodeNumber"], b["bodyNumber"], origin + Rh @ com, Rh, Rh,
+                                      m_body, bi))
+            body_index = len(self._bodies) - 1
+            # vessel inertia about its centre of gravity (members at their initial angles)
+            gpos = np.array([0.0, 0.0, hull.kg])
+            inertia = np.diag(m_body * kr ** 2) + m_body * _parallel(com - gpos)
+            for m in barge.members:
+                th = m.angle(0.0)
+                Rm = rot_y(-th)
+                c = np.array(m.foot) + 0.5 * m.length * np.array([math.cos(th), 0.0, math.sin(th)])
+                inertia = inertia + Rm @ _member_inertia(m) @ Rm.T + m.mass * _parallel(c - gpos)
+            # hydrostatics and damping: one rigid-body spring-damper per barge
+            o_local = np.array([0.0, 0.0, hull.draft]) - com
+            o_nominal = origin + Rh @ np.array([0.0, 0.0, hull.draft])
+            m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=self._ground,
+                                                   localHT=HomogeneousTransformation(Rh, o_nominal.tolist())))
+            m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=b["bodyNumber"], localPosition=o_local.tolist()))
+            stiff = np.diag([0.0, 0.0, c33, k44, k55, 0.0])
+            f_buoy = rho * g * hull.displacement
+            hydro_item = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(
+                markerNumbers=[m0, m1], stiffness=stiff, damping=np.zeros((6, 6)),
+                offset=[0.0, 0.0, f_buoy / c33, 0.0, 0.0, 0.0]))
+            # translational added mass in the heading frame
+            n_coords = len(mbs.GetNodeParameter(b["nodeNumber"], "referenceCoordinates"))
+            Ma = np.zeros((n_coords, n_coords))
+            Ma[:3, :3] = Rh @ np.diag(added[:3]) @ Rh.T
+            zeros = np.zeros((n_coords, n_coords))
+            mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=[b["nodeNumber"]], massMatrix=Ma, stiffnessMatrix=zeros,
+                                                dampingMatrix=zeros, forceVector=np.zeros(n_coords)))
+            info = dict(body=body_index, hydro=hydro_item, stiffness=stiff, f_buoy=f_buoy, c33=c33,
+                        origin=origin, Rh=Rh, com=com, o_local=o_local, o_nominal=o_nominal,
+                        data=BargeHydrostatics(mass=m_total, body_mass=m_body, body_com=com, kb=kb, kg=hull.kg,
+                                               gm_transverse=hull.gm_transverse, gm_longitudinal=gm_l,
+                                               restoring=np.array([c33, c44, c55]), added_mass=added,
+                                               vessel_inertia=np.diag(inertia).copy(), damping=np.zeros(6)))
+            self._barges.append(info)
+            # crane members on driven revolute joints
+            for m in barge.members:
+                th0 = m.angle(0.0)
+                Rm = Rh @ rot_y(-th0)
+                foot = origin + Rh @ np.array(m.foot)
+                cm = foot + Rm @ np.array([0.5 * m.length, 0.0, 0.0])
+                mb = mbs.CreateRigidBody(referencePosition=cm.tolist(), referenceRotationMatrix=Rm,
+                                         inertia=RigidBodyInertia(mass=m.mass, inertiaTensor=_member_inertia(m)),
+                                         gravity=grav, nodeType=node_type, returnDict=True)
+                self._bodies.append(_Body(f"{barge.name}.{m.name}", mb["nodeNumber"], mb["bodyNumber"], cm, Rm, Rh,
+                                          m.mass, bi))
+                j0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=b["bodyNumber"],
+                                                       localPosition=(np.array(m.foot) - com).tolist()))
+                j1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=mb["bodyNumber"], localHT=HomogeneousTransformation(
+                    rot_y(th0), [-0.5 * m.length, 0.0, 0.0])))
+                kwargs = {}
+                if not m.angle.is_constant:
+                    kwargs["offsetUserFunction"] = self._offset_function(m.angle, th0)
+                joint = mbs.AddObject(eii.ObjectJointGeneric(markerNumbers=[j0, j1], constrainedAxes=[1] * 6,
+                                                             **kwargs))
+                self._joints.append(dict(barge=barge.name, member=m.name, obj=joint, body=len(self._bodies) - 1))
+        # tower on its hinge
+        if s.tower is not None:
+            t = s.tower
+            d = np.array([math.cos(t.elevation) * math.cos(t.azimuth), math.cos(t.elevation) * math.sin(t.azimuth),
+                          math.sin(t.elevation)])
+            h = np.array([-math.sin(t.azimuth), math.cos(t.azimuth), 0.0])
+            Rt = np.column_stack([d, h, np.cross(d, h)])
+            cm = np.array(t.base) + 0.5 * t.length * d
+            inertia = np.diag([0.5 * t.mass * t.radius ** 2] + [t.mass * (3 * t.radius ** 2 + t.length ** 2) / 12.0] * 2)
+            tb = mbs.CreateRigidBody(referencePosition=cm.tolist(), referenceRotationMatrix=Rt,
+                                     inertia=RigidBodyInertia(mass=t.mass, inertiaTensor=inertia), gravity=grav,
+                                     nodeType=_NODE_TYPE, returnDict=True)
+            self._bodies.append(_Body(t.name, tb["nodeNumber"], tb["bodyNumber"], cm, Rt, rot_z(t.azimuth), t.mass,
+                                      None))
+            self._tower = len(self._bodies) - 1
+            mbs.CreateRevoluteJoint(bodyNumbers=[self._ground, tb["bodyNumber"]], position=list(t.base),
+                                    axis=h.tolist(), useGlobalFrame=True, show=False)
+        # hoisting wires
+        for w in s.wires:
+            mbody = self._body_index(f"{w.barge}.{w.member}")
+            member = s.barge(w.barge).member(w.member)
+            tip_local = [0.5 * member.length, 0.0, 0.0]
+            hook_local = [w.tower_point - 0.5 * s.tower.length, 0.0, 0.0]
+            tb = self._bodies[self._tower]
+            tip = self._bodies[mbody].com + self._bodies[mbody].R @ np.array(tip_local)
+            hook = tb.com + tb.R @ np.array(hook_local)
+            dist = float(np.linalg.norm(tip - hook))
+            l0 = dist / (1.0 + w.initial_tension / w.axial_stiffness)
+            ma = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=self._bodies[mbody].obj, localPosition=tip_local))
+            mh = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=tb.obj, localPosition=hook_local))
+            conn = mbs.AddObject(eii.ObjectConnectorSpringDamper(markerNumbers=[ma, mh], referenceLength=l0,
+                                                                 stiffness=w.axial_stiffness / l0, damping=w.damping))
+            self._wires.append(dict(spec=w, obj=conn, l0=l0, active=True))
+        # mooring lines
+        for ln in s.lines:
+            bidx = self._barge_index(ln.barge)
+            info = self._barges[bidx]
+            body = self._bodies[info["body"]]
+            local = np.array(ln.fairlead) - info["com"]
+            p_nominal = info["origin"] + info["Rh"] @ np.array(ln.fairlead)
+            m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=self._ground, localPosition=p_nominal.tolist()))
+            m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=body.obj, localPosition=local.tolist()))
+            conn = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(markerNumbers=[m0, m1],
+                                                                          stiffness=np.zeros((6, 6)),
+                                                                          damping=np.zeros((6, 6))))
+            mp = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=body.obj, localPosition=local.tolist()))
+            load = mbs.AddLoad(eii.LoadForceVector(markerNumber=mp, loadVector=[0.0, 0.0, 0.0]))
+            self._lines.append(dict(spec=ln, body=info["body"], local=local, p_nominal=p_nominal, obj=conn, load=load,
+                                    anchor=np.array(ln.anchor), solution=None, residual_load=False))
+        mbs.Assemble()
+        self._set_damping()
+
+    def _offset_function(self, schedule, th0):
+        def offset(mbs, t, item, params):
+            tt = 0.0 if self._static else t
+            return [0.0, 0.0, 0.0, 0.0, -(schedule(tt) - th0), 0.0]
+        return offset
+
+    def _body_index(self, name):
+        for i, b in enumerate(self._bodies):
+            if b.name == name:
+                return i
+        raise CraneInputError(f"no body named {name!r}")
+
+    def _barge_index(self, name):
+        for i, b in enumerate(self.scenario.barges):
+            if b.name == name:
+                return i
+        raise CraneInputError(f"no barge named {name!r}")
+
+    def _set_damping(self):
+        """Linear damping from the damping ratios, using the nominal mooring stiffness for surge/sway/yaw."""
+        k_moor = [np.zeros(6) for _ in self._barges]
+        for ln in self._lines:
+            sol = ln["spec"].line.solve(ln["anchor"], ln["p_nominal"])
+            info_i = self._bodies[ln["body"]].barge
+            info = self._barges[info_i]
+            Rh = info["Rh"]
+            K = -Rh.T @ sol.stiffness @ Rh                  # restoring, heading frame
+            r = Rh.T @ (ln["p_nominal"] - info["o_nominal"])  # lever about O, heading frame
+            k_moor[info_i][0] += K[0, 0]
+            k_moor[info_i][1] += K[1, 1]
+            # yaw: lateral stiffness at the lever arm plus the geometric term of the pretension
+            f = Rh.T @ sol.fairlead_force
+            k_moor[info_i][5] += (K[1, 1] * r[0] ** 2 + K[0, 0] * r[1] ** 2 - 2.0 * K[0, 1] * r[0] * r[1]
+                                  + r[0] * f[0] + r[1] * f[1])
+        for i, (barge, info) in enumerate(zip(self.scenario.barges, self._barges)):
+            d = info["data"]
+            mass = [d.mass + d.added_mass[0], d.mass + d.added_mass[1], d.mass + d.added_mass[2],
+                    d.vessel_inertia[0] + d.added_mass[3], d.vessel_inertia[1] + d.added_mass[4],
+                    d.vessel_inertia[2] + d.added_mass[5]]
+            stiff = [k_moor[i][0], k_moor[i][1], d.restoring[0], d.restoring[1], d.restoring[2], k_moor[i][5]]
+            c = np.array([z * hydro.critical_damping(m, k) for z, m, k in zip(barge.hull.damping_ratio, mass, stiff)])
+            self._mbs.SetObjectParameter(info["hydro"], "damping", np.diag(c))
+            info["data"] = replace(d, damping=c)
+
+    # ------------------------------------------------------------------ state access
+    def _pose(self, body):
+        b = self._bodies[body]
+        p = np.asarray(self._mbs.GetNodeOutput(b.node, _POS, _CURRENT))
+        R = np.asarray(self._mbs.GetNodeOutput(b.node, _ROT, _CURRENT)).reshape(3, 3)
+        return p, R
+
+    def _motions(self):
+        out = np.empty((len(self._bodies), 6))
+        for i, b in enumerate(self._bodies):
+            p, R = self._pose(i)
+            out[i, :3] = b.heading.T @ (p - b.com)
+            out[i, 3:] = roll_pitch_yaw(b.heading.T @ R @ b.R.T @ b.heading)
+        return out
+
+    def _update_lines(self):
+        """Solve every line at its current fairlead; set the linearised force F0 + K (x - x0)."""
+        mbs = self._mbs
+        t0 = _time.perf_counter()
+        poses = {}
+        for ln in self._lines:
+            if ln["body"] not in poses:
+                poses[ln["body"]] = self._pose(ln["body"])
+            p, R = poses[ln["body"]]
+            x0 = p + R @ ln["local"]
+            sol = ln["spec"].line.solve(ln["anchor"], x0, initial=ln["solution"])
+            ln["solution"], ln["x0"] = sol, x0
+            S = -np.asarray(sol.stiffness)
+            F0 = np.asarray(sol.fairlead_force)
+            d0 = x0 - ln["p_nominal"]
+            stiffness = np.zeros((6, 6))
+            stiffness[:3, :3] = S
+            try:
+                shift = np.linalg.solve(S, F0) if np.linalg.cond(S) < 1e12 else None
+            except np.linalg.LinAlgError:
+                shift = None
+            offset = np.zeros(6)
+            if shift is None:           # slack line: no tangent; apply the (small) force as a load
+                offset[:3] = d0
+                residual = F0
+            else:
+                offset[:3] = d0 + shift
+                residual = None
+            mbs.SetObjectParameter(ln["obj"], "stiffness", stiffness)
+            mbs.SetObjectParameter(ln["obj"], "offset", offset)
+            if residual is not None or ln["residual_load"]:
+                mbs.SetLoadParameter(ln["load"], "loadVector", (residual if residual is not None else np.zeros(3)).tolist())
+                ln["residual_load"] = residual is not None
+        self._line_seconds += _time.perf_counter() - t0
+
+    def _update_wires(self, t):
+        mbs = self._mbs
+        for w in self._wires:
+            spec = w["spec"]
+            ref = w["l0"] + spec.length_change(t)
+            if not ref > 0:
+                raise SimulationError(f"wire {spec.name!r}: unstretched length {ref:.4g} m at t={t:.4g} s")
+            length = float(mbs.GetObjectOutput(w["obj"], exu.OutputVariableType.Distance))
+            active = length > ref
+            mbs.SetObjectParameter(w["obj"], "referenceLength", ref)
+            mbs.SetObjectParameter(w["obj"], "stiffness", spec.axial_stiffness / ref)
+            mbs.SetObjectParameter(w["obj"], "velocityOffset", 0.0 if self._static else spec.length_change.rate(t))
+            if active != w["active"]:
+                mbs.SetObjectParameter(w["obj"], "activeConnector", active)
+                w["active"] = active
+
+    def _wire_tensions(self):
+        out = np.zeros(len(self._wires))
+        for i, w in enumerate(self._wires):
+            if w["active"]:
+                out[i] = max(0.0, float(self._mbs.GetObjectOutput(w["obj"], exu.OutputVariableType.ForceLocal)))
+        return out
+
+    def _settings(self):
+        ss = exu.SimulationSettings()
+        ss.solution.file.write = False
+        ss.solution.sensors.active = False
+        ss.timeIntegration.verboseMode = 0
+        ss.staticSolver.verboseMode = 0
+        return ss
+
+    # ------------------------------------------------------------------ public API
+    @property
+    def body_names(self) -> tuple:
+        return tuple(b.name for b in self._bodies)
+
+    def hydrostatics(self, barge: str) -> BargeHydrostatics:
+        """Derived hydrostatic data of ``barge``."""
+        return self._barges[self._barge_index(barge)]["data"]
+
+    def hull_pose(self, barge: str):
+        """Current (position of the hull-frame origin on the keel, rotation matrix) of ``barge``."""
+        info = self._barges[self._barge_index(barge)]
+        p, R = self._pose(info["body"])
+        return p - R @ info["com"], R
+
+    def equilibrium(self, *, tolerance: float = 1e-9, max_iterations: int = 60) -> Equilibrium:
+        """Find the static equilibrium of the moored system and make it the initial state.
+
+        Outer iterations: solve every line at the current fairleads, set its linearisation, solve the
+        multibody statics (Exudyn), repeat until the fairleads move less than ``tolerance`` (m).
+        """
+        tol = check_number("tolerance", tolerance, positive=True)
+        mbs = self._mbs
+        self._static = True
+        ss = self._settings()
+        ss.staticSolver.newton.relativeTolerance = 1e-12
+        ss.staticSolver.newton.absoluteTolerance = 1e-10
+        sd = mbs.systemData
+        sd.SetODE2Coordinates(sd.GetODE2Coordinates(exu.ConfigurationType.Initial), _CURRENT)
+        for info in self._barges:
+            stiff = info["stiffness"].copy()
+            stiff[0, 0] = stiff[1, 1] = stiff[5, 5] = _STATIC_REGULARISATION
+            mbs.SetObjectParameter(info["hydro"], "stiffness", stiff)
+        change = math.inf
+        positions = None
+        try:
+            for it in range(1, max_iterations + 1):
+                self._update_lines()
+                self._update_wires(0.0)
+                for info in self._barges:
+                    disp = np.asarray(mbs.GetObjectOutput(info["hydro"], exu.OutputVariableType.DisplacementLocal))
+                    rot = np.asarray(mbs.GetObjectOutput(info["hydro"], exu.OutputVariableType.Rotation))
+                    offset = [disp[0], disp[1], info["f_buoy"] / info["c33"], 0.0, 0.0, rot[2]]
+                    mbs.SetObjectParameter(info["hydro"], "offset", offset)
+                if not _solve_static(mbs, ss):
+                    raise EquilibriumError("the static solver failed", residual=change, iterations=it)
+                new = np.array([self._pose(ln["body"])[0] for ln in self._lines] +
+                               [self._pose(b)[0] for b in range(len(self._bodies))])
+                change = math.inf if positions is None else float(np.max(np.abs(new - positions)))
+                positions = new
+                if change < tol:
+                    break
+            else:
+                raise EquilibriumError("equilibrium did not converge", residual=change, iterations=max_iterations)
+        finally:
+            for info in self._barges:
+                mbs.SetObjectParameter(info["hydro"], "stiffness", info["stiffness"])
+                mbs.SetObjectParameter(info["hydro"], "offset", [0.0, 0.0, info["f_buoy"] / info["c33"], 0, 0, 0])
+        self._update_lines()
+        self._update_wires(0.0)
+        log.info("equilibrium after %d iterations (last change %.2e m)", it, change)
+        sols = [ln["solution"] for ln in self._lines]
+        self._equilibrium_lines = [ln["solution"] for ln in self._lines]
+        return Equilibrium(iterations=it, residual=change, line_names=tuple(ln["spec"].name for ln in self._lines),
+                           fairlead_tension=np.array([s.fairlead_tension for s in sols]),
+                           anchor_tension=np.array([s.anchor_tension for s in sols]),
+                           fairlead_position=np.array([ln["x0"] for ln in self._lines]).reshape(-1, 3),
+                           wire_names=tuple(w["spec"].name for w in self._wires),
+                           wire_tension=self._wire_tensions(), body_names=self.body_names, motion=self._motions())
+
+    def natural_periods(self) -> np.ndarray:
+        """Undamped natural periods (s, longest first) of the system linearised at its initial state.
+
+        The mooring lines enter through their tangent K at the last linearisation (call
+        :meth:`equilibrium` first). Rigid-body modes without stiffness (period > 1e6 s) are dropped.
+        """
+        mbs = self._mbs
+        ev, _ = mbs.ComputeODE2Eigenvalues(simulationSettings=self._settings(), useAbsoluteValues=True,
+                                           ignoreAlgebraicEquations=False)
+        ev = np.sort(np.asarray(ev, dtype=float))
+        omega = np.sqrt(ev[ev > (2 * math.pi / 1e6) ** 2])
+        return np.sort(2 * math.pi / omega)[::-1]
+
+    def displace(self, barge: str, *, surge=0.0, sway=0.0, heave=0.0, roll=0.0, pitch=0.0, yaw=0.0):
+        """Move ``barge`` with its crane members rigidly in the initial state (free-decay start).
+
+        Translations (m) are along the barge's nominal heading frame; the rotation (rad,
+        Rz(yaw) Ry(pitch) Rx(roll) in that frame) is about the hull's waterplane centre.
+        """
+        bi = self._barge_index(barge)
+        info = self._barges[bi]
+        Rh = info["Rh"]
+        for name, v in dict(surge=surge, sway=sway, heave=heave, roll=roll, pitch=pitch, yaw=yaw).items():
+            check_number(name, v)
+        Rd = Rh @ rot_z(yaw) @ rot_y(pitch) @ rot_x(roll) @ Rh.T
+        t = Rh @ np.array([surge, sway, heave])
+        sd = self._mbs.systemData
+        q = np.array(sd.GetODE2Coordinates(exu.ConfigurationType.Initial))
+        sd.SetODE2Coordinates(q, _CURRENT)
+        p_o, _ = self._pose(info["body"])
+        p_o = p_o + self._pose(info["body"])[1] @ info["o_local"]
+        for i, b in enumerate(self._bodies):
+            if b.barge != bi:
+                continue
+            p, R = self._pose(i)
+            p_new = p_o + t + Rd @ (p - p_o)
+            R_new = Rd @ R
+            idx = self._mbs.GetNodeODE2Index(b.node)
+            q[idx:idx + 3] = p_new - b.com
+            ref = np.asarray(self._mbs.GetNodeParameter(b.node, "referenceCoordinates"))[3:]
+            q[idx + 3:idx + 3 + len(ref)] = _rotation_parameters(R_new, ref) - ref
+        sd.SetODE2Coordinates(q, exu.ConfigurationType.Initial)
+        sd.SetODE2Coordinates(q, _CURRENT)
+
+    def member_joint_force(self, barge: str, member: str) -> np.ndarray:
+        """Reaction force of the member's hinge in the current state, global frame, N.
+
+        The force the barge exerts on the member through the joint.
+        """
+        for j in self._joints:
+            if j["barge"] == barge and j["member"] == member:
+                f_local = np.asarray(self._mbs.GetObjectOutput(j["obj"], exu.OutputVariableType.ForceLocal))
+                # ForceLocal is given in the joint frame of marker 0 (the hull frame at the foot)
+                _, R = self._pose(self._barges[self._barge_index(barge)]["body"])
+                return R @ f_local
+        raise CraneInputError(f"no member {member!r} on barge {barge!r}")
+
+    def simulate(self, t_end: float, dt: float, *, progress: bool = False, record_interval: float | None = None,
+                 spectral_radius: float | None = None) -> Results:
+        """Integrate from the initial state (the equilibrium, if computed) to ``t_end`` with step ``dt``.
+
+        Parameters
+        ----------
+        t_end, dt : float
+            s.
+        progress : bool
+            Write a one-line progress display to stderr.
+        record_interval : float, optional
+            Output interval (s); default the scenario's ``solver.record_interval`` (0: every step).
+        spectral_radius : float, optional
+            Generalized-alpha spectral radius; default the scenario's.
+        """
+        t_end = check_number("t_end", t_end, positive=True)
+        dt = check_number("dt", dt, positive=True)
+        if dt > t_end:
+            raise CraneInputError(f"dt={dt!r} exceeds t_end={t_end!r}")
+        cfg = self.scenario.solver
+        rec = cfg.record_interval if record_interval is None else check_number("record_interval", record_interval,
+                                                                               nonnegative=True)
+        rho = cfg.spectral_radius if spectral_radius is None else check_number("spectral_radius", spectral_radius)
+        if not 0.0 <= rho <= 1.0:
+            raise CraneInputError(f"spectral_radius must be in [0, 1], got {spectral_radius!r}")
+        mbs = self._mbs
+        sd = mbs.systemData
+        sd.SetODE2Coordinates(sd.GetODE2Coordinates(exu.ConfigurationType.Initial), _CURRENT)
+        for ln in self._lines:
+            ln["solution"] = None
+        self._static = False
+        self._dt = dt
+        self._line_seconds = 0.0
+        n_steps = int(round(t_end / dt))
+        records = dict(t=[], motion=[], ft=[], at=[], fp=[], wt=[])
+        shapes = dict(t=[], nodes=[])
+        state = dict(next_record=0.0, next_shape=0.0, next_progress=0.0, wall0=_time.perf_counter())
+
+        def record(t):
+            while records["t"] and records["t"][-1] >= t - 1e-12:   # a repeated step: drop stale records
+                for v in records.values():
+                    v.pop()
+            while shapes["t"] and shapes["t"][-1] >= t - 1e-12:
+                shapes["t"].pop()
+                shapes["nodes"].pop()
+            if t + 1e-9 >= state["next_record"] or t >= t_end - 1e-9:
+                records["t"].append(t)
+                records["motion"].append(self._motions())
+                sols = [ln["solution"] for ln in self._lines]
+                records["ft"].append([s.fairlead_tension for s in sols])
+                records["at"].append([s.anchor_tension for s in sols])
+                records["fp"].append([ln["x0"] for ln in self._lines])
+                records["wt"].append(self._wire_tensions())
+                state["next_record"] = t + rec
+            if t + 1e-9 >= state["next_shape"] or t >= t_end - 1e-9:
+                shapes["t"].append(t)
+                shapes["nodes"].append([np.array(ln["solution"].nodes) for ln in self._lines])
+                state["next_shape"] = t + cfg.shape_interval
+
+        def prestep(mbs_, t):
+            self._update_lines()
+            self._update_wires(t + dt)
+            record(t)
+            if progress and t >= state["next_progress"]:
+                wall = _time.perf_counter() - state["wall0"]
+                sys.stderr.write(f"\r{self.scenario.name}: t = {t:8.2f} / {t_end:.2f} s, wall {wall:7.1f} s")
+                sys.stderr.flush()
+                state["next_progress"] = t + max(t_end / 100.0, dt)
+            return True
+
+        ss = self._settings()
+        ti = ss.timeIntegration
+        ti.numberOfSteps = n_steps
+        ti.endTime = n_steps * dt
+        ti.generalizedAlpha.spectralRadius = rho
+        ti.newton.relativeTolerance = cfg.newton_tolerance
+        ti.newton.useModifiedNewton = True
+        mbs.SetPreStepUserFunction(prestep)
+        try:
+            ok = exu.SolveDynamic(mbs, ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
+        except Exception as exc:   # Exudyn raises its own error types
+            raise SimulationError(f"time integration failed: {exc}") from exc
+        finally:
+            mbs.SetPreStepUserFunction(0)
+            self._static = True
+        if not ok:
+            raise SimulationError("time integration failed (Newton did not converge)")
+        t_final = n_steps * dt
+        self._update_lines()
+        record(t_final)
+        if progress:
+            sys.stderr.write("\n")
+        wall = _time.perf_counter() - state["wall0"]
+        n_lines = len(self._lines)
+        n = len(records["t"])
+        return Results(time=np.array(records["t"]), body_names=self.body_names,
+                       motion=np.transpose(np.array(records["motion"]).reshape(n, len(self._bodies), 6), (1, 0, 2)),
+                       line_names=tuple(ln["spec"].name for ln in self._lines),
+                       fairlead_tension=np.array(records["ft"]).reshape(n, n_lines).T,
+                       anchor_tension=np.array(records["at"]).reshape(n, n_lines).T,
+                       fairlead_position=np.transpose(np.array(records["fp"]).reshape(n, n_lines, 3), (1, 0, 2)),
+                       wire_names=tuple(w["spec"].name for w in self._wires),
+                       wire_tension=np.array(records["wt"]).reshape(n, len(self._wires)).T,
+                       shape_time=np.array(shapes["t"]),
+                       line_shapes=tuple(np.array([nodes[i] for nodes in shapes["nodes"]]) for i in range(n_lines)),
+                       line_solve_seconds=self._line_seconds, wall_seconds=wall)
+
+
+def _parallel(r):
+    """Parallel-axis tensor |r|^2 I - r r^T (times the mass gives the Steiner term)."""
+    r = np.asarray(r, dtype=float)
+    return float(r @ r) * np.eye(3) - np.outer(r, r)
+
+
+def build(scenario: Scenario) -> Model:
+    """Turn a :class:`cranes.Scenario` into a :class:`Model` (an Exudyn system, assembled)."""
+    return Model(scenario)
+
+
+def _rotation_parameters(R, reference):
+    """Rotation coordinates of R for the node type in use (same sign branch as ``reference``)."""
+    if len(reference) == 4:
+        ep = np.asarray(RotationMatrix2EulerParameters(R), dtype=float)
+        return ep if float(ep @ reference) >= 0.0 else -ep
+    return rotation_vector(R)
+
+
+def _solve_static(mbs, ss) -> bool:
+    try:
+        return bool(exu.SolveStatic(mbs, ss, updateInitialValues=True))
+    except exu.SolverError:
+        return False

@@ -1,0 +1,135 @@
+"""Time-history results of a simulation (a frozen value) and their export to CSV and NPZ."""
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .scenario import DOF_NAMES
+
+__all__ = ["Results"]
+
+
+def _frozen(a) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True)
+class Results:
+    """Recorded time histories of one run.
+
+    Motions are displacements from each body's nominal (build-time) pose, expressed in the body's
+    heading frame H (x along the barge's nominal heading, or along the tower's azimuth; z up):
+    surge, sway, heave (m) of the centre of mass, and roll, pitch, yaw (rad) with
+    H^T R(t) R_nominal^T H = Rz(yaw) Ry(pitch) Rx(roll). Pitch is positive bow-down (right-handed
+    about the heading frame's y axis, y to port): a boom luffing up and the tower being uprighted
+    have negative pitch.
+
+    Attributes
+    ----------
+    time : ndarray, shape (n,)
+        s.
+    body_names : tuple of str
+        Barges, then members ('barge.member'), then the tower.
+    motion : ndarray, shape (n_bodies, n, 6)
+        Surge, sway, heave (m), roll, pitch, yaw (rad).
+    line_names : tuple of str
+    fairlead_tension, anchor_tension : ndarray, shape (n_lines, n)
+        Line tension at each end, N.
+    fairlead_position : ndarray, shape (n_lines, n, 3)
+        Global fairlead positions, m.
+    wire_names : tuple of str
+    wire_tension : ndarray, shape (n_wires, n)
+        N (0 when slack).
+    shape_time : ndarray, shape (m,)
+        Times at which line shapes were stored, s.
+    line_shapes : tuple of ndarray, each shape (m, n_nodes, 3)
+        Node positions of each line at ``shape_time``, m.
+    line_solve_seconds : float
+        Wall time spent in the mooring line solves, s.
+    wall_seconds : float
+        Wall time of the whole run, s.
+    """
+
+    time: np.ndarray
+    body_names: tuple
+    motion: np.ndarray
+    line_names: tuple
+    fairlead_tension: np.ndarray
+    anchor_tension: np.ndarray
+    fairlead_position: np.ndarray
+    wire_names: tuple
+    wire_tension: np.ndarray
+    shape_time: np.ndarray
+    line_shapes: tuple
+    line_solve_seconds: float = 0.0
+    wall_seconds: float = 0.0
+
+    def __post_init__(self):
+        for n in ("time", "motion", "fairlead_tension", "anchor_tension", "fairlead_position", "wire_tension",
+                  "shape_time"):
+            object.__setattr__(self, n, _frozen(getattr(self, n)))
+        object.__setattr__(self, "line_shapes", tuple(_frozen(s) for s in self.line_shapes))
+
+    def body_motion(self, name: str) -> np.ndarray:
+        """(n, 6) motion of the body called ``name``."""
+        return self.motion[self.body_names.index(name)]
+
+    @property
+    def real_time_factor(self) -> float:
+        """Model seconds per wall second."""
+        span = float(self.time[-1] - self.time[0]) if len(self.time) else 0.0
+        return span / self.wall_seconds if self.wall_seconds > 0 else float("inf")
+
+    def to_npz(self, path) -> Path:
+        """Write every array to a compressed ``.npz`` file; returns its path."""
+        path = Path(path)
+        arrays = {"time": self.time, "motion": self.motion, "fairlead_tension": self.fairlead_tension,
+                  "anchor_tension": self.anchor_tension, "fairlead_position": self.fairlead_position,
+                  "wire_tension": self.wire_tension, "shape_time": self.shape_time,
+                  "body_names": np.array(self.body_names), "line_names": np.array(self.line_names),
+                  "wire_names": np.array(self.wire_names),
+                  "line_solve_seconds": np.array(self.line_solve_seconds),
+                  "wall_seconds": np.array(self.wall_seconds)}
+        for name, shape in zip(self.line_names, self.line_shapes):
+            arrays[f"shape_{name}"] = shape
+        np.savez_compressed(path, **arrays)
+        return path
+
+    def to_csv(self, directory) -> list:
+        """Write ``motions.csv``, ``lines.csv``, ``wires.csv`` (one row per time) into ``directory``."""
+        d = Path(directory)
+        d.mkdir(parents=True, exist_ok=True)
+        units = {"surge": "m", "sway": "m", "heave": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
+        files = []
+
+        def write(name, header, columns):
+            p = d / name
+            with open(p, "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(header)
+                w.writerows(np.column_stack(columns).tolist() if columns else [])
+            files.append(p)
+
+        header, cols = ["time_s"], [self.time]
+        for i, b in enumerate(self.body_names):
+            for j, dof in enumerate(DOF_NAMES):
+                header.append(f"{b}.{dof}_{units[dof]}")
+                cols.append(self.motion[i, :, j])
+        write("motions.csv", header, cols)
+        header, cols = ["time_s"], [self.time]
+        for i, ln in enumerate(self.line_names):
+            header += [f"{ln}.fairlead_tension_N", f"{ln}.anchor_tension_N",
+                       f"{ln}.fairlead_x_m", f"{ln}.fairlead_y_m", f"{ln}.fairlead_z_m"]
+            cols += [self.fairlead_tension[i], self.anchor_tension[i], *self.fairlead_position[i].T]
+        write("lines.csv", header, cols)
+        header, cols = ["time_s"], [self.time]
+        for i, wn in enumerate(self.wire_names):
+            header.append(f"{wn}.tension_N")
+            cols.append(self.wire_tension[i])
+        write("wires.csv", header, cols)
+        return files
