@@ -1,0 +1,200 @@
+"""Convergence of the FEM end forces with the number of elements (issue #2: error falls as N^-2).
+
+Each line is solved with N = 5 ... 400 elements and its end forces compared with the closed-form
+elastic catenary (``mooring.catenary``); the errors are plotted log-log against an N^-2 reference
+and the slope of log(error) vs log(N) is fitted by least squares.
+
+Lines:
+
+* suspended: 400 m horizontal, 145.6 m vertical span (chord at 20 deg), L = 480 m, EA = 100 MN,
+  w = 1000 N/m (the suspended case of tests/test_fem.py);
+* grounded: the OC3-Hywind line in its moored position (Jonkman 2010, NREL/TP-500-47535: spans
+  848.67 m / 250 m, L = 902.2 m, EA = 384.243 MN, w = 698.094 N/m) on a frictionless seabed with a
+  stiff contact (delta_c = 1e-6 depth) so that the penalty bias stays below the discretisation error;
+* the same grounded line with the default contact (delta_c = 1e-4 depth). Its fairlead force
+  converges like the others, but its anchor force carries a vertical component of about
+  -H * 1.25 delta_c / s0 (the anchor sits on the seabed plane while the grounded nodes rest
+  1.25 delta_c below it), which grows in proportion to N: the end-force error of this line stops
+  falling at ~1e-3 (40-100 elements) and then rises. This is shown, not fitted. The stiff-contact
+  line has the same term 100 times smaller (its anchor error turns up past ~160 elements at 5e-5),
+  which is why its slope is fitted on the fairlead force.
+
+Expected slopes: -2 for the suspended line (smooth solution); on the seabed the touchdown falls
+between nodes at a position that changes with N, which scatters the errors about the N^-2 trend.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+import mooring
+from mooring import catenary
+
+from .common import StudyConfigError, Table, check_count, check_positive, floats, prepare_out_dir, write_json
+
+NAME = "convergence"
+TITLE = "Convergence of the FEM end forces with the number of elements"
+
+SUSPENDED_SLOPE_RANGE = (-2.1, -1.9)
+"""Fitted slope of a smooth suspended line: second order, tight (measured -2.00)."""
+GROUNDED_SLOPE_RANGE = (-2.6, -1.4)
+"""Fitted slope of the fairlead-force error on the seabed: second order on average, scattered by
+the touchdown position between nodes (measured about -2 with factor-2 scatter of single points)."""
+
+
+@dataclass(frozen=True)
+class LineCase:
+    """One line of the convergence study (spans from the anchor to the fairlead, m)."""
+
+    name: str
+    horizontal_span: float
+    vertical_span: float
+    length: float
+    ea: float
+    weight: float
+    seabed: bool = False
+    penetration_fraction: float | None = None   # delta_c / depth; None: the library default
+    fit: bool = True                            # fit a slope (False: shown only)
+
+    def __post_init__(self):
+        for name in ("horizontal_span", "vertical_span", "length", "weight"):
+            check_positive(f"{self.name}: {name}", getattr(self, name))
+        if not self.ea > 0:
+            raise StudyConfigError(f"{self.name}: ea must be positive, got {self.ea!r}")
+
+
+SUSPENDED = LineCase("suspended (20 deg chord, EA 100 MN)", 400.0, 145.6, 480.0, 100e6, 1000.0)
+GROUNDED = LineCase("grounded, OC3 line, stiff contact (delta_c = 1e-6 depth)", 853.87 - 5.2, 250.0, 902.2,
+                    384.243e6, 698.094, seabed=True, penetration_fraction=1e-6)
+GROUNDED_DEFAULT = LineCase("grounded, OC3 line, default contact (delta_c = 1e-4 depth)", 853.87 - 5.2, 250.0,
+                            902.2, 384.243e6, 698.094, seabed=True, fit=False)
+
+
+@dataclass(frozen=True)
+class Config:
+    """Parameters: the lines and the numbers of elements."""
+
+    lines: tuple[LineCase, ...] = (SUSPENDED, GROUNDED, GROUNDED_DEFAULT)
+    n_values: tuple[int, ...] = (5, 7, 10, 14, 20, 28, 40, 57, 80, 113, 160, 226, 320, 400)
+
+    def __post_init__(self):
+        if len(self.n_values) < 2:
+            raise StudyConfigError(f"n_values needs at least two values to fit a slope, got {self.n_values!r}")
+        for n in self.n_values:
+            check_count("n_values", n)
+        if not self.lines:
+            raise StudyConfigError(f"lines must not be empty, got {self.lines!r}")
+
+
+def quick_config() -> Config:
+    """A short form for the tests: the two fitted lines at 10-160 elements."""
+    return Config(lines=(SUSPENDED, GROUNDED), n_values=(10, 20, 40, 80, 160))
+
+
+@dataclass(frozen=True)
+class Series:
+    """Errors of one line vs N, relative to the closed-form fairlead tension."""
+
+    name: str
+    n_values: tuple[int, ...]
+    fairlead_error: tuple[float, ...]
+    anchor_error: tuple[float, ...]
+    end_error: tuple[float, ...]                 # the larger of the two
+    fairlead_slope: float                        # fitted d log(error) / d log(N); nan if not fitted
+    end_slope: float
+    fitted: bool
+    slope_range: tuple[float, float] | None      # accepted range of fairlead_slope (None: not checked)
+    within_range: bool
+
+
+@dataclass(frozen=True)
+class Result:
+    config: Config
+    series: tuple[Series, ...]
+
+
+def fitted_slope(n_values, errors) -> float:
+    """Least-squares slope of log(error) against log(N)."""
+    return float(np.polyfit(np.log(np.asarray(n_values, float)), np.log(np.asarray(errors, float)), 1)[0])
+
+
+def end_force_errors(line: LineCase, n_elements: int) -> tuple[float, float]:
+    """(fairlead, anchor) force errors |F_FEM - F_closed| / T_fairlead of ``line`` with ``n_elements``."""
+    bed = None
+    if line.seabed:
+        pen = None if line.penetration_fraction is None else line.penetration_fraction * line.vertical_span
+        bed = mooring.Seabed(depth=line.vertical_span, penetration=pen)
+    sol = mooring.solve_static(mooring.LineType(ea=line.ea, submerged_weight=line.weight), length=line.length,
+                               anchor=(0.0, 0.0, -line.vertical_span), fairlead=(line.horizontal_span, 0.0, 0.0),
+                               n_elements=n_elements, seabed=bed)
+    ref = catenary.solve(line.horizontal_span, line.vertical_span, line.length, line.ea, line.weight,
+                         seabed=line.seabed)
+    fair = np.array([-ref.horizontal_force, 0.0, -ref.vertical_force])
+    anch = np.array([ref.anchor_horizontal_force, 0.0, ref.anchor_vertical_force])
+    t = ref.fairlead_tension
+    return float(np.linalg.norm(sol.fairlead_force - fair) / t), float(np.linalg.norm(sol.anchor_force - anch) / t)
+
+
+def run(config: Config = Config()) -> Result:
+    series = []
+    for line in config.lines:
+        errs = np.array([end_force_errors(line, n) for n in config.n_values])
+        fair, anch = errs[:, 0], errs[:, 1]
+        end = np.maximum(fair, anch)
+        if line.fit:
+            slope_f, slope_e = fitted_slope(config.n_values, fair), fitted_slope(config.n_values, end)
+            rng = SUSPENDED_SLOPE_RANGE if not line.seabed else GROUNDED_SLOPE_RANGE
+            ok = rng[0] <= slope_f <= rng[1]
+        else:
+            slope_f = slope_e = math.nan
+            rng, ok = None, True
+        series.append(Series(name=line.name, n_values=tuple(int(n) for n in config.n_values),
+                             fairlead_error=floats(fair), anchor_error=floats(anch), end_error=floats(end),
+                             fairlead_slope=slope_f, end_slope=slope_e, fitted=line.fit, slope_range=rng,
+                             within_range=ok))
+    return Result(config=config, series=tuple(series))
+
+
+def tables(result: Result) -> list[Table]:
+    ns = result.config.n_values
+    rows = tuple((s.name, s.fairlead_slope, s.end_slope,
+                  "-" if s.slope_range is None else f"[{s.slope_range[0]:g}, {s.slope_range[1]:g}]",
+                  s.within_range) for s in result.series)
+    err_rows = tuple((n,) + tuple(x for s in result.series for x in (s.fairlead_error[i], s.anchor_error[i]))
+                     for i, n in enumerate(ns))
+    err_cols = ("N",) + tuple(f"{s.name}: {end}" for s in result.series for end in ("fairlead", "anchor"))
+    return [Table("Fitted slopes of log(error) vs log(N)",
+                  ("line", "fairlead-force slope", "end-force slope", "accepted fairlead slope", "within range"),
+                  rows, f"Least squares over N = {ns[0]}..{ns[-1]}. Ranges: suspended {SUSPENDED_SLOPE_RANGE} "
+                        f"(smooth, second order); grounded {GROUNDED_SLOPE_RANGE} (touchdown between nodes "
+                        "scatters the errors). The default-contact line's anchor error grows with N (see "
+                        "the module doc) and is not fitted."),
+            Table("Force errors / T_fairlead", err_cols, err_rows)]
+
+
+def report(result: Result, out_dir) -> list:
+    from matplotlib.figure import Figure
+
+    out = prepare_out_dir(out_dir)
+    fig = Figure(figsize=(11, 4.6), layout="constrained")
+    ax_f, ax_e = fig.subplots(1, 2, sharey=True)
+    ns = np.asarray(result.config.n_values, float)
+    for i, s in enumerate(result.series):
+        lab = s.name + (f" (slope {s.fairlead_slope:.2f})" if s.fitted else "")
+        ax_f.loglog(ns, s.fairlead_error, "o-", color=f"C{i}", ms=4, label=lab)
+        lab = s.name + (f" (slope {s.end_slope:.2f})" if s.fitted else " (not fitted)")
+        ax_e.loglog(ns, s.end_error, "o-", color=f"C{i}", ms=4, label=lab)
+    first = result.series[0].fairlead_error[0]
+    for ax in (ax_f, ax_e):
+        ax.loglog(ns, 0.5 * first * (ns / ns[0]) ** -2.0, "k--", lw=1, label="N^-2 reference")
+        ax.grid(alpha=0.3, which="both")
+        ax.set_xlabel("number of elements N")
+        ax.legend(fontsize=7)
+    ax_f.set(ylabel="|F_FEM - F_closed form| / T_fairlead", title="fairlead force")
+    ax_e.set(title="end force (worse of fairlead and anchor)")
+    fig.suptitle("FEM end-force error vs number of elements (closed-form catenary reference)", fontsize=10)
+    path = out / f"{NAME}.png"
+    fig.savefig(path, dpi=110)
+    return [path, write_json(result, out / f"{NAME}.json")]
