@@ -303,7 +303,7 @@ class Model:
             self._bodies.append(_Body(t.name, tb["nodeNumber"], tb["bodyNumber"], cm, Rt, rot_z(t.azimuth), t.mass,
                                       None))
             self._tower = len(self._bodies) - 1
-            mbs.CreateRevoluteJoint(bodyNumbers=[self._ground, tb["bodyNumber"]], position=list(t.base),
+            mbs.CreateRevoluteJoint(itemNumbers=[self._ground, tb["bodyNumber"]], position=list(t.base),
                                     axis=h.tolist(), useGlobalFrame=True, show=False)
         # hoisting wires
         for w in s.wires:
@@ -391,48 +391,59 @@ class Model:
         R = np.asarray(self._mbs.GetNodeOutput(b.node, _ROT, _CURRENT)).reshape(3, 3)
         return p, R
 
+    def _raw_poses(self):
+        """(n_bodies, 3) centre-of-mass positions and (n_bodies, 3, 3) rotation matrices."""
+        mbs = self._mbs
+        p = np.array([mbs.GetNodeOutput(b.node, _POS, _CURRENT) for b in self._bodies])
+        R = np.array([mbs.GetNodeOutput(b.node, _ROT, _CURRENT) for b in self._bodies]).reshape(-1, 3, 3)
+        return p, R
+
+    def _motions_from(self, p, R):
+        """Motions (..., n_bodies, 6) from raw poses (..., n_bodies, 3) and (..., n_bodies, 3, 3)."""
+        H = np.array([b.heading for b in self._bodies])
+        com = np.array([b.com for b in self._bodies])
+        R0 = np.array([b.R for b in self._bodies])
+        trans = np.einsum("bji,...bj->...bi", H, p - com)
+        rel = np.einsum("bji,...bjk,blk,blm->...bim", H, R, R0, H)
+        return np.concatenate([trans, roll_pitch_yaw(rel)], axis=-1)
+
     def _motions(self):
-        out = np.empty((len(self._bodies), 6))
-        for i, b in enumerate(self._bodies):
-            p, R = self._pose(i)
-            out[i, :3] = b.heading.T @ (p - b.com)
-            out[i, 3:] = roll_pitch_yaw(b.heading.T @ R @ b.R.T @ b.heading)
-        return out
+        return self._motions_from(*self._raw_poses())
 
     def _update_lines(self):
         """Solve every line at its current fairlead; set the linearised force F0 + K (x - x0)."""
         mbs = self._mbs
-        t0 = _time.perf_counter()
         poses = {}
         for ln in self._lines:
             if ln["body"] not in poses:
                 poses[ln["body"]] = self._pose(ln["body"])
             p, R = poses[ln["body"]]
             x0 = p + R @ ln["local"]
+            t0 = _time.perf_counter()
             sol = ln["spec"].line.solve(ln["anchor"], x0, initial=ln["solution"])
+            self._line_seconds += _time.perf_counter() - t0
             ln["solution"], ln["x0"] = sol, x0
-            S = -np.asarray(sol.stiffness)
-            F0 = np.asarray(sol.fairlead_force)
-            d0 = x0 - ln["p_nominal"]
+            S = -sol.stiffness
+            F0 = sol.fairlead_force
             stiffness = np.zeros((6, 6))
             stiffness[:3, :3] = S
+            offset = np.zeros(6)
+            offset[:3] = x0 - ln["p_nominal"]
+            residual = None
             try:
-                shift = np.linalg.solve(S, F0) if np.linalg.cond(S) < 1e12 else None
+                shift = np.linalg.solve(S, F0)
             except np.linalg.LinAlgError:
                 shift = None
-            offset = np.zeros(6)
-            if shift is None:           # slack line: no tangent; apply the (small) force as a load
-                offset[:3] = d0
+            if shift is not None and np.all(np.abs(shift) < 1e3):
+                offset[:3] += shift
+            else:                       # slack line: no usable tangent; apply its (small) force as a load
                 residual = F0
-            else:
-                offset[:3] = d0 + shift
-                residual = None
             mbs.SetObjectParameter(ln["obj"], "stiffness", stiffness)
             mbs.SetObjectParameter(ln["obj"], "offset", offset)
             if residual is not None or ln["residual_load"]:
-                mbs.SetLoadParameter(ln["load"], "loadVector", (residual if residual is not None else np.zeros(3)).tolist())
+                mbs.SetLoadParameter(ln["load"], "loadVector",
+                                     (residual if residual is not None else np.zeros(3)).tolist())
                 ln["residual_load"] = residual is not None
-        self._line_seconds += _time.perf_counter() - t0
 
     def _update_wires(self, t):
         mbs = self._mbs
@@ -525,6 +536,9 @@ class Model:
                 mbs.SetObjectParameter(info["hydro"], "offset", [0.0, 0.0, info["f_buoy"] / info["c33"], 0, 0, 0])
         self._update_lines()
         self._update_wires(0.0)
+        # the joint reactions (Lagrange multipliers) of the static solution become initial values too:
+        # the eigen-analysis linearises the constraint forces with them
+        sd.SetAECoordinates(sd.GetAECoordinates(_CURRENT), exu.ConfigurationType.Initial)
         log.info("equilibrium after %d iterations (last change %.2e m)", it, change)
         sols = [ln["solution"] for ln in self._lines]
         self._equilibrium_lines = [ln["solution"] for ln in self._lines]
@@ -538,15 +552,45 @@ class Model:
     def natural_periods(self) -> np.ndarray:
         """Undamped natural periods (s, longest first) of the system linearised at its initial state.
 
-        The mooring lines enter through their tangent K at the last linearisation (call
-        :meth:`equilibrium` first). Rigid-body modes without stiffness (period > 1e6 s) are dropped.
+        Linearisation of the augmented (redundant-coordinate) equations at the equilibrium: Exudyn's
+        mass and stiffness matrices, plus the geometric stiffness of the loaded joints
+        d(C_q^T lambda)/dq (by central differences: Exudyn 1.13's linearisation leaves it out for the
+        driven member joints, and a member hanging on its hinge then misses up to a few percent of the
+        vessel's roll stiffness), projected into the nullspace of the constraint Jacobian. The lines
+        enter through their tangent K at the last linearisation: call :meth:`equilibrium` first.
+        Modes without stiffness (period > 1e6 s) are dropped.
         """
+        from exudyn.solver import ComputeLinearizedSystem
+        from scipy.linalg import eigh
+
         mbs = self._mbs
-        ev, _ = mbs.ComputeODE2Eigenvalues(simulationSettings=self._settings(), useAbsoluteValues=True,
-                                           ignoreAlgebraicEquations=False)
-        ev = np.sort(np.asarray(ev, dtype=float))
-        omega = np.sqrt(ev[ev > (2 * math.pi / 1e6) ** 2])
-        return np.sort(2 * math.pi / omega)[::-1]
+        sd = mbs.systemData
+        ini = exu.ConfigurationType.Initial
+        ss = self._settings()
+        q0 = np.array(sd.GetODE2Coordinates(ini))
+        lam = np.array(sd.GetAECoordinates(ini))
+        M, K, _, C, N = ComputeLinearizedSystem(mbs, ss, returnConstraintJacobian=True,
+                                                returnConstraintNullspace=True)
+        G = np.zeros_like(K)
+        if lam.size and np.any(lam != 0.0):
+            for j in range(q0.size):
+                h = 1e-7 * max(1.0, abs(q0[j]))
+                cols = []
+                for step in (h, -h):
+                    q = q0.copy()
+                    q[j] += step
+                    sd.SetODE2Coordinates(q, ini)
+                    cols.append(np.asarray(ComputeLinearizedSystem(mbs, ss, returnConstraintJacobian=True)[3]) @ lam)
+                G[:, j] = (cols[0] - cols[1]) / (2 * h)
+            sd.SetODE2Coordinates(q0, ini)
+        if len(N):
+            Mr, Kr = N @ M @ N.T, N @ (K - G) @ N.T
+        else:
+            Mr, Kr = M, K
+        Kr = 0.5 * (Kr + Kr.T)
+        ev = eigh(Kr, 0.5 * (Mr + Mr.T), eigvals_only=True)
+        omega2 = ev[ev > (2 * math.pi / 1e6) ** 2]
+        return np.sort(2 * math.pi / np.sqrt(omega2))[::-1]
 
     def displace(self, barge: str, *, surge=0.0, sway=0.0, heave=0.0, roll=0.0, pitch=0.0, yaw=0.0):
         """Move ``barge`` with its crane members rigidly in the initial state (free-decay start).
@@ -626,7 +670,7 @@ class Model:
         self._dt = dt
         self._line_seconds = 0.0
         n_steps = int(round(t_end / dt))
-        records = dict(t=[], motion=[], ft=[], at=[], fp=[], wt=[])
+        records = dict(t=[], p=[], R=[], ft=[], at=[], fp=[], wt=[])
         shapes = dict(t=[], nodes=[])
         state = dict(next_record=0.0, next_shape=0.0, next_progress=0.0, wall0=_time.perf_counter())
 
@@ -637,29 +681,36 @@ class Model:
             while shapes["t"] and shapes["t"][-1] >= t - 1e-12:
                 shapes["t"].pop()
                 shapes["nodes"].pop()
-            if t + 1e-9 >= state["next_record"] or t >= t_end - 1e-9:
+            if t + 1e-9 >= state["next_record"] or t >= ti.endTime - 1e-9:
                 records["t"].append(t)
-                records["motion"].append(self._motions())
+                p, R = self._raw_poses()
+                records["p"].append(p)
+                records["R"].append(R)
                 sols = [ln["solution"] for ln in self._lines]
                 records["ft"].append([s.fairlead_tension for s in sols])
                 records["at"].append([s.anchor_tension for s in sols])
                 records["fp"].append([ln["x0"] for ln in self._lines])
                 records["wt"].append(self._wire_tensions())
                 state["next_record"] = t + rec
-            if t + 1e-9 >= state["next_shape"] or t >= t_end - 1e-9:
+            if t + 1e-9 >= state["next_shape"] or t >= ti.endTime - 1e-9:
                 shapes["t"].append(t)
                 shapes["nodes"].append([np.array(ln["solution"].nodes) for ln in self._lines])
                 state["next_shape"] = t + cfg.shape_interval
 
         def prestep(mbs_, t):
-            self._update_lines()
-            self._update_wires(t + dt)
-            record(t)
+            # t is the time at the END of the step being solved; the wires follow their schedules there
+            self._update_wires(t)
             if progress and t >= state["next_progress"]:
                 wall = _time.perf_counter() - state["wall0"]
                 sys.stderr.write(f"\r{self.scenario.name}: t = {t:8.2f} / {t_end:.2f} s, wall {wall:7.1f} s")
                 sys.stderr.flush()
                 state["next_progress"] = t + max(t_end / 100.0, dt)
+            return True
+
+        def poststep(mbs_, t):
+            # an accepted step: re-linearise every line at the new fairleads (for the next step) and record
+            self._update_lines()
+            record(t)
             return True
 
         ss = self._settings()
@@ -669,26 +720,28 @@ class Model:
         ti.generalizedAlpha.spectralRadius = rho
         ti.newton.relativeTolerance = cfg.newton_tolerance
         ti.newton.useModifiedNewton = True
+        self._update_lines()
+        record(0.0)
         mbs.SetPreStepUserFunction(prestep)
+        mbs.SetPostStepUserFunction(poststep)
         try:
             ok = exu.SolveDynamic(mbs, ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
         except Exception as exc:   # Exudyn raises its own error types
             raise SimulationError(f"time integration failed: {exc}") from exc
         finally:
             mbs.SetPreStepUserFunction(0)
+            mbs.SetPostStepUserFunction(0)
             self._static = True
         if not ok:
             raise SimulationError("time integration failed (Newton did not converge)")
-        t_final = n_steps * dt
-        self._update_lines()
-        record(t_final)
         if progress:
             sys.stderr.write("\n")
         wall = _time.perf_counter() - state["wall0"]
         n_lines = len(self._lines)
         n = len(records["t"])
         return Results(time=np.array(records["t"]), body_names=self.body_names,
-                       motion=np.transpose(np.array(records["motion"]).reshape(n, len(self._bodies), 6), (1, 0, 2)),
+                       motion=np.transpose(self._motions_from(np.array(records["p"]), np.array(records["R"])),
+                                           (1, 0, 2)),
                        line_names=tuple(ln["spec"].name for ln in self._lines),
                        fairlead_tension=np.array(records["ft"]).reshape(n, n_lines).T,
                        anchor_tension=np.array(records["at"]).reshape(n, n_lines).T,
