@@ -39,6 +39,11 @@ def package_versions() -> dict[str, str]:
     return versions
 
 
+def _command() -> str:
+    """The command line as the user typed it (``python -m validation ...``)."""
+    return " ".join(["python -m validation"] + sys.argv[1:])
+
+
 def _table_html(table: Table) -> str:
     head = "".join(f"<th>{html.escape(c)}</th>" for c in table.columns)
     body = []
@@ -79,7 +84,7 @@ def write_index(runs: list[StudyRun], out_dir, *, quick: bool, total_seconds: fl
              f"<style>{_STYLE}</style></head><body>",
              "<h1>Validation report: moored multi-floating-crane simulator</h1>",
              f"<p>Generated {stamp}; {'quick form (<code>--quick</code>)' if quick else 'full studies'}; "
-             f"total {total_seconds:.1f} s. Command: <code>{html.escape(' '.join(sys.argv))}</code></p>",
+             f"total {total_seconds:.1f} s. Command: <code>{html.escape(_command())}</code></p>",
              "<h2>Summary</h2><table><tr><th>study</th><th>description</th><th>status</th>"
              "<th>run (s)</th><th>report (s)</th></tr>"]
     for r in runs:
