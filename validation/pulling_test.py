@@ -143,6 +143,17 @@ def quick_config() -> Config:
 
 
 @dataclass(frozen=True)
+class Shapes:
+    """FEM node positions of both lines at one body offset (x, z in the global frame, m)."""
+
+    offset: float
+    left_x: tuple[float, ...]
+    left_z: tuple[float, ...]
+    right_x: tuple[float, ...]
+    right_z: tuple[float, ...]
+
+
+@dataclass(frozen=True)
 class Curve:
     """Restoring-force curve of one case, EA and weight, by the FEM and by MoorPy.
 
@@ -163,6 +174,7 @@ class Curve:
     moorpy_stiffness_at_zero: float            # the same by central differences of MoorPy, N/m
     mean_iterations: float                     # Newton iterations per warm-started line solve
     within_tolerance: bool
+    shapes: tuple[Shapes, ...]                 # both lines at the first, middle and last offsets
 
 
 @dataclass(frozen=True)
@@ -214,6 +226,8 @@ def sweep(case: PullCase, ea: float, weight: float, config: Config) -> Curve:
     sol_l = sol_r = None
     fem, ref, t_max, grounded, its = [], [], [], [], []
     k_fem = math.nan
+    shapes = []
+    keep = {0, config.n_offsets // 2, config.n_offsets - 1}
     for i, x in enumerate(config.offsets):
         body = np.array([x, 0.0, 0.0])
         sol_l = line.solve(left, body, initial=sol_l)
@@ -225,6 +239,9 @@ def sweep(case: PullCase, ea: float, weight: float, config: Config) -> Curve:
         its += [sol_l.iterations, sol_r.iterations]
         if i == config.n_offsets // 2:
             k_fem = -float(sol_l.stiffness[0, 0] + sol_r.stiffness[0, 0])
+        if i in keep:
+            shapes.append(Shapes(float(x), floats(sol_l.nodes[:, 0]), floats(sol_l.nodes[:, 2]),
+                                 floats(sol_r.nodes[:, 0]), floats(sol_r.nodes[:, 2])))
     h = STIFFNESS_STEP
     k_ref = -(moorpy_restoring_force(case, ea, weight, h, config.friction)
               - moorpy_restoring_force(case, ea, weight, -h, config.friction)) / (2.0 * h)
@@ -235,7 +252,8 @@ def sweep(case: PullCase, ea: float, weight: float, config: Config) -> Curve:
                  fem_force=floats(fem), moorpy_force=floats(ref), fem_max_tension=floats(t_max),
                  grounded_length=floats(grounded), max_abs_difference=diff, max_relative_difference=rel,
                  fem_stiffness_at_zero=k_fem, moorpy_stiffness_at_zero=float(k_ref),
-                 mean_iterations=float(np.mean(its)), within_tolerance=rel <= FORCE_TOLERANCE)
+                 mean_iterations=float(np.mean(its)), within_tolerance=rel <= FORCE_TOLERANCE,
+                 shapes=tuple(shapes))
 
 
 def run(config: Config = Config()) -> Result:
@@ -268,17 +286,43 @@ def tables(result: Result) -> list[Table]:
     return [Table("Restoring force: FEM vs MoorPy", cols, rows(result.curves), note),
             Table(f"Sensitivity to the weight per length (EA = {result.config.sensitivity_ea / 1e6:g} MN)",
                   cols, rows(result.sensitivity),
-                  "The paper gives no weight per length; these curves show what it changes.")]
+                  "The paper gives no weight per length. It sets the catenary stiffness near zero offset "
+                  "(k(0) grows about in proportion to w) but hardly the force at large offsets, where the "
+                  "taut line's stretch (EA) dominates.")]
 
 
 def report(result: Result, out_dir) -> list:
-    """Write the restoring-force figure, the difference figure, the weight sensitivity and the JSON."""
+    """Write the set-up, restoring-force, difference and weight-sensitivity figures and the JSON."""
     from matplotlib.figure import Figure
 
     out = prepare_out_dir(out_dir)
     cfg = result.config
     names = [c.name for c in cfg.cases]
     files = []
+
+    fig = Figure(figsize=(5.2 * len(names), 3.6), layout="constrained")
+    axes = np.atleast_1d(fig.subplots(1, len(names)))
+    for ax, case in zip(axes, cfg.cases):
+        c = result.curve(case.name, cfg.ea_values[0])
+        for i, sh in enumerate(c.shapes):
+            ax.plot(sh.left_x, sh.left_z, "-", color=f"C{i}", lw=1.3, label=f"body at x = {sh.offset:+g} m")
+            ax.plot(sh.right_x, sh.right_z, "-", color=f"C{i}", lw=1.3)
+            ax.plot([sh.offset], [0.0], "s", color=f"C{i}", ms=6)
+        d = case.anchor_distance
+        ax.plot([-d, d], [-case.depth] * 2, "^", color="k", ms=7, label="anchors")
+        ax.plot([-1.05 * d, 1.05 * d], [-case.depth] * 2, color="saddlebrown", lw=1.5, label="seabed")
+        ax.axhline(0.0, color="C0", lw=0.6, ls=":")
+        ax.set(xlabel="x (m)", ylabel="z (m)",
+               title=f"{case.name}: depth {case.depth:g} m, anchors +-{d:g} m, L = {case.length:g} m, "
+                     f"{format_ea(c.ea)}")
+        ax.title.set_fontsize(9)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    fig.suptitle(f"Pulling test set-up (paper Fig. 12): FEM line shapes, w = {cfg.weight:g} N/m (assumed)",
+                 fontsize=10)
+    files.append(out / f"{NAME}_setup.png")
+    fig.savefig(files[-1], dpi=110)
 
     fig = Figure(figsize=(5.2 * len(names), 4.4), layout="constrained")
     axes = np.atleast_1d(fig.subplots(1, len(names)))
