@@ -68,7 +68,7 @@ def test_static_examples_inextensible_part(static_result):
     suspended, grounded = cases
     assert suspended.end_force_error < 1e-4        # measured 2.5e-5 at 100 elements
     assert grounded.fairlead_force_error < 1e-3    # measured 1.7e-4; its anchor force carries the
-    assert grounded.anchor_force_error < 5e-3      # penalty term -H 1.25 delta_c / s0 (2.2e-3 here)
+    assert grounded.anchor_force_error < 5e-3      # penalty term ~ -H delta_c / s0 (2.2e-3 here)
 
 
 @pytest.mark.parametrize("part", ["suspended", "seabed"])
@@ -192,6 +192,15 @@ def test_registry_studies_load():
         assert isinstance(mod.quick_config(), mod.Config)
     with pytest.raises(KeyError, match="unknown study"):
         registry.get("nope")
+
+
+def test_a_failing_study_is_reported_not_raised(tmp_path):
+    from validation.index import write_index
+    from validation.runner import run_study
+    run = run_study(registry.Study("ghost", "validation.no_such_study_module"), tmp_path)
+    assert not run.ok and run.error.startswith("ModuleNotFoundError") and "\n" not in run.error
+    page = write_index([run], tmp_path, quick=True, total_seconds=0.0).read_text()
+    assert "FAILED" in page and "ghost" in page
 
 
 def test_jsonable_is_strict():

@@ -76,7 +76,8 @@ def run_study(study: Study, out_dir, *, quick: bool = False) -> StudyRun:
         t_report = time.perf_counter() - t1
     except Exception as exc:      # noqa: BLE001 - reported to the caller, who decides the exit status
         elapsed = time.perf_counter() - t0
-        return StudyRun(study.name, title, config, (), (), t_run or elapsed, elapsed - (t_run or elapsed),
+        run_s = t_run if t_run else elapsed          # failed in run (or before): all of it was run time
+        return StudyRun(study.name, title, config, (), (), run_s, elapsed - run_s,
                         error=one_line(exc), detail=traceback.format_exc())
     missing = [str(p) for p in files if not p.is_file()]
     expected = out / f"{study.name}.json"

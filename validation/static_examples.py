@@ -279,9 +279,9 @@ def tables(result: Result) -> list[Table]:
               f"largest node distance at equal arc length / L (shape). Tolerances: {SUSPENDED_FORCE_TOLERANCE:g} "
               f"suspended (>= 40 elements), {GROUNDED_FORCE_TOLERANCE:g} grounded (>= 100 elements; touchdown "
               f"between nodes), shape {SHAPE_TOLERANCE:g}. N = {result.config.n_elements} elements. The anchor "
-              "force of a grounded line carries a vertical term of about -H 1.25 delta_c / s0 (the anchor sits "
-              "on the seabed plane, the grounded nodes 1.25 delta_c below it): 1e-3 to 2e-3 here, growing in "
-              "proportion to N (see the convergence study)."))]
+              "force of a grounded line carries a spurious vertical term of up to -1.25 H delta_c / s0 (the anchor "
+              "sits on the seabed plane, the grounded nodes 1.25 delta_c below it): 1e-3 to 2e-3 here, growing "
+              "with N (see the convergence study)."))]
 
 
 def _describe(config: Config) -> str:
