@@ -1,0 +1,126 @@
+"""The Exudyn model of the paper's floating cranes: statics, periods, eigen vs decay, joints, energy.
+
+Closed forms used: floating at the listed draft (weight = rho g V), 2 pi sqrt((m + a) / c) for the
+heave, roll and pitch periods of the unmoored vessel, the hinge reaction of a member carrying only
+its own weight.
+"""
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import cranes
+
+G = 9.81
+
+
+def zero_crossing_periods(t, x):
+    """Periods between upward zero crossings of x - mean(x) (linear interpolation)."""
+    x = x - x.mean()
+    up = [t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i]) for i in range(len(x) - 1) if x[i] < 0 <= x[i + 1]]
+    return np.diff(up)
+
+
+def unmoored(name, damping=False):
+    sc = cranes.load_scenario(name, damping=damping)
+    return replace(sc, lines=())
+
+
+@pytest.mark.parametrize("name, draft", [("moored_1200", 0.100), ("moored_2000", 0.125)])
+def test_barge_alone_floats_at_listed_draft(name, draft):
+    model = cranes.build(unmoored(name))
+    model.equilibrium()
+    origin, R = model.hull_pose(cranes.load_scenario(name).barges[0].name)
+    assert -origin[2] == pytest.approx(draft, abs=1e-9)      # keel at z = -draft (Table 2)
+    # Table 2: LCG = 0 and a centreline CG: the vessel floats level
+    assert R[2, :] == pytest.approx([0.0, 0.0, 1.0], abs=1e-9)
+
+
+@pytest.mark.parametrize("name", ["moored_1200", "moored_2000"])
+def test_heave_roll_pitch_periods_match_closed_form(name):
+    sc = unmoored(name)
+    barge = sc.barges[0].name
+    model = cranes.build(sc)
+    model.equilibrium()
+    analytic = model.hydrostatics(barge).natural_periods()        # 2 pi sqrt((m + a) / c)
+    for k, (dof, amplitude) in enumerate([("heave", 0.002), ("roll", 0.005), ("pitch", 0.002)]):
+        m = cranes.build(sc)
+        m.equilibrium()
+        m.displace(barge, **{dof: amplitude})
+        res = m.simulate(6 * analytic[k], 0.005, spectral_radius=1.0)
+        periods = zero_crossing_periods(res.time, res.body_motion(barge)[:, cranes.DOF_NAMES.index(dof)])
+        assert len(periods) >= 4
+        assert np.mean(periods) == pytest.approx(analytic[k], rel=0.01), dof
+
+
+# small amplitudes: the catenary stiffness grows with offset (at 0.02 m the surge period of the
+# 2000-ton crane is already 0.9 % shorter than at 0.005 m)
+@pytest.mark.parametrize("name, dofs", [("moored_1200", [("surge", 0.005), ("roll", 0.002)]),
+                                        ("moored_2000", [("surge", 0.002), ("yaw", 0.002)])])
+def test_eigen_analysis_matches_free_decay(name, dofs):
+    sc = cranes.load_scenario(name, damping=False)
+    barge = sc.barges[0].name
+    model = cranes.build(sc)
+    model.equilibrium()
+    eigen = model.natural_periods()
+    assert len(eigen) == 6                                          # moored: all six rigid modes
+    for dof, amplitude in dofs:
+        m = cranes.build(sc)
+        m.equilibrium()
+        m.displace(barge, **{dof: amplitude})
+        k = cranes.DOF_NAMES.index(dof)
+        # about three cycles; compare with the eigenvalue nearest to the decay period
+        guess = {"surge": 16.0, "sway": 16.0, "yaw": 7.0, "roll": 1.8}[dof]
+        res = m.simulate(3.3 * guess, 0.01, spectral_radius=1.0, record_interval=0.0)
+        decay = np.mean(zero_crossing_periods(res.time, res.body_motion(barge)[:, k]))
+        nearest = eigen[np.argmin(np.abs(eigen - decay))]
+        assert decay == pytest.approx(nearest, rel=0.02), dof
+
+
+def test_member_hinge_reaction_balances_its_weight():
+    sc = unmoored("moored_1200")
+    model = cranes.build(sc)
+    model.equilibrium()
+    for member in sc.barges[0].members:
+        force = model.member_joint_force(sc.barges[0].name, member.name)
+        # the member carries only its weight: the hinge pushes up with m g and nothing else
+        assert force == pytest.approx([0.0, 0.0, member.mass * G], abs=1e-9 * member.mass * G)
+
+
+@pytest.mark.parametrize("name", ["moored_1200", "moored_2000"])
+def test_undamped_moored_surge_does_not_gain_energy(name):
+    # Undamped, spectral radius 1 (no numerical dissipation). A line force lagged by one step
+    # would act as negative damping zeta = -omega dt / 2: about +1.3 % amplitude per surge cycle
+    # here. The linearised coupling keeps the peaks within 2e-4 of the release amplitude over four
+    # cycles; what remains is beating with the pitch and heave modes (the rigid surge offset is not
+    # an eigenvector): it is the same at dt = 0.02, 0.01, 0.005 s (checked while writing this test).
+    sc = cranes.load_scenario(name, damping=False)
+    barge = sc.barges[0].name
+    m = cranes.build(sc)
+    m.equilibrium()
+    m.displace(barge, surge=0.05)
+    res = m.simulate(60.0, 0.01, spectral_radius=1.0)
+    x = res.body_motion(barge)[:, 0]
+    peaks = np.array([x[i] for i in range(1, len(x) - 1) if x[i] > x[i - 1] and x[i] >= x[i + 1] and x[i] > 0])
+    assert len(peaks) >= 3
+    assert np.max(peaks) / 0.05 - 1.0 < 1e-3
+    # and with the default numerical damping the envelope cannot grow either
+    m2 = cranes.build(sc)
+    m2.equilibrium()
+    m2.displace(barge, surge=0.05)
+    x2 = m2.simulate(60.0, 0.01).body_motion(barge)[:, 0]
+    assert np.max(np.abs(x2[len(x2) // 2:])) <= np.max(np.abs(x2[: len(x2) // 2])) * (1 + 1e-3)
+
+
+def test_equilibrium_reports_pretensions():
+    m = cranes.build(cranes.load_scenario("moored_2000"))
+    eq = m.equilibrium()
+    # the anchors were placed for 24.515 N at the nominal pose; the barge then sinks a few mm under
+    # the lines' vertical pull and the tension changes by less than 1 %
+    assert eq.fairlead_tension == pytest.approx(np.full(4, 24.515), rel=0.01)
+    assert np.all(eq.anchor_tension < eq.fairlead_tension)
+    m = cranes.build(cranes.load_scenario("moored_1200"))
+    eq = m.equilibrium()
+    assert eq.fairlead_tension == pytest.approx(np.full(4, 8.24), rel=0.01)
+    assert eq.anchor_tension == pytest.approx(eq.fairlead_tension)      # weightless springs
