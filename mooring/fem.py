@@ -118,6 +118,11 @@ class CatenaryLine:
     def _weight(self) -> float:
         return self.line_type.weight_in_water(self.water_density)
 
+    @property
+    def _contact_plane(self) -> float:
+        """Height of the penalty contact plane, m: 1.25 delta_c above the seabed (see _contact)."""
+        return self.seabed.z + 1.25 * self.seabed.reference_penetration
+
     @cached_property
     def _contact_parameters(self):
         return self._contact(self._s0)
@@ -127,7 +132,10 @@ class CatenaryLine:
 
         k_c = w_c / delta_c (Eq. 19); the penalty ramps up quadratically over the first
         delta_c / 2 of penetration (C1 contact), so a node resting under its own weight sinks
-        by 1.25 delta_c.
+        1.25 delta_c into the contact layer. The contact plane is placed that much above the
+        seabed, so that resting nodes lie on the seabed plane itself, level with an anchor
+        there: otherwise the first element dips and pulls the anchor down by about
+        1.25 sqrt(H w delta_c), an error that grows with N.
         """
         if self.seabed is None:
             return -math.inf, np.zeros(s0.shape[0] + 1), 1.0, 0.0, 0.0
@@ -135,7 +143,7 @@ class CatenaryLine:
         node_weight = w * np.concatenate([[s0[0] / 2.0], (s0[:-1] + s0[1:]) / 2.0, [s0[-1] / 2.0]])
         delta = self.seabed.reference_penetration
         kc = node_weight / delta
-        return (self.seabed.z, kc, delta / 2.0, float(self.seabed.friction),
+        return (self._contact_plane, kc, delta / 2.0, float(self.seabed.friction),
                 SIDEWAYS_FRACTION * float(np.max(kc)))
 
     def _newton(self, lo, hi, s0, warm):
@@ -147,7 +155,9 @@ class CatenaryLine:
         ex, xf, _ = _frame(lo, hi)
         if xf == 0.0:
             mu = 0.0       # a vertical line has no direction to slide along
-        args = (lo, hi, s0, w, ea_inv, zc, kc, onset, mu, ex, max(xf, 1e-300), ks, w * L, L, TOLERANCE, MAX_ITERATIONS)
+        # A very stiff contact raises the residual's round-off floor (eps k_c L) above TOLERANCE.
+        tol = max(TOLERANCE, 10.0 * np.finfo(float).eps * float(np.max(kc)) * L / (w * L))
+        args = (lo, hi, s0, w, ea_inv, zc, kc, onset, mu, ex, max(xf, 1e-300), ks, w * L, L, tol, MAX_ITERATIONS)
         starts = [lambda: warm] if warm is not None else []
         starts.append(lambda: self._cold_start(lo, hi, s0))     # built only if needed
         status, total, norm = None, 0, math.inf
@@ -195,9 +205,9 @@ class CatenaryLine:
         nodes = lo + np.outer(x, ex) + np.outer(z, [0.0, 0.0, 1.0])
         if self.seabed is not None:
             # grounded nodes start just below the seabed plane (DESIGN.md section 3)
-            floor = self.seabed.z - 1.25 * self.seabed.reference_penetration
+            floor = self.seabed.z          # the resting depth in the contact layer
             inner = nodes[1:-1, 2]
-            nodes[1:-1, 2] = np.where((inner <= self.seabed.z) | on_bed[1:-1], floor, inner)
+            nodes[1:-1, 2] = np.where((inner <= floor) | on_bed[1:-1], floor, inner)
         u = np.empty(4 * n_el - 3)
         u[0::4] = np.maximum(t_mid, 0.0)
         for i in range(1, n_el):
@@ -210,7 +220,7 @@ class CatenaryLine:
         seabed = self.seabed
         # Where the line lies on the seabed at the lower end (node 1 in contact too) the seabed
         # carries node 0's lumped weight and friction share; otherwise the end node does.
-        on_bed = self._lower_end_grounded(lo) and u[3] < seabed.z if u.shape[0] > 1 else False
+        on_bed = self._lower_end_grounded(lo) and u[3] < self._contact_plane if u.shape[0] > 1 else False
         ex, xf, _ = _frame(lo, hi)
         share = 0.0 if on_bed else w * s0[0] / 2.0
         cap = float(seabed.friction) * w * s0[0] / 2.0 if on_bed and xf > 0.0 else 0.0
@@ -219,7 +229,7 @@ class CatenaryLine:
         grounded_length = 0.0
         if seabed is not None:
             # elements with both ends on the seabed (resolution: one element)
-            contact = nodes[:, 2] < seabed.z
+            contact = nodes[:, 2] < self._contact_plane
             contact[0] |= on_bed
             grounded_length = float(np.sum(s0[contact[:-1] & contact[1:]]))
         if not (np.isfinite(stiffness).all() and np.isfinite(sens).all()):
