@@ -284,3 +284,15 @@ def test_hard_geometries_converge_to_the_closed_form(xf, zf, L, ea, n):
     assert np.all(np.isfinite(sol.nodes)) and np.all(np.isfinite(sol.stiffness))
     bound = 1e-3 if n >= 20 else 0.2       # two elements: only the trend (a coarse 2-link chain)
     assert force_error(sol, ref) < bound
+
+
+def test_anchor_force_does_not_degrade_with_more_elements():
+    """Regression: with the anchor on the seabed, refining must not pull the anchor down.
+
+    OC3-Hywind line (NREL/TP-500-47535) on a frictionless seabed, default contact. Before the
+    contact plane was raised by the resting penetration this error grew to 0.44 % at 800 elements.
+    """
+    ref = catenary.solve(848.67, 250.0, 902.2, 384.243e6, 698.094)
+    for n in (100, 400):
+        sol = planar(848.67, 250.0, 902.2, 384.243e6, 698.094, n, friction=0.0)
+        assert force_error(sol, ref) < 3e-4

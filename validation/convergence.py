@@ -11,17 +11,11 @@ Lines:
 * grounded: the OC3-Hywind line in its moored position (Jonkman 2010, NREL/TP-500-47535: spans
   848.67 m / 250 m, L = 902.2 m, EA = 384.243 MN, w = 698.094 N/m) on a frictionless seabed with a
   stiff contact (delta_c = 1e-6 depth) so that the penalty bias stays below the discretisation error;
-* the same grounded line with the default contact (delta_c = 1e-4 depth). Its fairlead force
-  converges like the others down to the penalty bias (~2e-4), but its anchor force carries a spurious
-  downward component: the anchor is held on the seabed plane while the grounded nodes rest 1.25 delta_c
-  below it, so the first element dips by up to 1.25 delta_c. The dip is taken up over the contact's
-  boundary layer, of length about sqrt(H delta_c / w) (5 m here), so the vertical anchor force is
-  about -1.25 H delta_c / max(s0, sqrt(H delta_c / w)): it grows in proportion to N while elements are
-  longer than the boundary layer and levels off near -1.25 sqrt(H w delta_c) (0.5 % of the tension
-  here). The end-force error of this line therefore stops falling at ~1e-3 (40-100 elements) and
-  then rises; it is shown, not fitted. The stiff-contact line has the same term 10-100 times smaller
-  (its anchor error turns up past ~160 elements at 5e-5), which is why the slopes are fitted on the
-  fairlead force.
+* the same grounded line with the default contact (delta_c = 1e-4 depth). Its end forces converge
+  like the others down to the penalty bias (~1.2e-4 of the tension, from 100 elements on), where
+  they level off; it is shown, not fitted. (Before the contact plane was raised by the resting
+  penetration, the anchor sat 1.25 delta_c above the resting grounded nodes and its force carried a
+  spurious downward term that grew with N to ~0.5 %; tests/test_fem.py keeps it fixed.)
 
 Expected slopes: -2 for the suspended line (smooth solution); on the seabed the touchdown falls
 between nodes at a position that changes with N, which scatters the errors about the N^-2 trend.

@@ -18,8 +18,7 @@ Three parts, each overlaid with the closed-form elastic catenary (``mooring.cate
 
 Tolerances (issue #2, and what the solver's O(N^-2) end-force error gives): end forces within 0.1 %
 of the fairlead tension for suspended lines at >= 40 elements, 0.5 % for grounded lines at >= 100
-elements (the touchdown falls between nodes, and the penalty contact lets grounded nodes sink by
-1.25 delta_c, biasing tensions by ~1e-4).
+elements (the touchdown falls between nodes, and the penalty contact biases tensions by ~1e-4).
 """
 from __future__ import annotations
 
@@ -278,10 +277,7 @@ def tables(result: Result) -> list[Table]:
         note=(f"Errors: |F_FEM - F_closed| / T_fairlead (forces, element tensions at element mid-points) and the "
               f"largest node distance at equal arc length / L (shape). Tolerances: {SUSPENDED_FORCE_TOLERANCE:g} "
               f"suspended (>= 40 elements), {GROUNDED_FORCE_TOLERANCE:g} grounded (>= 100 elements; touchdown "
-              f"between nodes), shape {SHAPE_TOLERANCE:g}. N = {result.config.n_elements} elements. The anchor "
-              "force of a grounded line carries a spurious vertical term of up to -1.25 H delta_c / s0 (the anchor "
-              "sits on the seabed plane, the grounded nodes 1.25 delta_c below it): 1e-3 to 2e-3 here, growing "
-              "with N (see the convergence study)."))]
+              f"between nodes), shape {SHAPE_TOLERANCE:g}. N = {result.config.n_elements} elements."))]
 
 
 def _describe(config: Config) -> str:
