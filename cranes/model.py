@@ -336,14 +336,19 @@ class Model:
             mp = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=body.obj, localPosition=local.tolist()))
             load = mbs.AddLoad(eii.LoadForceVector(markerNumber=mp, loadVector=[0.0, 0.0, 0.0]))
             self._lines.append(dict(spec=ln, body=info["body"], local=local, p_nominal=p_nominal, obj=conn, load=load,
-                                    anchor=np.array(ln.anchor), solution=None, residual_load=False))
+                                    anchor=np.array(ln.anchor), solution=None, residual_load=False,
+                                    stiffness=np.zeros((6, 6)), offset=np.zeros(6)))
         mbs.Assemble()
         self._set_damping()
 
     def _offset_function(self, schedule, th0):
+        cache = [None, None]          # Newton evaluates the offset many times per step at the same t
+
         def offset(mbs, t, item, params):
             tt = 0.0 if self._static else t
-            return [0.0, 0.0, 0.0, 0.0, -(schedule(tt) - th0), 0.0]
+            if cache[0] != tt:
+                cache[0], cache[1] = tt, [0.0, 0.0, 0.0, 0.0, th0 - schedule(tt), 0.0]
+            return cache[1]
         return offset
 
     def _body_index(self, name):
@@ -423,21 +428,15 @@ class Model:
             sol = ln["spec"].line.solve(ln["anchor"], x0, initial=ln["solution"])
             self._line_seconds += _time.perf_counter() - t0
             ln["solution"], ln["x0"] = sol, x0
-            S = -sol.stiffness
-            F0 = sol.fairlead_force
-            stiffness = np.zeros((6, 6))
-            stiffness[:3, :3] = S
-            offset = np.zeros(6)
+            stiffness, offset = ln["stiffness"], ln["offset"]
+            stiffness[:3, :3] = -sol.stiffness                 # the connector's stiffness S = -K
+            shift = _solve3(stiffness[:3, :3], sol.fairlead_force)
             offset[:3] = x0 - ln["p_nominal"]
             residual = None
-            try:
-                shift = np.linalg.solve(S, F0)
-            except np.linalg.LinAlgError:
-                shift = None
-            if shift is not None and np.all(np.abs(shift) < 1e3):
-                offset[:3] += shift
+            if shift is not None:
+                offset[:3] += shift                            # -S (x - x0 - S^-1 F0) = F0 + K (x - x0)
             else:                       # slack line: no usable tangent; apply its (small) force as a load
-                residual = F0
+                residual = sol.fairlead_force
             mbs.SetObjectParameter(ln["obj"], "stiffness", stiffness)
             mbs.SetObjectParameter(ln["obj"], "offset", offset)
             if residual is not None or ln["residual_load"]:
@@ -751,6 +750,21 @@ class Model:
                        shape_time=np.array(shapes["t"]),
                        line_shapes=tuple(np.array([nodes[i] for nodes in shapes["nodes"]]) for i in range(n_lines)),
                        line_solve_seconds=self._line_seconds, wall_seconds=wall)
+
+
+def _solve3(S, f):
+    """x with S x = f for a 3x3 S (Cramer's rule); None if S is (nearly) singular or x is huge."""
+    (a, b, c), (d, e, g), (h, i, j) = S.tolist()
+    f0, f1, f2 = f.tolist()
+    c0, c1, c2 = e * j - g * i, g * h - d * j, d * i - e * h
+    det = a * c0 + b * c1 + c * c2
+    scale = max(abs(a), abs(b), abs(c), abs(d), abs(e), abs(g), abs(h), abs(i), abs(j))
+    if scale == 0.0 or abs(det) < 1e-12 * scale ** 3:
+        return None
+    x = np.array([f0 * c0 + f1 * (c * i - b * j) + f2 * (b * g - c * e),
+                  f0 * c1 + f1 * (a * j - c * h) + f2 * (c * d - a * g),
+                  f0 * c2 + f1 * (b * h - a * i) + f2 * (a * e - b * d)]) / det
+    return x if np.all(np.abs(x) < 1e3) else None
 
 
 def _parallel(r):

@@ -85,3 +85,14 @@ def test_bad_input_names_parameter():
     with pytest.raises(cranes.CraneInputError, match="name"):
         cranes.load_scenario("no_such_scenario")
     assert issubclass(cranes.CraneInputError, ValueError)
+
+
+def test_coupling_offset_solve_matches_numpy():
+    # the per-step 3x3 solve that turns (F0, K) into the connector offset
+    from cranes.model import _solve3
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        S = rng.normal(size=(3, 3)) + 3 * np.eye(3)
+        f = rng.normal(size=3)
+        assert _solve3(S, f) == pytest.approx(np.linalg.solve(S, f), rel=1e-10, abs=1e-12)
+    assert _solve3(np.zeros((3, 3)), np.ones(3)) is None          # a slack spring has no tangent
