@@ -56,9 +56,10 @@ def _angle(entry) -> float:
     return math.radians(_v(entry)) if unit == "deg" else float(_v(entry))
 
 
-def _schedule(table, unit_from) -> Schedule:
-    values = _v(table["values"] if "values" in table else table["length_change"])
-    unit = (table["values"] if "values" in table else table["length_change"]).get("unit", "")
+def _schedule(table) -> Schedule:
+    """A schedule from ``times`` and ``values`` (angles) or ``length_change`` (wires) entries."""
+    entry = table["values"] if "values" in table else table["length_change"]
+    values, unit = _v(entry), entry.get("unit", "")
     if unit == "deg":
         values = [math.radians(v) for v in values]
     return Schedule(tuple(_v(table["times"])), tuple(values))
@@ -149,7 +150,7 @@ def load_scenario(name: str, *, data_dir=None, n_elements: int | None = None, ti
     wanted = {"moored_1200": ("crane_1200",), "moored_2000": ("crane_2000",), "uprighting": _CRANES}[name]
 
     def sched(table):
-        s = _schedule(table, None)
+        s = _schedule(table)
         if time_offset:
             s = Schedule(tuple(t - time_offset for t in s.times), s.values) if len(s.times) > 1 else s
             s = _clip_start(s)

@@ -671,15 +671,9 @@ class Model:
         n_steps = int(round(t_end / dt))
         records = dict(t=[], p=[], R=[], ft=[], at=[], fp=[], wt=[])
         shapes = dict(t=[], nodes=[])
-        state = dict(next_record=0.0, next_shape=0.0, next_progress=0.0, wall0=_time.perf_counter())
+        state = dict(next_record=0.0, next_shape=0.0, next_progress=0.0, last_post=0.0, wall0=_time.perf_counter())
 
         def record(t):
-            while records["t"] and records["t"][-1] >= t - 1e-12:   # a repeated step: drop stale records
-                for v in records.values():
-                    v.pop()
-            while shapes["t"] and shapes["t"][-1] >= t - 1e-12:
-                shapes["t"].pop()
-                shapes["nodes"].pop()
             if t + 1e-9 >= state["next_record"] or t >= ti.endTime - 1e-9:
                 records["t"].append(t)
                 p, R = self._raw_poses()
@@ -707,7 +701,12 @@ class Model:
             return True
 
         def poststep(mbs_, t):
-            # an accepted step: re-linearise every line at the new fairleads (for the next step) and record
+            # an accepted step: re-linearise every line at the new fairleads (for the next step) and record.
+            # Exudyn also calls this for the initial state and once more after the last step: skip
+            # times already handled.
+            if t <= state["last_post"] + 1e-12:
+                return True
+            state["last_post"] = t
             self._update_lines()
             record(t)
             return True

@@ -48,6 +48,10 @@ def test_uprighting_short_form_runs_and_exports(tmp_path):
     m.equilibrium()
     res = m.simulate(25.0, 0.01, record_interval=0.1)
     tower = res.body_motion("tower")
+    # records from the initial state to t_end at the requested interval, no duplicates
+    assert res.time[0] == 0.0 and res.time[-1] == pytest.approx(25.0)
+    assert np.diff(res.time) == pytest.approx(np.full(len(res.time) - 1, 0.1))
+    assert np.max(np.abs(np.diff(res.wire_tension, axis=1))) < 1.0          # no jump at either end
     assert np.all(np.isfinite(res.motion)) and np.all(np.isfinite(res.fairlead_tension))
     assert tower[-1, 4] < tower[0, 4] - math.radians(0.5)       # uprighting: pitch decreases (nose up)
     boom = res.body_motion("crane_2000.boom")
