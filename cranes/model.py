@@ -5,14 +5,16 @@ the public methods take and return plain floats, numpy arrays and frozen datacla
 
 How the physics maps onto Exudyn items (see DESIGN.md section 4):
 
-- every body is a rigid body on a Lie-group rotation-vector node placed at its centre of mass, with
-  gravity as a mass-proportional load;
+- every body is a rigid body on an Euler-parameter node placed at its centre of mass, with gravity
+  as a mass-proportional load (see ``_NODE_TYPE`` for why not the rotation-vector nodes of DESIGN.md);
 - each barge gets one ``RigidBodySpringDamper`` between a ground frame at the nominal waterplane
   centre (heading frame) and the hull's waterplane centre O: heave stiffness rho g A_wp, roll and pitch
   stiffness rho g V (KM - KO) and an offset that makes it carry the buoyancy rho g V; its 6x6 damping
   matrix is the linear hydrodynamic damping. The translational added mass (heading frame) is a
   constant ``GenericODE2`` mass matrix on the barge node; the rotational added mass is added to the
-  body's inertia tensor;
+  body's inertia tensor. Both therefore act at the barge body's centre of mass (a few cm from the
+  waterplane centre, because the crane members are separate bodies) and couple heave and pitch
+  slightly: the free-decay periods differ from 2 pi sqrt((m + a) / c) by up to about 0.6 %;
 - crane members hang on ``JointGeneric`` joints (all six axes constrained) whose rotation offset about
   the hinge axis follows the prescribed elevation schedule: a driven revolute joint, whose reaction
   force and torque are outputs;
@@ -674,7 +676,7 @@ class Model:
         state = dict(next_record=0.0, next_shape=0.0, next_progress=0.0, last_post=0.0, wall0=_time.perf_counter())
 
         def record(t):
-            if t + 1e-9 >= state["next_record"] or t >= ti.endTime - 1e-9:
+            if t + 0.5 * dt >= state["next_record"] or t >= ti.endTime - 0.5 * dt:
                 records["t"].append(t)
                 p, R = self._raw_poses()
                 records["p"].append(p)
@@ -684,11 +686,11 @@ class Model:
                 records["at"].append([s.anchor_tension for s in sols])
                 records["fp"].append([ln["x0"] for ln in self._lines])
                 records["wt"].append(self._wire_tensions())
-                state["next_record"] = t + rec
-            if t + 1e-9 >= state["next_shape"] or t >= ti.endTime - 1e-9:
+                state["next_record"] = (math.floor((t + 0.5 * dt) / rec) + 1) * rec if rec > 0 else t
+            if t + 0.5 * dt >= state["next_shape"] or t >= ti.endTime - 0.5 * dt:
                 shapes["t"].append(t)
                 shapes["nodes"].append([np.array(ln["solution"].nodes) for ln in self._lines])
-                state["next_shape"] = t + cfg.shape_interval
+                state["next_shape"] = (math.floor((t + 0.5 * dt) / cfg.shape_interval) + 1) * cfg.shape_interval
 
         def prestep(mbs_, t):
             # t is the time at the END of the step being solved; the wires follow their schedules there
@@ -714,7 +716,10 @@ class Model:
         ss = self._settings()
         ti = ss.timeIntegration
         ti.numberOfSteps = n_steps
-        ti.endTime = n_steps * dt
+        # Exudyn accumulates t += dt; with endTime = n dt exactly, the round-off (4e-13 s after 60000
+        # steps) leaves one extra step of that size, whose velocities are garbage (a damper force of
+        # +40 N on a wire was seen). Ending a hair early makes the last regular step the final one.
+        ti.endTime = (n_steps - 1e-6) * dt
         ti.generalizedAlpha.spectralRadius = rho
         ti.newton.relativeTolerance = cfg.newton_tolerance
         ti.newton.useModifiedNewton = True
