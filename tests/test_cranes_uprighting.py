@@ -83,3 +83,31 @@ def test_full_uprighting_600s():
     # from about 23 deg (equilibrium) toward the 75 deg nominal target of uprighting.toml
     assert tower[-1, 4] - tower[0, 4] < -math.radians(30.0)
     assert np.all(res.wire_tension[0] > 0.0)
+
+
+def test_slack_wire_carries_nothing():
+    # paying out 0.5 m of the tag line at t = 0 makes it slack: the equilibrium is then the one
+    # without that wire at all (tension-only wire)
+    from dataclasses import replace
+    sc = cranes.load_scenario("uprighting")
+    slack = replace(sc.wires[1], length_change=cranes.Schedule.constant(0.5))
+    eq_slack = cranes.build(replace(sc, wires=(sc.wires[0], slack))).equilibrium()
+    eq_none = cranes.build(replace(sc, wires=sc.wires[:1])).equilibrium()
+    assert eq_slack.wire_tension[1] == 0.0
+    assert eq_slack.wire_tension[0] == pytest.approx(eq_none.wire_tension[0], rel=1e-9)
+    assert eq_slack.motion == pytest.approx(eq_none.motion, abs=1e-10)
+
+
+def test_model_input_errors_and_progress(capsys):
+    m = cranes.build(cranes.load_scenario("moored_1200"))
+    with pytest.raises(cranes.CraneInputError, match="dt"):
+        m.simulate(1.0, 0.0)
+    with pytest.raises(cranes.CraneInputError, match="spectral_radius"):
+        m.simulate(1.0, 0.01, spectral_radius=1.5)
+    with pytest.raises(cranes.CraneInputError, match="no barge"):
+        m.displace("crane_9999", heave=0.01)
+    with pytest.raises(cranes.CraneInputError, match="Scenario"):
+        cranes.build("moored_1200")
+    m.equilibrium()
+    m.simulate(0.2, 0.01, progress=True)
+    assert "moored_1200: t =" in capsys.readouterr().err
