@@ -191,8 +191,7 @@ class Model:
         self._lines = []
         self._wires = []
         self._joints = []
-        self._static = True
-        self._dt = 0.0
+        self._static = True            # statics: schedules are read at t = 0
         self._line_seconds = 0.0
         self._build()
 
@@ -447,17 +446,25 @@ class Model:
                 ln["residual_load"] = residual is not None
 
     def _update_wires(self, t):
+        """Unstretched length and stiffness EA / length at ``t``; switch a wire off while it is slack.
+
+        The slack test uses the length at the start of the step (a one-step lag in the switch only;
+        the force of a taut wire is implicit).
+        """
         mbs = self._mbs
         for w in self._wires:
             spec = w["spec"]
             ref = w["l0"] + spec.length_change(t)
             if not ref > 0:
                 raise SimulationError(f"wire {spec.name!r}: unstretched length {ref:.4g} m at t={t:.4g} s")
+            rate = 0.0 if self._static else spec.length_change.rate(t)
             length = float(mbs.GetObjectOutput(w["obj"], exu.OutputVariableType.Distance))
             active = length > ref
-            mbs.SetObjectParameter(w["obj"], "referenceLength", ref)
-            mbs.SetObjectParameter(w["obj"], "stiffness", spec.axial_stiffness / ref)
-            mbs.SetObjectParameter(w["obj"], "velocityOffset", 0.0 if self._static else spec.length_change.rate(t))
+            if (ref, rate) != w.get("set"):
+                mbs.SetObjectParameter(w["obj"], "referenceLength", ref)
+                mbs.SetObjectParameter(w["obj"], "stiffness", spec.axial_stiffness / ref)
+                mbs.SetObjectParameter(w["obj"], "velocityOffset", rate)
+                w["set"] = (ref, rate)
             if active != w["active"]:
                 mbs.SetObjectParameter(w["obj"], "activeConnector", active)
                 w["active"] = active
@@ -542,7 +549,6 @@ class Model:
         sd.SetAECoordinates(sd.GetAECoordinates(_CURRENT), exu.ConfigurationType.Initial)
         log.info("equilibrium after %d iterations (last change %.2e m)", it, change)
         sols = [ln["solution"] for ln in self._lines]
-        self._equilibrium_lines = [ln["solution"] for ln in self._lines]
         return Equilibrium(iterations=it, residual=change, line_names=tuple(ln["spec"].name for ln in self._lines),
                            fairlead_tension=np.array([s.fairlead_tension for s in sols]),
                            anchor_tension=np.array([s.anchor_tension for s in sols]),
@@ -668,7 +674,6 @@ class Model:
         for ln in self._lines:
             ln["solution"] = None
         self._static = False
-        self._dt = dt
         self._line_seconds = 0.0
         n_steps = int(round(t_end / dt))
         records = dict(t=[], p=[], R=[], ft=[], at=[], fp=[], wt=[])
