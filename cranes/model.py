@@ -709,9 +709,10 @@ class Model:
 
         def poststep(mbs_, t):
             # an accepted step: re-linearise every line at the new fairleads (for the next step) and record.
-            # Exudyn also calls this for the initial state and once more after the last step: skip
-            # times already handled.
-            if t <= state["last_post"] + 1e-12:
+            # Exudyn also calls this for the initial state, and it ends with one extra step of the
+            # round-off size (t accumulates: 4e-13 s after 60000 steps) whose velocities are garbage
+            # (a wire damper force of +40 N was seen): skip steps much shorter than dt.
+            if t <= state["last_post"] + 1e-6 * dt:
                 return True
             state["last_post"] = t
             self._update_lines()
@@ -721,10 +722,7 @@ class Model:
         ss = self._settings()
         ti = ss.timeIntegration
         ti.numberOfSteps = n_steps
-        # Exudyn accumulates t += dt; with endTime = n dt exactly, the round-off (4e-13 s after 60000
-        # steps) leaves one extra step of that size, whose velocities are garbage (a damper force of
-        # +40 N on a wire was seen). Ending a hair early makes the last regular step the final one.
-        ti.endTime = (n_steps - 1e-6) * dt
+        ti.endTime = n_steps * dt
         ti.generalizedAlpha.spectralRadius = rho
         ti.newton.relativeTolerance = cfg.newton_tolerance
         ti.newton.useModifiedNewton = True
