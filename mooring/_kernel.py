@@ -93,7 +93,12 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
         lam = u[4 * e]
         g = lam / le
         ce = 4 * e
-        r[ce] = le - s0[e] * (1.0 + lam * ea_inv)
+        # Tension-only element: lam >= 0, gap = l - s0 (1 + lam/EA) <= 0, lam * gap = 0, written as
+        # the complementarity function r = max(gap, -lam / w) (semi-smooth Newton). A taut element
+        # obeys its constraint; a slack one (shorter than its stretched length) carries nothing.
+        gap = le - s0[e] * (1.0 + lam * ea_inv)
+        slack = -lam / w > gap
+        r[ce] = -lam / w if slack else gap
         if a >= 1:
             ca = _col(a)
             for k in range(3):
@@ -104,7 +109,7 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
                 r[cb + k] -= lam * ehat[e, k]
         if not jacobian:
             continue
-        _add(ab, ce, ce, -s0[e] * ea_inv)
+        _add(ab, ce, ce, -1.0 / w if slack else -s0[e] * ea_inv)
         for k in range(3):
             for m in range(3):
                 gkm = g * ((1.0 if k == m else 0.0) - ehat[e, k] * ehat[e, m])
@@ -122,11 +127,15 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
                         acol[_col(b) + k, m] += gkm
             if a >= 1:
                 _add(ab, _col(a) + k, ce, ehat[e, k])
+            if b <= n_el - 1:
+                _add(ab, _col(b) + k, ce, -ehat[e, k])
+            if slack:
+                continue
+            if a >= 1:
                 _add(ab, ce, _col(a) + k, -ehat[e, k])
             else:
                 acol[ce, k] -= ehat[e, k]
             if b <= n_el - 1:
-                _add(ab, _col(b) + k, ce, -ehat[e, k])
                 _add(ab, ce, _col(b) + k, ehat[e, k])
             else:
                 bcol[ce, k] += ehat[e, k]
@@ -297,7 +306,13 @@ def newton(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_sc
     it = 0
     while True:
         assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True)
-        norm = scaled_norm(r, f_scale, l_scale)
+        # forces are measured against the weight or the largest tension, whichever is larger, so
+        # the tolerance never falls below the round-off of a very taut line's force balance
+        fs = f_scale
+        for e in range(0, n, 4):
+            if abs(u[e]) > fs:
+                fs = abs(u[e])
+        norm = scaled_norm(r, fs, l_scale)
         if not band_lu(ab, ipiv):
             return SINGULAR, it, norm, ab, ipiv, acol, bcol
         if norm < tol:
@@ -323,14 +338,14 @@ def newton(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_sc
             cz = _col(i) + 2
             if u[cz] > zc - contact_onset and u[cz] + alpha * du[cz] < rest:
                 alpha = max((zc - 2.5 * contact_onset - u[cz]) / du[cz], 1e-3 * alpha)
-        merit0 = _merit(r, f_scale, l_scale)
+        merit0 = _merit(r, fs, l_scale)
         accepted = False
         for _ls in range(30):
             for i in range(n):
                 trial[i] = u[i] + alpha * du[i]
             assemble(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, dummy_ab, dummy_c, dummy_c, False)
-            m = _merit(rt, f_scale, l_scale)
-            if m <= (1.0 - 1e-4 * alpha) * merit0 or scaled_norm(rt, f_scale, l_scale) < tol:
+            m = _merit(rt, fs, l_scale)
+            if m <= (1.0 - 1e-4 * alpha) * merit0 or scaled_norm(rt, fs, l_scale) < tol:
                 accepted = True
                 break
             alpha *= 0.5

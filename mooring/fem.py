@@ -198,9 +198,12 @@ class CatenaryLine:
             if xf > 0.0 and x[-1] > 0.0:
                 x = x * (xf / x[-1])            # a slack grounded line: squeeze it into the span
         except (ConvergenceError, MooringInputError):
-            t = np.linspace(0.0, 1.0, n_el + 1)   # fall back to the straight chord
+            # fall back to the straight chord, at the tension of a bar stretched to it
+            t = np.linspace(0.0, 1.0, n_el + 1)
             x, z = t * xf, t * zf
-            t_mid = np.full(n_el, w * L)
+            ea = float(self.line_type.ea)
+            stretch = math.hypot(xf, zf) / L - 1.0
+            t_mid = np.full(n_el, max(w * L, ea * stretch if math.isfinite(ea) else w * L))
             on_bed = np.zeros(n_el + 1, dtype=bool)
         nodes = lo + np.outer(x, ex) + np.outer(z, [0.0, 0.0, 1.0])
         if self.seabed is not None:
@@ -257,9 +260,16 @@ def _warm_start(initial: LineSolution | None, lo, hi, flip, n_el):
     fixed, fixed_prev = (hi, hi_prev) if flip else (lo, lo_prev)
     moving, moving_prev = (lo, lo_prev) if flip else (hi, hi_prev)
     u = u_prev + sens @ (moving - moving_prev)
+    t = np.arange(1, n_el) / n_el
+    if np.min(u[0::4]) < 0.0 <= np.min(u_prev[0::4]):
+        # the linear predictor overshot into compression (a step large against the touchdown's
+        # reach): start from the previous shape, shifted linearly with the moving end instead
+        u = u_prev.copy()
+        weight = 1.0 - t if flip else t
+        for i in range(1, n_el):
+            u[4 * i - 3:4 * i] += weight[i - 1] * (moving - moving_prev)
     if not np.array_equal(fixed, fixed_prev):
         # the fixed end moved too (a new anchor): shift the interior nodes linearly along the line
-        t = np.arange(1, n_el) / n_el
         weight = t if flip else 1.0 - t
         for i in range(1, n_el):
             u[4 * i - 3:4 * i] += weight[i - 1] * (fixed - fixed_prev)

@@ -198,9 +198,22 @@ def test_warm_start_converges_in_few_iterations():
         sol = warm
 
 
-def test_slack_grounded_line_raises_a_clear_error():
-    with pytest.raises(ConvergenceError, match="slack on the seabed"):
-        planar(300.0, 100.0, 600.0, 1e9, 1000.0, 50, friction=0.0)
+@pytest.mark.parametrize("mu", [0.0, 0.5])
+def test_line_slack_on_the_seabed(mu):
+    """Longer than span + depth: the closed form hangs it vertically (H = 0) with the rest lying slack.
+
+    Tension-only elements let the grounded part be shorter than its length without compression.
+    """
+    w, L = 1000.0, 600.0
+    ref = catenary.solve(300.0, 100.0, L, 1e9, w, friction=mu)
+    assert ref.horizontal_force == 0.0
+    sol = planar(300.0, 100.0, L, 1e9, w, 50, friction=mu)
+    s0 = L / 50
+    assert abs(sol.fairlead_force[0]) < 1e-6 * sol.fairlead_tension
+    assert -sol.fairlead_force[2] == pytest.approx(ref.vertical_force, abs=w * s0)   # hangs to within one element
+    assert np.linalg.norm(sol.anchor_force) < 1e-6 * sol.fairlead_tension
+    assert sol.grounded_length == pytest.approx(ref.grounded_length, abs=2 * s0)
+    assert np.all(sol.tensions >= 0.0)
 
 
 def test_convergence_error_carries_residual_and_iterations(monkeypatch):
