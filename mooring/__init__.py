@@ -3,6 +3,9 @@ from .types import GRAVITY, ConvergenceError, LineSolution, LineType, MooringInp
 from .spring import SpringLine
 from .fem import CatenaryLine, solve_static
 from . import catenary
+from .moordyn import MoorDynDeck, read_moordyn
+from . import catalogue
 
 __all__ = ["GRAVITY", "ConvergenceError", "LineSolution", "LineType", "MooringInputError", "Seabed",
-           "SpringLine", "CatenaryLine", "solve_static", "catenary"]
+           "SpringLine", "CatenaryLine", "solve_static", "catenary",
+           "MoorDynDeck", "read_moordyn", "catalogue"]

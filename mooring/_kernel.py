@@ -7,7 +7,8 @@ node N (fairlead) are prescribed. Rows follow the same layout: three force-balan
 free node and one constraint row per element,
 
     node i:    sum_e lam_e e_hat_e - w (s0_{i-1} + s0_i) / 2 z_hat + contact + friction = 0
-    element e: |x_{e+1} - x_e| - s0_e (1 + lam_e / EA) = 0
+    element e: |x_{e+1} - x_e| - s0_e (1 + lam_e / EA) = 0    (taut), or lam_e = 0 (slack):
+               max(gap, -lam_e / w) = 0, the complementarity form of a tension-only element
 
 The tangent is the consistent one: the geometric block of an element is
 lam / l (I - e e^T) (= 2 lam C of the paper's Eq. 14 with l = l0 (J+1)/2, DESIGN.md sec. 3).

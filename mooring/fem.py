@@ -4,7 +4,9 @@ Each element carries one Lagrange multiplier, its axial tension; the free nodes 
 positions. Weight is lumped per unstretched length (w s0 / 2 on each end node), not with the
 stretched length of the paper's Eq. 18, so that mass is conserved as the line stretches (the
 convention of MoorPy, MoorDyn and OrcaFlex; DESIGN.md section 3). The seabed is a one-sided
-penalty (Eq. 19, k_c = w_c / delta_c) with quasi-static Coulomb friction.
+penalty (Eq. 19, k_c = w_c / delta_c) with quasi-static Coulomb friction. Elements are
+tension-only (a cable cannot push): an element shorter than its unstretched length carries
+nothing, which lets a line lie slack on the seabed.
 """
 from __future__ import annotations
 
