@@ -269,10 +269,16 @@ def test_mass_and_diameter_give_the_submerged_weight():
     assert w == pytest.approx((390.0 - 1025.0 * math.pi * 0.252 ** 2 / 4) * 9.81)
 
 
-@pytest.mark.parametrize("xf, zf, L, ea, w, mu", [(600.0, 300.0, 690.0, 500e6, 1000.0, 0.0),
-                                                  (866.0, 500.0, 1026.0, 700e6, 1000.0, 0.0),
-                                                  (400.0, 100.0, 450.0, 1e9, 1000.0, 0.0),
-                                                  (400.0, 100.0, 450.0, 1e9, 1000.0, 0.4)])
+# A grid for the cross-code check: span ratio x slack x EA x friction (seabed at the anchor).
+MOORPY_GRID = [(xf, 100.0, slack * (xf + 100.0), ea, 1000.0, mu)
+               for xf in (150.0, 400.0, 800.0)
+               for slack in (0.8, 0.9, 0.97)          # length as a fraction of span + depth
+               for ea in (5e7, 1e9)
+               for mu in (0.0, 0.5)
+               if slack * (xf + 100.0) > math.hypot(xf, 100.0) * 1.01]
+
+
+@pytest.mark.parametrize("xf, zf, L, ea, w, mu", MOORPY_GRID)
 def test_cross_code_moorpy(xf, zf, L, ea, w, mu):
     mp = pytest.importorskip("moorpy.Catenary")
     f_ah, f_av, f_bh, f_bv, _ = mp.catenary(xf, zf, L, ea, w, CB=mu, Tol=1e-12, MaxIter=500)
