@@ -1,14 +1,28 @@
-"""Moored floating cranes in Exudyn (Bae et al., JMSE 2021, Sections 3.1, 3.3, 5).
+"""Moored floating cranes in Exudyn (Bae et al., JMSE 2021, 9, 344: Sections 3.1, 3.3, 5).
 
-The only package of the project that imports exudyn; no Exudyn type leaks out of it.
+The only package of the project that imports exudyn (in :mod:`cranes.model`); no Exudyn type leaks
+out of it. Modules:
 
->>> import cranes
->>> scenario = cranes.load_scenario("moored_1200")        # validation/data/*.toml
->>> model = cranes.build(scenario)
->>> eq = model.equilibrium()                               # static equilibrium, becomes the initial state
->>> model.displace("crane_1200", heave=0.01)
->>> res = model.simulate(20.0, 0.01)                       # generalized-alpha
->>> res.body_motion("crane_1200")[:, 2]                    # heave history, m
+- :mod:`cranes.scenario`: frozen dataclasses describing a scenario (Hull, Member, Barge, MooringLine,
+  Tower, Wire, SolverSettings, Scenario);
+- :mod:`cranes.schedule`: prescribed control inputs (smooth steps between knots);
+- :mod:`cranes.hydro`: pure functions: restoring coefficients, Morrish KB, flat-plate added mass;
+- :mod:`cranes.data`: the paper's scenarios from ``validation/data/*.toml``;
+- :mod:`cranes.model`: the Exudyn adapter (:func:`build` -> :class:`Model`);
+- :mod:`cranes.results`: the :class:`Results` value with CSV / NPZ export.
+
+Example::
+
+    import cranes
+    scenario = cranes.load_scenario("moored_1200")     # or "moored_2000", "uprighting"
+    model = cranes.build(scenario)
+    eq = model.equilibrium()                            # static equilibrium, becomes the initial state
+    eq.fairlead_tension                                 # N, one per line
+    model.natural_periods()                             # s, linearised at the equilibrium
+    model.displace("crane_1200", heave=0.01)            # free-decay start
+    res = model.simulate(20.0, 0.01)                    # generalized-alpha, lines coupled every step
+    res.body_motion("crane_1200")[:, 2]                 # heave history, m
+    res.to_csv("out/")
 """
 from .errors import CraneInputError, EquilibriumError, SimulationError
 from .schedule import Schedule
