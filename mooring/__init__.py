@@ -1,11 +1,11 @@
 """Mooring-line statics: the Kim nonlinear FEM, linear springs and the closed-form catenary."""
-from .types import GRAVITY, ConvergenceError, LineSolution, LineType, MooringInputError, Seabed
+from .types import GRAVITY, ConvergenceError, LineSolution, LineType, MooringInputError, MooringWarning, Seabed
 from .spring import SpringLine
 from .fem import CatenaryLine, solve_static
 from . import catenary
 from .moordyn import MoorDynDeck, read_moordyn
 from . import catalogue
 
-__all__ = ["GRAVITY", "ConvergenceError", "LineSolution", "LineType", "MooringInputError", "Seabed",
+__all__ = ["GRAVITY", "ConvergenceError", "LineSolution", "LineType", "MooringInputError", "MooringWarning", "Seabed",
            "SpringLine", "CatenaryLine", "solve_static", "catenary",
            "MoorDynDeck", "read_moordyn", "catalogue"]

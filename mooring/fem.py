@@ -11,6 +11,7 @@ nothing, which lets a line lie slack on the seabed.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -18,8 +19,8 @@ import numpy as np
 
 from . import _kernel
 from . import catenary as _catenary
-from .types import (ConvergenceError, LineSolution, LineType, MooringInputError, Seabed,
-                    check_finite, check_point)
+from .types import (STRAIN_WARNING, ConvergenceError, LineSolution, LineType, MooringInputError,
+                    MooringWarning, Seabed, check_finite, check_point)
 
 TOLERANCE = 1e-11
 """Newton tolerance on the scaled residual (forces / total weight, lengths / line length)."""
@@ -242,6 +243,11 @@ class CatenaryLine:
                                    iterations=iterations)
         state = np.concatenate([[1.0 if flip else 0.0], lo, hi, u, sens.ravel()])
         lam = u[0::4]
+        strain = float(np.max(lam)) / float(self.line_type.ea)
+        if strain > STRAIN_WARNING:
+            warnings.warn(f"line strained {strain:.1%} (largest tension {np.max(lam):.4g} N, EA "
+                          f"{self.line_type.ea:.4g} N), beyond {STRAIN_WARNING:.0%}", MooringWarning,
+                          stacklevel=4)
         if flip:
             nodes, lam, f_hi, f_lo = nodes[::-1], lam[::-1], f_lo, f_hi
         return LineSolution(nodes=nodes, tensions=lam, fairlead_force=f_hi, anchor_force=f_lo,

@@ -18,6 +18,15 @@ class MooringInputError(ValueError):
     """Bad input to a mooring function; the message names the parameter and its value."""
 
 
+class MooringWarning(UserWarning):
+    """A physically doubtful but solvable case (the message quotes the numbers)."""
+
+
+STRAIN_WARNING = 0.03
+"""Strain above which a solved line triggers a MooringWarning (3 %: beyond steel's and most fibre
+ropes' working range)."""
+
+
 class ConvergenceError(RuntimeError):
     """The Newton iteration did not converge.
 

@@ -315,3 +315,8 @@ def test_anchor_force_does_not_degrade_with_more_elements():
     for n in (100, 400):
         sol = planar(848.67, 250.0, 902.2, 384.243e6, 698.094, n, friction=0.0)
         assert force_error(sol, ref) < 3e-4
+
+
+def test_overstrained_line_warns_with_numbers():
+    with pytest.warns(mooring.MooringWarning, match=r"strained \d+\.\d%"):
+        planar(500.0, 0.0, 480.0, 1e6, 10.0, 20)       # 4 % shorter than its chord, EA 1 MN
