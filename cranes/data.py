@@ -10,7 +10,11 @@ reads the ``value`` and converts degrees to radians. The shipped scenarios:
 from __future__ import annotations
 
 import math
-import tomllib
+
+try:
+    import tomllib
+except ImportError:          # Python 3.10: the tomli backport (same API)
+    import tomli as tomllib
 from dataclasses import replace
 from pathlib import Path
 
@@ -81,7 +85,10 @@ def anchor_for_pretension(line, fairlead, direction, *, depth: float, pretension
     length = float(line.length)
 
     def tension(r):
-        return line.solve(fl + r * e - np.array([0.0, 0.0, h]), fl).fairlead_tension - pretension
+        try:
+            return line.solve(fl + r * e - np.array([0.0, 0.0, h]), fl).fairlead_tension - pretension
+        except mooring.ConvergenceError:       # a line lying slack on the seabed: no tension to speak of
+            return -pretension
 
     lo = max(length - h, 0.0) + 1e-3 * length
     hi = math.sqrt(max(length ** 2 - h ** 2, 0.0)) * 1.002
