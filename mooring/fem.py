@@ -128,9 +128,6 @@ class CatenaryLine:
 
     @cached_property
     def _contact_parameters(self):
-        return self._contact(self._s0)
-
-    def _contact(self, s0):
         """(z_c, k_c per node, contact onset, mu, sideways stiffness); z_c = -inf without seabed.
 
         k_c = w_c / delta_c (Eq. 19); the penalty ramps up quadratically over the first
@@ -140,6 +137,7 @@ class CatenaryLine:
         there: otherwise the first element dips and pulls the anchor down by about
         1.25 sqrt(H w delta_c), an error that grows with N.
         """
+        s0 = self._s0
         if self.seabed is None:
             return -math.inf, np.zeros(s0.shape[0] + 1), 1.0, 0.0, 0.0
         w = self.weight
@@ -172,20 +170,16 @@ class CatenaryLine:
                 total += it
                 if status == _kernel.CONVERGED:
                     return u, (ab, ipiv, acol, bcol), total
-        hint = ""
-        ex, xf, zf = _frame(lo, hi)
-        if self.seabed is not None and self.length > xf + abs(zf):
-            hint = (f"; the line (length={self.length!r} m) is longer than the horizontal plus vertical "
-                    f"span ({xf + abs(zf):.6g} m): it lies slack on the seabed, which a line in one plane "
-                    "cannot represent")
-        raise ConvergenceError(f"line solve failed: {_STATUS.get(status, status)}{hint}",
-                               residual=float(norm), iterations=total)
+        raise ConvergenceError(
+            f"line solve failed: {_STATUS.get(status, status)} (length={self.length!r} m, "
+            f"n_elements={self.n_elements!r}, anchor={lo.tolist()!r}, fairlead={hi.tolist()!r})",
+            residual=float(norm), iterations=total)
 
     def _lower_end_grounded(self, lo) -> bool:
         return self.seabed is not None and lo[2] <= self.seabed.z + 10 * self.seabed.reference_penetration
 
     def _cold_start(self, lo, hi, s0):
-        """Initial shape and tensions from the closed-form catenary (grounded nodes just below the seabed)."""
+        """Initial shape and tensions from the closed-form catenary (grounded nodes on the seabed)."""
         n_el = s0.shape[0]
         L = float(self.length)
         w = self.weight
@@ -210,8 +204,9 @@ class CatenaryLine:
             on_bed = np.zeros(n_el + 1, dtype=bool)
         nodes = lo + np.outer(x, ex) + np.outer(z, [0.0, 0.0, 1.0])
         if self.seabed is not None:
-            # grounded nodes start just below the seabed plane (DESIGN.md section 3)
-            floor = self.seabed.z          # the resting depth in the contact layer
+            # grounded nodes start at their resting depth in the contact layer, which is the
+            # seabed plane (never exactly on the contact plane: DESIGN.md section 3)
+            floor = self.seabed.z
             inner = nodes[1:-1, 2]
             nodes[1:-1, 2] = np.where((inner <= floor) | on_bed[1:-1], floor, inner)
         u = np.empty(4 * n_el - 3)
