@@ -16,6 +16,11 @@ import time
 from pathlib import Path
 
 os.environ.setdefault("PYTHONBREAKPOINT", "0")
+import warnings  # noqa: E402
+
+# The pulling sweep strains the taut line by up to 4.4 % (the paper's Case 1): a timing run needs no
+# per-solve warning about it.
+warnings.filterwarnings("ignore", message="line strained")
 
 import numpy as np  # noqa: E402
 

@@ -218,37 +218,43 @@ def solve(horizontal_span: float, vertical_span: float, length: float, ea: float
 
 
 def _newton(p, xf, zf, L, ea_inv, w, cb, seabed, tol):
-    """Newton on p = (ln H, V / (w L)) with a line search; returns (p, residual norm, iterations)."""
-    def residual(q):
-        sx, sz = _spans(math.exp(q[0]), q[1] * w * L, L, ea_inv, w, cb, seabed)
-        return np.array([(sx - xf) / L, (sz - zf) / L])
+    """Newton on p = (ln H, V / (w L)) with a line search; returns (p, residual norm, iterations).
 
-    r = residual(p)
-    norm = float(np.max(np.abs(r)))
+    Plain floats throughout: this 2x2 solve is the cold start of every FEM solve.
+    """
+    def residual(q0, q1):
+        sx, sz = _spans(math.exp(q0), q1 * w * L, L, ea_inv, w, cb, seabed)
+        return (sx - xf) / L, (sz - zf) / L
+
+    p0, p1 = float(p[0]), float(p[1])
+    r0, r1 = residual(p0, p1)
+    norm = max(abs(r0), abs(r1))
     it = 0
     for it in range(1, _MAX_ITER + 1):
         if norm < tol:
             break
-        jac = np.empty((2, 2))
-        for k in range(2):
-            step = 1e-7 * max(1.0, abs(p[k]))
-            dp = np.zeros(2)
-            dp[k] = step
-            jac[:, k] = (residual(p + dp) - residual(p - dp)) / (2.0 * step)
-        try:
-            delta = np.linalg.solve(jac, -r)
-        except np.linalg.LinAlgError:
+        h0, h1 = 1e-7 * max(1.0, abs(p0)), 1e-7 * max(1.0, abs(p1))
+        a0, a1 = residual(p0 + h0, p1)
+        b0, b1 = residual(p0 - h0, p1)
+        c0, c1 = residual(p0, p1 + h1)
+        d0, d1 = residual(p0, p1 - h1)
+        j00, j10 = (a0 - b0) / (2 * h0), (a1 - b1) / (2 * h0)
+        j01, j11 = (c0 - d0) / (2 * h1), (c1 - d1) / (2 * h1)
+        det = j00 * j11 - j01 * j10
+        if det == 0.0 or not math.isfinite(det):
             break
-        delta[0] = np.clip(delta[0], -2.0, 2.0)     # at most a factor e^2 in H per step
+        s0 = (-r0 * j11 + r1 * j01) / det
+        s1 = (-r1 * j00 + r0 * j10) / det
+        s0 = min(max(s0, -2.0), 2.0)       # at most a factor e^2 in H per step
         alpha = 1.0
         while alpha > 1e-6:
-            trial = p + alpha * delta
-            rt = residual(trial)
-            nt = float(np.max(np.abs(rt)))
-            if np.all(np.isfinite(rt)) and nt < norm * (1.0 - 1e-4 * alpha) or nt < tol:
+            t0, t1 = p0 + alpha * s0, p1 + alpha * s1
+            rt0, rt1 = residual(t0, t1)
+            nt = max(abs(rt0), abs(rt1))
+            if math.isfinite(nt) and (nt < norm * (1.0 - 1e-4 * alpha) or nt < tol):
                 break
             alpha *= 0.5
         else:
             break
-        p, r, norm = trial, rt, nt
-    return p, norm, it
+        p0, p1, r0, r1, norm = t0, t1, rt0, rt1, nt
+    return (p0, p1), norm, it

@@ -19,6 +19,7 @@ measured ~1e-5 here: both lines are far from the touchdown-bend regime).
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -230,8 +231,13 @@ def sweep(case: PullCase, ea: float, weight: float, config: Config) -> Curve:
     keep = {0, config.n_offsets // 2, config.n_offsets - 1}
     for i, x in enumerate(config.offsets):
         body = np.array([x, 0.0, 0.0])
-        sol_l = line.solve(left, body, initial=sol_l)
-        sol_r = line.solve(right, body, initial=sol_r)
+        with warnings.catch_warnings():
+            # The paper's +-55 m pull strains the taut line by up to 4.4 % (Case 1, EA 500 MN), past
+            # the solver's 3 % warning; the table reports the largest strain instead of a warning
+            # per offset.
+            warnings.simplefilter("ignore", mooring.MooringWarning)
+            sol_l = line.solve(left, body, initial=sol_l)
+            sol_r = line.solve(right, body, initial=sol_r)
         fem.append(sol_l.fairlead_force[0] + sol_r.fairlead_force[0])
         ref.append(moorpy_restoring_force(case, ea, weight, float(x), config.friction))
         t_max.append(max(sol_l.fairlead_tension, sol_r.fairlead_tension))
@@ -272,11 +278,12 @@ def tables(result: Result) -> list[Table]:
     def rows(curves):
         return tuple((c.case, c.ea / 1e6, c.weight, max(abs(f) for f in c.moorpy_force) / 1e6,
                       c.max_abs_difference, c.max_relative_difference, c.fem_stiffness_at_zero / 1e3,
-                      c.moorpy_stiffness_at_zero / 1e3, max(c.fem_max_tension) / 1e6, max(c.grounded_length),
+                      c.moorpy_stiffness_at_zero / 1e3, max(c.fem_max_tension) / 1e6,
+                      f"{max(c.fem_max_tension) / c.ea:.1%}", max(c.grounded_length),
                       c.mean_iterations, c.within_tolerance) for c in curves)
 
     cols = ("case", "EA (MN)", "w (N/m)", "max |F| MoorPy (MN)", "max |FEM - MoorPy| (N)",
-            "relative difference", "k(0) FEM (kN/m)", "k(0) MoorPy (kN/m)", "max line tension (MN)",
+            "relative difference", "k(0) FEM (kN/m)", "k(0) MoorPy (kN/m)", "max line tension (MN)", "max strain",
             "max grounded length (m)", "Newton iterations per solve", "within tolerance")
     note = (f"Relative difference = max |F_FEM - F_MoorPy| / max |F_MoorPy| over the sweep; tolerance "
             f"{FORCE_TOLERANCE:g} (restoring force = difference of two large line forces; issue #2 bounds "
