@@ -124,3 +124,17 @@ def test_equilibrium_reports_pretensions():
     eq = m.equilibrium()
     assert eq.fairlead_tension == pytest.approx(np.full(4, 8.24), rel=0.01)
     assert eq.anchor_tension == pytest.approx(eq.fairlead_tension)      # weightless springs
+
+
+def test_simulate_restarts_from_the_initial_state():
+    m = cranes.build(cranes.load_scenario("moored_2000"))
+    m.equilibrium()
+    m.displace("crane_2000", surge=0.01)
+    a = m.simulate(2.0, 0.01)
+    periods = m.natural_periods()
+    b = m.simulate(2.0, 0.01)
+    # the same run twice (the catenary warm starts do not leak between runs) ...
+    assert b.motion == pytest.approx(a.motion, abs=1e-12)
+    assert b.fairlead_tension == pytest.approx(a.fairlead_tension, rel=1e-10)
+    # ... and a run does not disturb the linearisation at the initial state
+    assert m.natural_periods() == pytest.approx(periods, rel=1e-9)
