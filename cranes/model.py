@@ -768,10 +768,12 @@ def _solve3(S, f):
     scale = max(abs(a), abs(b), abs(c), abs(d), abs(e), abs(g), abs(h), abs(i), abs(j))
     if scale == 0.0 or abs(det) < 1e-12 * scale ** 3:
         return None
-    x = np.array([f0 * c0 + f1 * (c * i - b * j) + f2 * (b * g - c * e),
-                  f0 * c1 + f1 * (a * j - c * h) + f2 * (c * d - a * g),
-                  f0 * c2 + f1 * (b * h - a * i) + f2 * (a * e - b * d)]) / det
-    return x if np.all(np.abs(x) < 1e3) else None
+    x0 = (f0 * c0 + f1 * (c * i - b * j) + f2 * (b * g - c * e)) / det
+    x1 = (f0 * c1 + f1 * (a * j - c * h) + f2 * (c * d - a * g)) / det
+    x2 = (f0 * c2 + f1 * (b * h - a * i) + f2 * (a * e - b * d)) / det
+    if max(abs(x0), abs(x1), abs(x2)) >= 1e3:
+        return None
+    return np.array((x0, x1, x2))
 
 
 def _parallel(r):
