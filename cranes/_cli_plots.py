@@ -1,0 +1,73 @@
+"""Standard plots of a run for the command line (matplotlib, imported only here).
+
+The model packages never plot (DESIGN.md section 1); this module serves :mod:`cranes.cli` only.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .scenario import DOF_NAMES
+
+__all__ = ["standard_plots"]
+
+
+def _figure(rows, cols=1, height=2.2):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(rows, cols, figsize=(8, max(2.5, height * rows)), sharex=True, squeeze=False)
+    return plt, fig, axes
+
+
+def _save(plt, fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def standard_plots(results, directory) -> list:
+    """Write ``motions.png``, ``line_tensions.png`` and (with wires) ``wire_tensions.png``; their paths."""
+    d = Path(directory)
+    t = results.time
+    files = []
+    plt, fig, axes = _figure(6)
+    for j, dof in enumerate(DOF_NAMES):
+        ax = axes[j, 0]
+        for i, name in enumerate(results.body_names):
+            y = results.motion[i, :, j]
+            ax.plot(t, y if j < 3 else np.degrees(y), label=name)
+        ax.set_ylabel(f"{dof} ({'m' if j < 3 else 'deg'})")
+        ax.grid(True, alpha=0.3)
+    axes[0, 0].legend(fontsize="small", ncol=min(3, len(results.body_names)))
+    axes[-1, 0].set_xlabel("time (s)")
+    fig.suptitle("body motions from the nominal pose")
+    files.append(_save(plt, fig, d / "motions.png"))
+    if results.line_names:
+        plt, fig, axes = _figure(1, height=4.0)
+        ax = axes[0, 0]
+        for i, name in enumerate(results.line_names):
+            ax.plot(t, results.fairlead_tension[i], label=name)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("fairlead tension (N)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small", ncol=max(1, math.ceil(len(results.line_names) / 8)))
+        ax.set_title("mooring line tensions")
+        files.append(_save(plt, fig, d / "line_tensions.png"))
+    if results.wire_names:
+        plt, fig, axes = _figure(1, height=4.0)
+        ax = axes[0, 0]
+        for i, name in enumerate(results.wire_names):
+            ax.plot(t, results.wire_tension[i], label=name)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("wire tension (N)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small")
+        ax.set_title("hoisting wire tensions")
+        files.append(_save(plt, fig, d / "wire_tensions.png"))
+    return files

@@ -1,0 +1,307 @@
+"""The ``cranesim`` command line.
+
+::
+
+    cranesim run SCENARIO --out DIR [--t-end S] [--dt S] [--quiet]
+    cranesim static SCENARIO
+    cranesim report --out DIR [--quick]
+
+``SCENARIO`` is a scenario file (``docs/scenario_format.md``) or the name of a shipped one
+(``moored_1200``, ``moored_2000``, ``uprighting``: the files in ``validation/data/scenarios``).
+
+``run`` finds the static equilibrium, applies the file's ``[[simulation.displacements]]``,
+integrates to ``t_end`` and writes into DIR: ``motions.csv``, ``lines.csv``, ``wires.csv``,
+``results.npz``, the plots ``motions.png``, ``line_tensions.png``, ``wire_tensions.png`` (as the
+file's ``[outputs]`` select), and ``scenario.toml`` (what was run). ``static`` prints the
+equilibrium's line and wire tensions. ``report`` runs the validation report
+(``python -m validation report``).
+
+Exit status: 0 on success; 2 for bad input (a scenario file's problems are printed one per line);
+1 when the equilibrium or the simulation fails; 130 when interrupted. Messages go to stderr, tables
+and the list of written files to stdout.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import re
+import sys
+from pathlib import Path
+
+__all__ = ["main", "resolve_scenario"]
+
+_PROG = "cranesim"
+
+
+class _Usage(Exception):
+    """Bad command-line or scenario input: exit status 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):          # one line instead of usage + message
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog=_PROG, description="Moored multi-floating-crane simulator (Bae et al., JMSE 2021, 9, 344).",
+                epilog="SCENARIO is a scenario file (docs/scenario_format.md) or a shipped scenario name: "
+                       + ", ".join(_shipped()) + ". Run 'cranesim COMMAND --help' for a command's options.")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    r = sub.add_parser("run", help="equilibrium, then a time simulation; writes time series and plots",
+                       description="Find the static equilibrium, apply the file's initial displacements, "
+                                   "integrate in time and write CSV/NPZ time series and plots into DIR.")
+    r.add_argument("scenario", metavar="SCENARIO", help="scenario file or shipped scenario name")
+    r.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
+    r.add_argument("--t-end", type=_positive, metavar="S", help="end time, s (default: the file's [simulation] t_end)")
+    r.add_argument("--dt", type=_positive, metavar="S", help="time step, s (default: the file's [simulation] dt)")
+    r.add_argument("--quiet", action="store_true", help="no progress display or messages on stderr")
+    s = sub.add_parser("static", help="static equilibrium and a table of line tensions",
+                       description="Find the static equilibrium and print the line and wire tensions.")
+    s.add_argument("scenario", metavar="SCENARIO", help="scenario file or shipped scenario name")
+    v = sub.add_parser("report", help="the validation report (python -m validation report)",
+                       description="Run every validation study and write DIR/index.html.")
+    v.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
+    v.add_argument("--quick", action="store_true", help="run the short form of each study")
+    return p
+
+
+def _positive(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number of seconds, got {text!r}") from None
+    if not (math.isfinite(v) and v > 0):
+        raise argparse.ArgumentTypeError(f"must be positive and finite, got {text!r}")
+    return v
+
+
+def _examples_dir() -> Path:
+    return Path(__file__).resolve().parents[1] / "validation" / "data" / "scenarios"
+
+
+def _shipped() -> tuple:
+    return tuple(sorted(p.stem for p in _examples_dir().glob("*.toml")))
+
+
+def resolve_scenario(text: str) -> Path:
+    """The scenario file meant by ``text``: an existing path, else a shipped scenario's file."""
+    p = Path(text)
+    if p.is_file():
+        return p
+    shipped = _examples_dir() / f"{text}.toml"
+    if shipped.is_file() and os.sep not in text and not text.endswith(".toml"):
+        return shipped
+    raise _Usage(f"no scenario file {text!r} and no shipped scenario of that name "
+                 f"(shipped: {', '.join(_shipped())})")
+
+
+def _load(text: str):
+    from .scenario_file import load_scenario_document
+
+    return load_scenario_document(resolve_scenario(text))
+
+
+def _say(quiet: bool, text: str) -> None:
+    if not quiet:
+        print(f"{_PROG}: {text}", file=sys.stderr, flush=True)
+
+
+class _ProgressBar:
+    """A progress bar on stderr drawn from :meth:`cranes.Model.simulate`'s progress display.
+
+    ``simulate(progress=True)`` writes ``\\r<name>: t = <t> / <t_end> s, wall <w> s`` to
+    ``sys.stderr``; while active, this object stands in for ``sys.stderr``, turns those updates into
+    a bar and passes any other text through unchanged.
+    """
+
+    _UPDATE = re.compile(r"^\r?(?P<name>.*): t = +(?P<t>[-\d.eE+]+) / (?P<end>[-\d.eE+]+) s, wall +(?P<wall>[\d.]+) s$")
+    WIDTH = 30
+
+    def __init__(self, stream, name: str):
+        self._stream = stream
+        self._name = name
+        self._drawn = False
+
+    def __enter__(self):
+        self._saved = sys.stderr
+        sys.stderr = self
+        return self
+
+    def __exit__(self, *exc):
+        sys.stderr = self._saved
+        return False
+
+    def write(self, text: str) -> int:
+        m = self._UPDATE.match(text)
+        if m is None:
+            if text == "\n" and self._drawn:       # simulate ends its display with a newline
+                return len(text)
+            return self._stream.write(text)
+        t, end, wall = float(m["t"]), float(m["end"]), float(m["wall"])
+        self._draw(t, end, wall)
+        return len(text)
+
+    def _draw(self, t, end, wall):
+        frac = min(max(t / end, 0.0), 1.0) if end > 0 else 1.0
+        n = int(round(frac * self.WIDTH))
+        eta = f", about {wall / frac - wall:.0f} s left" if 0 < frac < 1 and wall > 1 else ""
+        self._stream.write(f"\r{self._name} [{'#' * n}{'.' * (self.WIDTH - n)}] {100 * frac:5.1f} % "
+                           f"t = {t:.2f} / {end:.2f} s, wall {wall:.1f} s{eta}   ")
+        self._stream.flush()
+        self._drawn = True
+        self._last = (t, end, wall)
+
+    def finish(self):
+        if self._drawn:
+            t, end, wall = self._last
+            if t < end:
+                self._draw(end, end, wall)
+            self._stream.write("\n")
+            self._stream.flush()
+
+    def flush(self):
+        self._stream.flush()
+
+    def __getattr__(self, name):                  # isatty, encoding, fileno ... of the real stream
+        return getattr(self._stream, name)
+
+
+def _tension_table(eq, scenario) -> str:
+    barge_of = {ln.name: ln.barge for ln in scenario.lines}
+    rows = [("line", "barge", "fairlead_N", "anchor_N", "fairlead_x_m", "fairlead_y_m", "fairlead_z_m")]
+    for i, name in enumerate(eq.line_names):
+        x, y, z = eq.fairlead_position[i]
+        rows.append((name, barge_of[name], f"{eq.fairlead_tension[i]:.4f}", f"{eq.anchor_tension[i]:.4f}",
+                     f"{x:.4f}", f"{y:.4f}", f"{z:.4f}"))
+    out = [_format(rows)]
+    if eq.wire_names:
+        out.append(_format([("wire", "tension_N")] +
+                           [(n, f"{t:.4f}") for n, t in zip(eq.wire_names, eq.wire_tension)]))
+    rows = [("body", "surge_m", "sway_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg")]
+    for name, m in zip(eq.body_names, eq.motion):
+        if name in {b.name for b in scenario.barges}:
+            rows.append((name, *(f"{v:.5f}" for v in m[:3]), *(f"{math.degrees(v):.4f}" for v in m[3:])))
+    out.append(_format(rows))
+    return "\n\n".join(out)
+
+
+def _format(rows) -> str:
+    widths = [max(len(r[j]) for r in rows) for j in range(len(rows[0]))]
+    fmt = lambda r: "  ".join(c.ljust(w) if j < 2 else c.rjust(w) for j, (c, w) in enumerate(zip(r, widths)))
+    return "\n".join([fmt(rows[0]), "  ".join("-" * w for w in widths)] + [fmt(r) for r in rows[1:]])
+
+
+def _static(args) -> int:
+    from .model import build
+
+    doc = _load(args.scenario)
+    model = build(doc.scenario)
+    eq = model.equilibrium()
+    print(f"{doc.scenario.name}: static equilibrium after {eq.iterations} iterations "
+          f"(last fairlead change {eq.residual:.2e} m)\n")
+    print(_tension_table(eq, doc.scenario))
+    return 0
+
+
+def _run(args) -> int:
+    from .model import build
+    from .scenario_file import dump_scenario_file
+
+    doc = _load(args.scenario)
+    t_end = args.t_end if args.t_end is not None else doc.run.t_end
+    dt = args.dt if args.dt is not None else doc.run.dt
+    if t_end is None or dt is None:
+        missing = "--t-end" if t_end is None else "--dt"
+        raise _Usage(f"{doc.path} gives no [simulation] {missing.lstrip('-').replace('-', '_')}: give {missing}")
+    if dt > t_end:
+        raise _Usage(f"the time step dt = {dt!r} s exceeds t_end = {t_end!r} s")
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise _Usage(f"cannot use --out {args.out!r}: {exc.strerror or exc}") from None
+    scenario = doc.scenario
+    model = build(scenario)
+    _say(args.quiet, f"{scenario.name}: equilibrium ...")
+    eq = model.equilibrium()
+    _say(args.quiet, f"{scenario.name}: equilibrium after {eq.iterations} iterations; fairlead tensions "
+         + ", ".join(f"{n} {t:.3f} N" for n, t in zip(eq.line_names, eq.fairlead_tension)))
+    for d in doc.run.displacements:
+        model.displace(d.barge, surge=d.surge, sway=d.sway, heave=d.heave, roll=d.roll, pitch=d.pitch, yaw=d.yaw)
+        _say(args.quiet, f"{scenario.name}: displaced {d.barge} by surge {d.surge} m, sway {d.sway} m, heave "
+             f"{d.heave} m, roll {math.degrees(d.roll):.4g} deg, pitch {math.degrees(d.pitch):.4g} deg, yaw "
+             f"{math.degrees(d.yaw):.4g} deg")
+    _say(args.quiet, f"{scenario.name}: simulating {t_end} s with dt = {dt} s ...")
+    if args.quiet:
+        res = model.simulate(t_end, dt)
+    else:
+        with _ProgressBar(sys.stderr, scenario.name) as bar:
+            res = model.simulate(t_end, dt, progress=True)
+        bar.finish()
+    _say(args.quiet, f"{scenario.name}: done in {res.wall_seconds:.1f} s wall ({res.real_time_factor:.2f}x real "
+         f"time; line solves {res.line_solve_seconds:.1f} s)")
+    files = [dump_scenario_file(scenario, out / "scenario.toml", run=doc.run, outputs=doc.outputs,
+                                header=f"the scenario run by cranesim (from {doc.path}), with t_end = {t_end} s, "
+                                       f"dt = {dt} s")]
+    if doc.outputs.csv:
+        files += res.to_csv(out)
+    if doc.outputs.npz:
+        files.append(res.to_npz(out / "results.npz"))
+    if doc.outputs.plots:
+        from ._cli_plots import standard_plots
+
+        files += standard_plots(res, out)
+    for f in files:
+        print(f)
+    return 0
+
+
+def _report(args) -> int:
+    from validation.__main__ import main as validation_main     # the validation package's own CLI
+
+    return validation_main(["report", "--out", args.out] + (["--quick"] if args.quick else []))
+
+
+def main(argv=None) -> int:
+    """Run the command line with ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    os.environ.setdefault("PYTHONBREAKPOINT", "0")    # MoorPy 1.3 has bare breakpoint() calls
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as exc:                         # --help (0) or a usage error (2)
+        return int(exc.code or 0)
+    from .errors import CraneInputError, EquilibriumError, SimulationError
+    from .scenario_file import ScenarioFileError
+    import mooring
+
+    command = {"run": _run, "static": _static, "report": _report}[args.command]
+    try:
+        return command(args)
+    except ScenarioFileError as exc:
+        print(f"{_PROG}: error: {len(exc.problems)} problem{'s' if len(exc.problems) != 1 else ''} in "
+              f"scenario file {exc.path}", file=sys.stderr)
+        for p in exc.problems:
+            print(p, file=sys.stderr)
+        return 2
+    except (_Usage, CraneInputError, mooring.MooringInputError) as exc:
+        print(f"{_PROG}: error: {_one_line(exc)}", file=sys.stderr)
+        return 2
+    except (EquilibriumError, SimulationError, mooring.ConvergenceError) as exc:
+        print(f"\n{_PROG}: failed: {_one_line(exc)}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"\n{_PROG}: interrupted", file=sys.stderr)
+        return 130
+    except OSError as exc:
+        print(f"{_PROG}: error: {exc}", file=sys.stderr)
+        return 1
+
+
+def _one_line(exc) -> str:
+    return " ".join(str(exc).split())
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,897 @@
+"""Scenario files: a moored multi-crane scenario described in one TOML file.
+
+:func:`load_scenario_file` reads a file into a :class:`cranes.Scenario`;
+:func:`load_scenario_document` also returns the run and output settings (``[simulation]``,
+``[outputs]``) that the command line uses; :func:`dump_scenario_file` writes a scenario back.
+The full reference, with a complete example, is ``docs/scenario_format.md``.
+
+Format (TOML; SI units: m, kg, s, N; angles in radians unless the key ends in ``_deg``)
+--------------------------------------------------------------------------------------
+
+Top level: ``format_version = 1`` (optional) and the tables below. Unknown keys anywhere are
+errors (a typo must not silently fall back to a default).
+
+``[scenario]``            ``name`` (required), ``description``.
+``[environment]``         ``water_density`` (kg/m^3, default 1000), ``gravity`` (m/s^2, default 9.81).
+``[seabed]``              ``depth`` (m, required in the table), ``friction`` (default 0),
+                          ``penetration`` (m, optional), ``damping_ratio`` (default 0.1). Applies to
+                          every catenary line; without it catenary lines hang free.
+``[line_types.NAME]``     ``ea`` (N; ``inf`` for inextensible) with ``mass_per_length`` (kg/m in air)
+                          and ``diameter`` (volume-equivalent, m, default 0), or ``submerged_weight``
+                          (N/m) instead of the mass; or ``catalogue = {kind, diameter, grade}``
+                          (:func:`mooring.catalogue.line_type`, nominal diameter in m).
+``[[barges]]``            ``name``, ``position = [x, y]`` (m), ``heading`` or ``heading_deg``;
+  ``[barges.hull]``       the fields of :class:`cranes.Hull` (``length``, ``breadth``, ``depth``,
+                          ``draft``, ``displacement``, ``waterplane_area``, ``gm_transverse``, ``kg``,
+                          ``radii_of_gyration``; optional ``damping_ratio``, ``kb``,
+                          ``waterplane_inertia_longitudinal``, ``added_mass``);
+  ``[[barges.members]]``  ``name``, ``mass``, ``length``, ``foot = [x, y, z]`` (hull frame),
+                          ``radius`` (default 0.02), ``angle`` or ``angle_deg`` (elevation from the
+                          hull's +x axis): a number, or a schedule ``{times = [...], values = [...]}``.
+``[[lines]]``             ``name``, ``barge``, ``fairlead = [x, y, z]`` (hull frame: origin on the keel
+                          at midship), ``anchor = [x, y, z]`` (global), ``model = "catenary"`` with
+                          ``type`` (a line_types name), ``length`` (unstretched, m), ``elements``
+                          (default 20); or ``model = "spring"`` with ``stiffness`` (N/m) and either
+                          ``pretension`` (N, at the barge's nominal pose) or ``unstretched_length``
+                          (m). ``outboard = true`` allows a fairlead outside the hull box.
+``[mooring_deck]``        ``file`` (a MoorDyn input file, relative to this file), ``barge`` (the
+                          vessel points become fairleads on it; optional with one barge),
+                          ``vessel_origin`` (hull-frame position of the deck's vessel reference
+                          point, default ``[0, 0, draft]``: midship on the waterline),
+                          ``name_prefix`` (default "line"), ``outboard``. ``mooring_deck = "file"``
+                          is short for ``{file = "file"}``. Fixed points become anchors.
+``[tower]``               ``name``, ``base`` (global), ``azimuth``/``azimuth_deg``,
+                          ``elevation``/``elevation_deg``, ``length``, ``mass``, ``radius`` (0.05).
+``[[wires]]``             ``name``, ``barge``, ``member``, ``tower_point`` (m from the tower base),
+                          ``axial_stiffness`` (N), ``damping`` (N s/m), ``initial_tension`` (N),
+                          ``length_change`` (m; number or schedule, default 0).
+``[solver]``              the fields of :class:`cranes.SolverSettings`.
+``[simulation]``          ``t_end``, ``dt`` (s; optional, the command line may give them) and
+                          ``[[simulation.displacements]]`` (``barge``, ``surge``, ``sway``, ``heave``
+                          in m, ``roll``/``pitch``/``yaw`` in rad or ``*_deg``): a free-decay start.
+``[outputs]``             ``csv``, ``npz``, ``plots`` (booleans, default true).
+
+A schedule's ``times`` (s) must increase strictly; a ``*_deg`` key's schedule values are in degrees.
+
+Checking
+--------
+Loading checks the whole file before building anything and raises one :class:`ScenarioFileError`
+listing every problem found, each naming the file, the key path (array indices 0-based, e.g.
+``lines[2].length``) and the bad value: unknown and missing keys, wrong types, non-physical values
+(negative masses or lengths, a fairlead outside its barge's hull box, an anchor above the water or
+below the seabed, an inextensible line shorter than its anchor-fairlead distance), schedules not
+monotone in time, references to barges, members, line types or a tower that do not exist.
+"""
+from __future__ import annotations
+
+import difflib
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+try:
+    import tomllib
+except ImportError:          # Python 3.10: the tomli backport (same API)
+    import tomli as tomllib
+
+import numpy as np
+
+import mooring
+from mooring import catalogue
+
+from .errors import CraneInputError
+from .schedule import Schedule
+from .scenario import Barge, Hull, Member, MooringLine, Scenario, SolverSettings, Tower, Wire
+
+__all__ = ["ScenarioFileError", "Problem", "Displacement", "RunSettings", "OutputSettings", "ScenarioDocument",
+           "load_scenario_file", "load_scenario_document", "dump_scenario_file", "FORMAT_VERSION",
+           "fairlead_inside_hull"]
+
+FORMAT_VERSION = 1
+HULL_BOX_TOLERANCE = 1e-6
+"""m: how far a fairlead (or an anchor, from the seabed) may stray before it counts as outside."""
+
+_MISSING = object()
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One problem of a scenario file: where (file, key path), what, and the offending value."""
+
+    file: str
+    key: str
+    message: str
+    value: object = _MISSING
+
+    def __str__(self) -> str:
+        where = f"{self.file}: {self.key}" if self.key else self.file
+        got = "" if self.value is _MISSING else f" (got {self.value!r})"
+        return f"{where}: {self.message}{got}"
+
+
+class ScenarioFileError(CraneInputError):
+    """A scenario file with problems; :attr:`problems` lists every one of them.
+
+    Attributes
+    ----------
+    path : str
+    problems : tuple of Problem
+    """
+
+    def __init__(self, path: str, problems):
+        self.path = str(path)
+        self.problems = tuple(problems)
+        n = len(self.problems)
+        lines = [f"{n} problem{'s' if n != 1 else ''} in scenario file {self.path}:"]
+        lines += [f"  {p}" for p in self.problems]
+        super().__init__("\n".join(lines))
+
+
+@dataclass(frozen=True)
+class Displacement:
+    """A rigid displacement of a barge from its equilibrium (free-decay start); m and rad."""
+
+    barge: str
+    surge: float = 0.0
+    sway: float = 0.0
+    heave: float = 0.0
+    roll: float = 0.0
+    pitch: float = 0.0
+    yaw: float = 0.0
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """``[simulation]``: end time and step (s, None when the file gives none), initial displacements."""
+
+    t_end: float | None = None
+    dt: float | None = None
+    displacements: tuple = ()
+
+
+@dataclass(frozen=True)
+class OutputSettings:
+    """``[outputs]``: which result files a run writes."""
+
+    csv: bool = True
+    npz: bool = True
+    plots: bool = True
+
+
+@dataclass(frozen=True)
+class ScenarioDocument:
+    """Everything a scenario file holds: the scenario plus the run and output settings."""
+
+    path: str
+    scenario: Scenario
+    run: RunSettings = field(default_factory=RunSettings)
+    outputs: OutputSettings = field(default_factory=OutputSettings)
+
+
+# ----------------------------------------------------------------------------- checking helpers
+
+class _Checker:
+    """Collects problems while reading values out of the parsed TOML tables."""
+
+    def __init__(self, file: str):
+        self.file = file
+        self.problems: list[Problem] = []
+
+    def add(self, key, message, value=_MISSING):
+        self.problems.append(Problem(self.file, key, message, value))
+        return None
+
+    def keys(self, table, path, allowed, required=()):
+        """Report unknown and missing keys; False when ``table`` is not a table."""
+        if not isinstance(table, dict):
+            self.add(path, "must be a table", table)
+            return False
+        for k in table:
+            if k not in allowed:
+                close = difflib.get_close_matches(k, list(allowed), n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else f"; allowed: {', '.join(sorted(allowed))}"
+                self.add(_join(path, k), f"unknown key{hint}", table[k])
+        for k in required:
+            if k not in table:
+                self.add(_join(path, k), "missing (required)")
+        return True
+
+    def number(self, table, key, path, *, default=_MISSING, positive=False, nonnegative=False, allow_inf=False):
+        p = _join(path, key)
+        if key not in table:
+            return None if default is _MISSING else default   # missing keys are reported by keys()
+        v = table[key]
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            return self.add(p, "must be a number", v)
+        v = float(v)
+        if math.isnan(v) or (math.isinf(v) and not allow_inf):
+            return self.add(p, "must be finite", v)
+        if positive and not v > 0:
+            return self.add(p, "must be positive", v)
+        if nonnegative and v < 0:
+            return self.add(p, "must be non-negative", v)
+        return v
+
+    def integer(self, table, key, path, *, default=_MISSING, positive=False):
+        p = _join(path, key)
+        if key not in table:
+            return None if default is _MISSING else default
+        v = table[key]
+        if isinstance(v, bool) or not isinstance(v, int):
+            return self.add(p, "must be an integer", v)
+        if positive and v < 1:
+            return self.add(p, "must be a positive integer", v)
+        return v
+
+    def string(self, table, key, path, *, default=_MISSING, choices=None, allow_empty=False):
+        p = _join(path, key)
+        if key not in table:
+            return None if default is _MISSING else default
+        v = table[key]
+        if not isinstance(v, str):
+            return self.add(p, "must be a string", v)
+        if choices is not None and v not in choices:
+            return self.add(p, f"must be one of {', '.join(repr(c) for c in choices)}", v)
+        if choices is None and not allow_empty and not v.strip():
+            return self.add(p, "must not be empty", v)
+        return v
+
+    def boolean(self, table, key, path, *, default=_MISSING):
+        if key not in table:
+            return None if default is _MISSING else default
+        v = table[key]
+        if not isinstance(v, bool):
+            return self.add(_join(path, key), "must be true or false", v)
+        return v
+
+    def vector(self, table, key, path, size, *, default=_MISSING, positive=False, nonnegative=False):
+        p = _join(path, key)
+        if key not in table:
+            return None if default is _MISSING else default
+        v = table[key]
+        if not isinstance(v, list) or len(v) != size or \
+                any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in v):
+            return self.add(p, f"must be a list of {size} numbers", v)
+        if not all(math.isfinite(x) for x in v):
+            return self.add(p, "must be finite", v)
+        if positive and not all(x > 0 for x in v):
+            return self.add(p, "must be positive", v)
+        if nonnegative and not all(x >= 0 for x in v):
+            return self.add(p, "must be non-negative", v)
+        return tuple(float(x) for x in v)
+
+    def tables(self, doc, key, path=""):
+        """An array of tables (``[[key]]``) as a list of (path, table) pairs."""
+        if key not in doc:
+            return []
+        v = doc[key]
+        if not isinstance(v, list) or not all(isinstance(t, dict) for t in v):
+            self.add(_join(path, key), "must be an array of tables ([[...]])", v)
+            return []
+        return [(f"{_join(path, key)}[{i}]", t) for i, t in enumerate(v)]
+
+    def either(self, table, path, names):
+        """Exactly one of ``names`` present; returns the one present (None and a problem otherwise)."""
+        present = [n for n in names if n in table]
+        if len(present) == 1:
+            return present[0]
+        if not present:
+            return self.add(_join(path, names[0]), f"missing (give one of {', '.join(names)})")
+        return self.add(_join(path, present[1]), f"give only one of {', '.join(present)}", table[present[1]])
+
+    def angle(self, table, path, name, *, required=True):
+        """``name`` in rad or ``name_deg`` in degrees, as radians."""
+        key = self.either(table, path, (name, f"{name}_deg")) if required or name in table or \
+            f"{name}_deg" in table else None
+        if key is None:
+            return None if required else 0.0
+        v = self.number(table, key, path)
+        if v is None:
+            return None
+        return math.radians(v) if key.endswith("_deg") else v
+
+    def schedule(self, table, path, name, *, default=_MISSING):
+        """A number (constant) or ``{times, values}`` under ``name`` (radians) or ``name_deg``."""
+        keys = [k for k in (name, f"{name}_deg") if k in table]
+        if not keys:
+            if default is _MISSING:
+                return self.add(_join(path, name), f"missing (give {name} or {name}_deg)")
+            return default
+        if len(keys) > 1:
+            return self.add(_join(path, keys[1]), f"give only one of {name}, {name}_deg", table[keys[1]])
+        key = keys[0]
+        p = _join(path, key)
+        conv = math.radians if key.endswith("_deg") else float
+        v = table[key]
+        if isinstance(v, (int, float)) and not isinstance(v, bool):
+            if not math.isfinite(v):
+                return self.add(p, "must be finite", v)
+            return Schedule.constant(conv(v))
+        if not isinstance(v, dict):
+            return self.add(p, "must be a number or a table {times = [...], values = [...]}", v)
+        if not self.keys(v, p, ("times", "values"), ("times", "values")):
+            return None
+        lists = []
+        for k in ("times", "values"):
+            x = v.get(k)
+            if x is None:
+                return None
+            if not isinstance(x, list) or not x or \
+                    any(isinstance(e, bool) or not isinstance(e, (int, float)) for e in x):
+                self.add(f"{p}.{k}", "must be a non-empty list of numbers", x)
+                return None
+            if not all(math.isfinite(e) for e in x):
+                self.add(f"{p}.{k}", "must be finite", x)
+                return None
+            lists.append([float(e) for e in x])
+        times, values = lists
+        ok = True
+        if len(times) != len(values):
+            self.add(f"{p}.values", f"must have as many entries as times ({len(times)})", v["values"])
+            ok = False
+        for i in range(1, len(times)):
+            if not times[i] > times[i - 1]:
+                self.add(f"{p}.times[{i}]", f"times must increase strictly (times[{i - 1}] = "
+                         f"{times[i - 1]!r})", times[i])
+                ok = False
+        if not ok:
+            return None
+        return Schedule(tuple(times), tuple(conv(x) for x in values))
+
+
+def _join(path, key):
+    return f"{path}.{key}" if path else key
+
+
+def _attempt(c: _Checker, path, build):
+    """Call ``build()``; a domain error becomes a problem at ``path``."""
+    try:
+        return build()
+    except (CraneInputError, mooring.MooringInputError) as exc:
+        return c.add(path, str(exc))
+
+
+# ----------------------------------------------------------------------------- the schema
+
+_TOP = ("format_version", "scenario", "environment", "seabed", "line_types", "barges", "lines", "mooring_deck",
+        "tower", "wires", "solver", "simulation", "outputs")
+_HULL_REQUIRED = ("length", "breadth", "depth", "draft", "displacement", "waterplane_area", "gm_transverse", "kg",
+                  "radii_of_gyration")
+_HULL_OPTIONAL = ("damping_ratio", "kb", "waterplane_inertia_longitudinal", "added_mass")
+_LINE_COMMON = ("name", "barge", "fairlead", "anchor", "model", "outboard")
+_LINE_MODEL_KEYS = {"catenary": ("type", "length", "elements"),
+                    "spring": ("stiffness", "pretension", "unstretched_length")}
+_DOFS = ("surge", "sway", "heave")
+_ROTS = ("roll", "pitch", "yaw")
+
+
+def _environment(c, doc):
+    t = doc.get("environment", {})
+    if not c.keys(t, "environment", ("water_density", "gravity")):
+        return 1000.0, 9.81
+    rho = c.number(t, "water_density", "environment", default=1000.0, positive=True)
+    g = c.number(t, "gravity", "environment", default=9.81, positive=True)
+    return rho or 1000.0, g or 9.81
+
+
+def _seabed(c, doc):
+    if "seabed" not in doc:
+        return None
+    t = doc["seabed"]
+    if not c.keys(t, "seabed", ("depth", "friction", "penetration", "damping_ratio"), ("depth",)):
+        return None
+    depth = c.number(t, "depth", "seabed", positive=True)
+    friction = c.number(t, "friction", "seabed", default=0.0, nonnegative=True)
+    pen = c.number(t, "penetration", "seabed", default=None, positive=True)
+    zeta = c.number(t, "damping_ratio", "seabed", default=0.1, nonnegative=True)
+    if None in (depth, friction, zeta) or ("penetration" in t and pen is None):
+        return None
+    return _attempt(c, "seabed", lambda: mooring.Seabed(depth=depth, friction=friction, penetration=pen,
+                                                        damping_ratio=zeta))
+
+
+def _line_type(c, t, path, rho):
+    if not isinstance(t, dict):
+        return c.add(path, "must be a table", t)
+    if "catalogue" in t:
+        if not c.keys(t, path, ("catalogue",)):
+            return None
+        cat, cp = t["catalogue"], f"{path}.catalogue"
+        if not c.keys(cat, cp, ("kind", "diameter", "grade"), ("kind", "diameter")):
+            return None
+        kind = c.string(cat, "kind", cp)
+        d = c.number(cat, "diameter", cp, positive=True)
+        grade = c.string(cat, "grade", cp, default=None)
+        if kind is None or d is None or ("grade" in cat and grade is None):
+            return None
+        lt = _attempt(c, cp, lambda: catalogue.line_type(kind, d, grade=grade))
+    else:
+        if not c.keys(t, path, ("ea", "mass_per_length", "diameter", "submerged_weight"), ("ea",)):
+            return None
+        ea = c.number(t, "ea", path, positive=True, allow_inf=True)
+        weight_key = c.either(t, path, ("mass_per_length", "submerged_weight"))
+        w = c.number(t, weight_key, path, positive=True) if weight_key else None
+        d = c.number(t, "diameter", path, default=0.0, nonnegative=True)
+        if None in (ea, w, d):
+            return None
+        lt = _attempt(c, path, lambda: mooring.LineType(ea=ea, diameter=d, **{weight_key: w}))
+    if lt is not None and _attempt(c, path, lambda: lt.weight_in_water(rho)) is None:
+        return None
+    return lt
+
+
+def _hull(c, t, path):
+    if not c.keys(t, path, _HULL_REQUIRED + _HULL_OPTIONAL, _HULL_REQUIRED):
+        return None
+    vals = {}
+    for k in ("length", "breadth", "depth", "draft", "displacement", "waterplane_area", "gm_transverse"):
+        vals[k] = c.number(t, k, path, positive=True)
+    vals["kg"] = c.number(t, "kg", path)
+    vals["radii_of_gyration"] = c.vector(t, "radii_of_gyration", path, 3, positive=True)
+    for k in ("kb", "waterplane_inertia_longitudinal"):
+        if k in t:
+            vals[k] = c.number(t, k, path, positive=True)
+    for k in ("damping_ratio", "added_mass"):
+        if k in t:
+            vals[k] = c.vector(t, k, path, 6, nonnegative=True)
+    if any(v is None for v in vals.values()):
+        return None
+    ok = True
+    if not vals["draft"] < vals["depth"]:
+        ok = c.add(f"{path}.draft", f"must be less than the hull depth ({vals['depth']!r} m)", vals["draft"])
+    if "kb" in vals and not vals["kb"] < vals["draft"]:
+        ok = c.add(f"{path}.kb", f"must lie below the waterline (draft {vals['draft']!r} m)", vals["kb"])
+    if ok is None:
+        return None
+    return _attempt(c, path, lambda: Hull(**vals))
+
+
+def _member(c, t, path):
+    if not c.keys(t, path, ("name", "mass", "length", "foot", "radius", "angle", "angle_deg"),
+                  ("name", "mass", "length", "foot")):
+        return None
+    name = c.string(t, "name", path)
+    mass = c.number(t, "mass", path, positive=True)
+    length = c.number(t, "length", path, positive=True)
+    foot = c.vector(t, "foot", path, 3)
+    radius = c.number(t, "radius", path, default=0.02, positive=True)
+    angle = c.schedule(t, path, "angle")
+    if None in (name, mass, length, foot, radius, angle):
+        return None
+    return _attempt(c, path, lambda: Member(name, mass, length, foot, angle, radius))
+
+
+@dataclass(frozen=True)
+class _BargeParts:
+    """What could be read of a barge (None where its entry had problems), for the checks of lines and wires."""
+
+    name: str
+    hull: Hull | None
+    position: tuple | None
+    heading: float | None
+    members: tuple
+
+    @property
+    def placed(self) -> bool:
+        return None not in (self.hull, self.position, self.heading)
+
+
+def _barge(c, t, path, rho):
+    """(Barge or None, _BargeParts or None) of one ``[[barges]]`` entry."""
+    if not c.keys(t, path, ("name", "position", "heading", "heading_deg", "hull", "members"),
+                  ("name", "position", "hull")):
+        return None, None
+    name = c.string(t, "name", path)
+    position = c.vector(t, "position", path, 2)
+    heading = c.angle(t, path, "heading", required=False)
+    hull = _hull(c, t["hull"], f"{path}.hull") if "hull" in t else None
+    member_tables = c.tables(t, "members", path)
+    members = [_member(c, mt, mp) for mp, mt in member_tables]
+    member_names = tuple(mt["name"] for _, mt in member_tables if isinstance(mt.get("name"), str))
+    parts = _BargeParts(name, hull, position, heading, member_names) if name is not None else None
+    for i, n in enumerate(member_names):
+        if n in member_names[:i]:
+            c.add(f"{path}.members[{i}].name", "duplicate member name", n)
+            return None, parts
+    if hull is not None and None not in members:
+        m_total = rho * hull.displacement
+        m_members = sum(m.mass for m in members)
+        if not m_members < m_total:
+            c.add(f"{path}.members", f"the members weigh {m_members!r} kg, not less than the vessel mass "
+                  f"water_density x displacement = {m_total!r} kg", [m.mass for m in members])
+            return None, parts
+    if None in (name, position, heading, hull) or None in members:
+        return None, parts
+    return _attempt(c, path, lambda: Barge(name, hull, position, heading, tuple(members))), parts
+
+
+def _unknown_barge(c, key, name, ctx):
+    c.add(key, f"no barge of that name (barges: {', '.join(ctx['parts']) or 'none'})", name)
+
+
+def fairlead_inside_hull(hull: Hull, local, tolerance: float = HULL_BOX_TOLERANCE) -> bool:
+    """Whether a hull-frame point lies in the hull's box |x| <= L/2, |y| <= B/2, 0 <= z <= depth."""
+    x, y, z = local
+    return (abs(x) <= hull.length / 2 + tolerance and abs(y) <= hull.breadth / 2 + tolerance
+            and -tolerance <= z <= hull.depth + tolerance)
+
+
+def _nominal_fairlead(barge: Barge, local) -> np.ndarray:
+    """Global fairlead position with the barge at its nominal pose (level, at its draft), m."""
+    ch, sh = math.cos(barge.heading), math.sin(barge.heading)
+    x, y, z = local
+    return np.array([barge.position[0] + ch * x - sh * y, barge.position[1] + sh * x + ch * y,
+                     z - barge.hull.draft])
+
+
+def _line(c, t, path, ctx):
+    """One ``[[lines]]`` entry (or an imported deck line) -> MooringLine, or None with problems."""
+    model = t.get("model") if isinstance(t, dict) else None
+    extra = _LINE_MODEL_KEYS.get(model if isinstance(model, str) else None) or tuple(k for ks in _LINE_MODEL_KEYS.values() for k in ks)
+    if not c.keys(t, path, _LINE_COMMON + extra, ("name", "barge", "fairlead", "anchor", "model")):
+        return None
+    name = c.string(t, "name", path)
+    model = c.string(t, "model", path, choices=tuple(_LINE_MODEL_KEYS))
+    barge_name = c.string(t, "barge", path)
+    fl = c.vector(t, "fairlead", path, 3)
+    anchor = c.vector(t, "anchor", path, 3)
+    outboard = c.boolean(t, "outboard", path, default=False)
+    barge = ctx["barges"].get(barge_name)
+    parts = ctx["parts"].get(barge_name)
+    if barge_name is not None and parts is None:
+        _unknown_barge(c, f"{path}.barge", barge_name, ctx)
+    ok = None not in (name, model, fl, anchor, outboard) and barge is not None
+    seabed = ctx["seabed"]
+    if anchor is not None:
+        if anchor[2] > 0.0:
+            c.add(f"{path}.anchor", "lies above the water (z > 0; the still-water level is z = 0)", list(anchor))
+            ok = False
+        elif seabed is not None and anchor[2] < -seabed.depth - HULL_BOX_TOLERANCE:
+            c.add(f"{path}.anchor", f"lies below the seabed (z = {-seabed.depth!r} m)", list(anchor))
+            ok = False
+    glob = _nominal_fairlead(parts, fl) if parts is not None and parts.placed and fl is not None else None
+    if parts is not None and parts.hull is not None and fl is not None:
+        if not outboard and not fairlead_inside_hull(parts.hull, fl):
+            h = parts.hull
+            c.add(f"{path}.fairlead", f"lies outside the hull box of barge {parts.name!r} (|x| <= {h.length / 2!r},"
+                  f" |y| <= {h.breadth / 2!r}, 0 <= z <= {h.depth!r} m; set outboard = true if intended)", list(fl))
+            ok = False
+        if glob is not None and seabed is not None and glob[2] < -seabed.depth:
+            c.add(f"{path}.fairlead", f"lies below the seabed at the barge's nominal pose (z = {glob[2]!r} m)",
+                  list(fl))
+            ok = False
+    if model == "spring":
+        k = c.number(t, "stiffness", path, positive=True)
+        if "stiffness" not in t:
+            c.add(f"{path}.stiffness", "missing (required for model = 'spring')")
+        which = c.either(t, path, ("pretension", "unstretched_length"))
+        size = c.number(t, which, path, nonnegative=(which == "pretension"),
+                        positive=(which == "unstretched_length")) if which else None
+        if not ok or k is None or size is None:
+            return None
+        if which == "pretension":
+            line = _attempt(c, f"{path}.pretension",
+                            lambda: mooring.SpringLine.from_pretension(k, size, anchor, _nominal_fairlead(barge, fl)))
+        else:
+            line = _attempt(c, f"{path}.unstretched_length", lambda: mooring.SpringLine(k, size))
+    elif model == "catenary":
+        type_name = c.string(t, "type", path)
+        if "type" not in t:
+            c.add(f"{path}.type", "missing (required for model = 'catenary')")
+        if "length" not in t:
+            c.add(f"{path}.length", "missing (required for model = 'catenary')")
+        length = c.number(t, "length", path, positive=True)
+        n_el = c.integer(t, "elements", path, default=20, positive=True)
+        lt = ctx["types"].get(type_name)
+        if type_name is not None and lt is None and type_name not in ctx["bad_types"]:
+            c.add(f"{path}.type", f"no line type of that name (line_types: {', '.join(ctx['types']) or 'none'})",
+                  type_name)
+        if None not in (glob, anchor, lt, length) and math.isinf(lt.ea):
+            chord = float(np.linalg.norm(glob - np.array(anchor)))
+            if not length > chord:
+                return c.add(f"{path}.length", f"an inextensible line (ea = inf) must be longer than its "
+                             f"anchor-fairlead distance at the nominal pose ({chord:.6g} m)", length)
+        if not ok or None in (length, n_el, lt):
+            return None
+        line = _attempt(c, path, lambda: mooring.CatenaryLine(lt, length, n_el, seabed=seabed,
+                                                              water_density=ctx["rho"]))
+    else:
+        return None
+    if line is None:
+        return None
+    return _attempt(c, path, lambda: MooringLine(name, barge.name, fl, anchor, line))
+
+
+def _deck_lines(c, doc, ctx, base_dir):
+    """``[mooring_deck]``: the lines of a MoorDyn deck as ``[[lines]]``-like entries, with their paths."""
+    spec = doc["mooring_deck"]
+    path = "mooring_deck"
+    if isinstance(spec, str):
+        spec = {"file": spec}
+    if not c.keys(spec, path, ("file", "barge", "vessel_origin", "name_prefix", "outboard"), ("file",)):
+        return []
+    fname = c.string(spec, "file", path)
+    barge_name = c.string(spec, "barge", path, default=None)
+    origin = c.vector(spec, "vessel_origin", path, 3, default=None)
+    prefix = c.string(spec, "name_prefix", path, default="line")
+    outboard = c.boolean(spec, "outboard", path, default=False)
+    if barge_name is None and "barge" not in spec:
+        if len(ctx["parts"]) == 1:
+            barge_name = next(iter(ctx["parts"]))
+        else:
+            c.add(f"{path}.barge", "missing (required when the scenario has more than one barge)")
+    if None in (fname, prefix, outboard) or ("vessel_origin" in spec and origin is None):
+        return []
+    barge = ctx["parts"].get(barge_name)
+    if barge is None:
+        if barge_name is not None:
+            _unknown_barge(c, f"{path}.barge", barge_name, ctx)
+        return []
+    deck_path = Path(fname) if os.path.isabs(fname) else base_dir / fname
+    try:
+        deck = mooring.read_moordyn(deck_path)
+    except mooring.MooringInputError as exc:
+        c.add(f"{path}.file", str(exc), fname)
+        return []
+    except OSError as exc:
+        c.add(f"{path}.file", f"cannot read the MoorDyn file: {exc.strerror or exc}", fname)
+        return []
+    if origin is None:
+        if barge.hull is None:
+            return []
+        origin = (0.0, 0.0, barge.hull.draft)
+    if ctx["seabed"] is None and deck.water_depth is not None:
+        ctx["seabed"] = _attempt(c, f"{path}.file", lambda: mooring.Seabed(depth=deck.water_depth))
+    for tname, lt in deck.line_types.items():
+        ctx["types"][f"moordyn:{tname}"] = lt
+    out = []
+    for i, ln in enumerate(deck.lines):
+        lp = f"{path}.lines[{i}] ({deck.path}:{ln.line_number}, line ID {ln.id})"
+        a, b = deck.point(ln.end_a), deck.point(ln.end_b)
+        if a.attachment == b.attachment:
+            c.add(lp, f"needs one fixed and one vessel end, both ends are {a.attachment!r} points",
+                  [ln.end_a, ln.end_b])
+            continue
+        anchor, vessel = (a, b) if a.attachment == "fixed" else (b, a)
+        local = [float(o + p) for o, p in zip(origin, vessel.position)]
+        entry = {"name": f"{prefix}{ln.id}", "barge": barge.name, "fairlead": local,
+                 "anchor": [float(x) for x in anchor.position], "model": "catenary",
+                 "type": f"moordyn:{ln.line_type}", "length": float(ln.length), "elements": int(ln.n_segments),
+                 "outboard": outboard}
+        out.append((lp, entry))
+    return out
+
+
+def _tower(c, doc):
+    if "tower" not in doc:
+        return None, False
+    t, path = doc["tower"], "tower"
+    if not c.keys(t, path, ("name", "base", "azimuth", "azimuth_deg", "elevation", "elevation_deg", "length",
+                            "mass", "radius"), ("name", "base", "length", "mass")):
+        return None, True
+    name = c.string(t, "name", path)
+    base = c.vector(t, "base", path, 3)
+    az = c.angle(t, path, "azimuth")
+    el = c.angle(t, path, "elevation")
+    vals = [c.number(t, k, path, positive=True) for k in ("length", "mass")]
+    radius = c.number(t, "radius", path, default=0.05, positive=True)
+    if None in (name, base, az, el, radius) or None in vals:
+        return None, True
+    return _attempt(c, path, lambda: Tower(name, base, az, el, vals[0], vals[1], radius)), True
+
+
+def _wire(c, t, path, ctx, tower, tower_given):
+    if not c.keys(t, path, ("name", "barge", "member", "tower_point", "axial_stiffness", "damping",
+                            "initial_tension", "length_change"),
+                  ("name", "barge", "member", "tower_point", "axial_stiffness", "damping", "initial_tension")):
+        return None
+    name = c.string(t, "name", path)
+    barge_name = c.string(t, "barge", path)
+    member = c.string(t, "member", path)
+    point = c.number(t, "tower_point", path, nonnegative=True)
+    ea = c.number(t, "axial_stiffness", path, positive=True)
+    damping = c.number(t, "damping", path, nonnegative=True)
+    t0 = c.number(t, "initial_tension", path, nonnegative=True)
+    sched = c.schedule(t, path, "length_change", default=Schedule.constant(0.0))
+    if "length_change_deg" in t:
+        c.add(f"{path}.length_change_deg", "a length change is in m, not degrees", t["length_change_deg"])
+        sched = None
+    ok = None not in (name, point, ea, damping, t0, sched)
+    barge = ctx["barges"].get(barge_name)
+    parts = ctx["parts"].get(barge_name)
+    if barge_name is not None and parts is None:
+        ok = _unknown_barge(c, f"{path}.barge", barge_name, ctx)
+    elif parts is not None and member is not None and member not in parts.members:
+        ok = c.add(f"{path}.member", f"barge {parts.name!r} has no member of that name (members: "
+                   f"{', '.join(parts.members) or 'none'})", member)
+    if not tower_given:
+        ok = c.add(path, "a wire needs a [tower] table", name)
+    elif tower is not None and point is not None and point > tower.length:
+        ok = c.add(f"{path}.tower_point", f"exceeds the tower length ({tower.length!r} m)", point)
+    if not ok or barge is None or member is None or tower is None:
+        return None
+    return _attempt(c, path, lambda: Wire(name, barge.name, member, point, ea, damping, t0, sched))
+
+
+def _solver(c, doc):
+    t = doc.get("solver", {})
+    path = "solver"
+    if not c.keys(t, path, ("spectral_radius", "newton_tolerance", "record_interval", "shape_interval")):
+        return SolverSettings()
+    d = SolverSettings()
+    r = c.number(t, "spectral_radius", path, default=d.spectral_radius)
+    if r is not None and not 0.0 <= r <= 1.0:
+        r = c.add(f"{path}.spectral_radius", "must be in [0, 1]", r)
+    tol = c.number(t, "newton_tolerance", path, default=d.newton_tolerance, positive=True)
+    rec = c.number(t, "record_interval", path, default=d.record_interval, nonnegative=True)
+    shape = c.number(t, "shape_interval", path, default=d.shape_interval, positive=True)
+    if None in (r, tol, rec, shape):
+        return SolverSettings()
+    return _attempt(c, path, lambda: SolverSettings(r, tol, rec, shape)) or SolverSettings()
+
+
+def _run(c, doc, barges):
+    t = doc.get("simulation", {})
+    path = "simulation"
+    if not c.keys(t, path, ("t_end", "dt", "displacements")):
+        return RunSettings()
+    t_end = c.number(t, "t_end", path, default=None, positive=True)
+    dt = c.number(t, "dt", path, default=None, positive=True)
+    if t_end is not None and dt is not None and dt > t_end:
+        c.add(f"{path}.dt", f"exceeds t_end ({t_end!r} s)", dt)
+    disp = []
+    keys = ("barge",) + _DOFS + _ROTS + tuple(f"{r}_deg" for r in _ROTS)
+    for dp, d in c.tables(t, "displacements", path):
+        if not c.keys(d, dp, keys, ("barge",)):
+            continue
+        b = c.string(d, "barge", dp)
+        if b is not None and b not in barges:
+            c.add(f"{dp}.barge", f"no barge of that name (barges: {', '.join(barges) or 'none'})", b)
+        vals = {k: c.number(d, k, dp, default=0.0) for k in _DOFS}
+        vals.update({r: c.angle(d, dp, r, required=False) for r in _ROTS})
+        if b is not None and None not in vals.values():
+            disp.append(Displacement(b, **vals))
+    return RunSettings(t_end=t_end, dt=dt, displacements=tuple(disp))
+
+
+def _outputs(c, doc):
+    t = doc.get("outputs", {})
+    if not c.keys(t, "outputs", ("csv", "npz", "plots")):
+        return OutputSettings()
+    vals = {k: c.boolean(t, k, "outputs", default=True) for k in ("csv", "npz", "plots")}
+    return OutputSettings(**{k: (True if v is None else v) for k, v in vals.items()})
+
+
+def _unique_names(c, entries):
+    seen = {}
+    for path, name in entries:
+        if name is None:
+            continue
+        if name in seen:
+            c.add(path, f"duplicate name (also {seen[name]}); names of barges, lines, wires and the tower must be "
+                  "unique", name)
+        else:
+            seen[name] = path
+
+
+# ----------------------------------------------------------------------------- entry points
+
+def _parse(path: Path) -> dict:
+    try:
+        with open(path, "rb") as f:
+            return tomllib.load(f)
+    except FileNotFoundError:
+        raise ScenarioFileError(path, [Problem(str(path), "", "file not found")]) from None
+    except OSError as exc:
+        raise ScenarioFileError(path, [Problem(str(path), "", f"cannot read: {exc.strerror or exc}")]) from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioFileError(path, [Problem(str(path), "", f"not valid TOML: {exc}")]) from None
+
+
+def load_scenario_document(path) -> ScenarioDocument:
+    """Read a scenario file with its run and output settings.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The TOML scenario file (format in the module docstring and ``docs/scenario_format.md``).
+
+    Returns
+    -------
+    ScenarioDocument
+
+    Raises
+    ------
+    ScenarioFileError
+        Listing every problem of the file (a :class:`cranes.CraneInputError`).
+    """
+    path = Path(path)
+    file = str(path)
+    doc = _parse(path)
+    c = _Checker(file)
+    c.keys(doc, "", _TOP, ("scenario", "barges"))
+    if "format_version" in doc and doc["format_version"] != FORMAT_VERSION:
+        c.add("format_version", f"this reader knows format_version = {FORMAT_VERSION}", doc["format_version"])
+    meta = doc.get("scenario", {})
+    name, description = None, ""
+    if c.keys(meta, "scenario", ("name", "description"), ("name",) if "scenario" in doc else ()):
+        name = c.string(meta, "name", "scenario")
+        description = c.string(meta, "description", "scenario", default="", allow_empty=True)
+    rho, g = _environment(c, doc)
+    seabed = _seabed(c, doc)
+    types, bad_types = {}, set()
+    lt_table = doc.get("line_types", {})
+    if c.keys(lt_table, "line_types", set(lt_table) if isinstance(lt_table, dict) else ()):
+        for tname, t in lt_table.items():
+            lt = _line_type(c, t, f"line_types.{tname}", rho)
+            if lt is None:
+                bad_types.add(tname)
+            else:
+                types[tname] = lt
+    barges, parts, barge_list = {}, {}, []
+    name_entries = []
+    for bp, bt in c.tables(doc, "barges"):
+        b, bparts = _barge(c, bt, bp, rho)
+        name_entries.append((f"{bp}.name", bt.get("name") if isinstance(bt.get("name"), str) else None))
+        if bparts is not None:
+            parts.setdefault(bparts.name, bparts)
+        if b is not None and b.name not in barges:
+            barges[b.name] = b
+            barge_list.append(b)
+    if "barges" in doc and not barge_list and not c.problems:
+        c.add("barges", "a scenario needs at least one barge", doc["barges"])
+    ctx = {"barges": barges, "parts": parts, "types": types, "bad_types": bad_types,
+           "seabed": seabed, "rho": rho}
+    entries = list(c.tables(doc, "lines"))
+    if "mooring_deck" in doc:
+        entries += _deck_lines(c, doc, ctx, path.parent)
+    lines = []
+    for lp, lt in entries:
+        name_entries.append((f"{lp}.name", lt.get("name") if isinstance(lt.get("name"), str) else None))
+        lines.append(_line(c, lt, lp, ctx))
+    tower, tower_given = _tower(c, doc)
+    if tower_given:
+        name_entries.append(("tower.name", doc["tower"].get("name") if isinstance(doc["tower"], dict) else None))
+    wires = []
+    for wp, wt in c.tables(doc, "wires"):
+        name_entries.append((f"{wp}.name", wt.get("name") if isinstance(wt.get("name"), str) else None))
+        wires.append(_wire(c, wt, wp, ctx, tower, tower_given))
+    _unique_names(c, name_entries)
+    solver = _solver(c, doc)
+    run = _run(c, doc, parts)
+    outputs = _outputs(c, doc)
+    if c.problems:
+        raise ScenarioFileError(file, c.problems)
+    scenario = _attempt(c, "", lambda: Scenario(name=name, barges=tuple(barge_list), lines=tuple(lines), tower=tower,
+                                                 wires=tuple(wires), water_density=rho, gravity=g, solver=solver,
+                                                 description=description or ""))
+    if c.problems:
+        raise ScenarioFileError(file, c.problems)
+    return ScenarioDocument(path=file, scenario=scenario, run=run, outputs=outputs)
+
+
+def load_scenario_file(path) -> Scenario:
+    """Read a scenario file into a :class:`cranes.Scenario`.
+
+    Raises :class:`ScenarioFileError` listing every problem of the file at once (see the module
+    docstring for the format and the checks). ``[simulation]`` and ``[outputs]`` are checked but
+    not part of a Scenario: :func:`load_scenario_document` returns them too.
+    """
+    return load_scenario_document(path).scenario
+
+
+def dump_scenario_file(scenario: Scenario, path, *, run: RunSettings | None = None,
+                       outputs: OutputSettings | None = None, header: str = "") -> Path:
+    """Write ``scenario`` as a scenario file that :func:`load_scenario_file` reads back equal.
+
+    Lines must be :class:`mooring.SpringLine` (written with their unstretched length) or
+    :class:`mooring.CatenaryLine` sharing one seabed (or none) and the scenario's water density.
+    Angles are written in degrees (``*_deg``) where the degrees read back to the very same radians,
+    else in radians. ``header`` becomes comment lines at the top. Returns the path.
+    """
+    from .scenario_writer import scenario_to_toml
+
+    path = Path(path)
+    path.write_text(scenario_to_toml(scenario, run=run, outputs=outputs, header=header))
+    return path
