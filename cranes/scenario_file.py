@@ -391,6 +391,13 @@ def _seabed(c, doc):
                                                         damping_ratio=zeta))
 
 
+def _raw_depth(doc):
+    """The seabed depth if the file gives a usable one (even when other seabed keys are bad), else None."""
+    d = doc.get("seabed", {}).get("depth") if isinstance(doc.get("seabed"), dict) else None
+    ok = isinstance(d, (int, float)) and not isinstance(d, bool) and math.isfinite(d) and d > 0
+    return float(d) if ok else None
+
+
 def _line_type(c, t, path, rho):
     if not isinstance(t, dict):
         return c.add(path, "must be a table", t)
@@ -543,12 +550,13 @@ def _line(c, t, path, ctx):
         _unknown_barge(c, f"{path}.barge", barge_name, ctx)
     ok = None not in (name, model, fl, anchor, outboard) and barge is not None
     seabed = ctx["seabed"]
+    depth = seabed.depth if seabed is not None else ctx["depth"]
     if anchor is not None:
         if anchor[2] > 0.0:
             c.add(f"{path}.anchor", "lies above the water (z > 0; the still-water level is z = 0)", list(anchor))
             ok = False
-        elif seabed is not None and anchor[2] < -seabed.depth - HULL_BOX_TOLERANCE:
-            c.add(f"{path}.anchor", f"lies below the seabed (z = {-seabed.depth!r} m)", list(anchor))
+        elif depth is not None and anchor[2] < -depth - HULL_BOX_TOLERANCE:
+            c.add(f"{path}.anchor", f"lies below the seabed (z = {-depth!r} m)", list(anchor))
             ok = False
     glob = _nominal_fairlead(parts, fl) if parts is not None and parts.placed and fl is not None else None
     if parts is not None and parts.hull is not None and fl is not None:
@@ -557,7 +565,7 @@ def _line(c, t, path, ctx):
             c.add(f"{path}.fairlead", f"lies outside the hull box of barge {parts.name!r} (|x| <= {h.length / 2!r},"
                   f" |y| <= {h.breadth / 2!r}, 0 <= z <= {h.depth!r} m; set outboard = true if intended)", list(fl))
             ok = False
-        if glob is not None and seabed is not None and glob[2] < -seabed.depth:
+        if glob is not None and depth is not None and glob[2] < -depth:
             c.add(f"{path}.fairlead", f"lies below the seabed at the barge's nominal pose (z = {glob[2]!r} m)",
                   list(fl))
             ok = False
@@ -587,7 +595,7 @@ def _line(c, t, path, ctx):
         if type_name is not None and lt is None and type_name not in ctx["bad_types"]:
             c.add(f"{path}.type", f"no line type of that name (line_types: {', '.join(ctx['types']) or 'none'})",
                   type_name)
-        if None not in (glob, anchor, lt, length) and math.isinf(lt.ea):
+        if glob is not None and None not in (anchor, lt, length) and math.isinf(lt.ea):
             chord = float(np.linalg.norm(glob - np.array(anchor)))
             if not length > chord:
                 return c.add(f"{path}.length", f"an inextensible line (ea = inf) must be longer than its "
@@ -842,7 +850,7 @@ def load_scenario_document(path) -> ScenarioDocument:
     if "barges" in doc and not barge_list and not c.problems:
         c.add("barges", "a scenario needs at least one barge", doc["barges"])
     ctx = {"barges": barges, "parts": parts, "types": types, "bad_types": bad_types,
-           "seabed": seabed, "rho": rho}
+           "seabed": seabed, "rho": rho, "depth": _raw_depth(doc)}
     entries = list(c.tables(doc, "lines"))
     if "mooring_deck" in doc:
         entries += _deck_lines(c, doc, ctx, path.parent)

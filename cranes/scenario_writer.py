@@ -79,12 +79,9 @@ def _kv(key: str, value, comment: str = "", *, unit: str | None = None) -> str:
 
 
 def _degrees(x: float):
-    """Degrees that read back (math.radians) to exactly ``x``, or None."""
-    d = math.degrees(x)
-    for candidate in (round(d, 9), d):
-        if math.radians(candidate) == x:
-            return float(candidate)
-    return None
+    """Degrees with at most 9 decimals that read back (math.radians) to exactly ``x``, or None."""
+    d = round(math.degrees(x), 9)
+    return float(d) if math.radians(d) == x else None
 
 
 def _angle_items(name: str, x: float) -> list:
