@@ -1,0 +1,151 @@
+"""The cranesim command line: static, run, report delegation, bad input, --help everywhere."""
+import csv
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import cranes
+from cranes.cli import main
+from cranes.scenario_file import load_scenario_file
+
+
+def test_static_prints_the_line_tensions(capsys):
+    assert main(["static", "moored_2000"]) == 0
+    out = capsys.readouterr().out
+    eq = cranes.build(cranes.load_scenario("moored_2000")).equilibrium()
+    rows = {ln.split()[0]: ln.split() for ln in out.splitlines() if ln.startswith("DF")}
+    assert sorted(rows) == ["DF01", "DF02", "DF03", "DF04"]
+    for name, fairlead, anchor in zip(eq.line_names, eq.fairlead_tension, eq.anchor_tension):
+        assert rows[name][1] == "crane_2000"
+        assert float(rows[name][2]) == pytest.approx(fairlead, abs=5e-5)
+        assert float(rows[name][3]) == pytest.approx(anchor, abs=5e-5)
+    assert "static equilibrium after" in out.splitlines()[0]
+
+
+def test_static_of_the_uprighting_prints_wires(capsys):
+    assert main(["static", "uprighting"]) == 0
+    out = capsys.readouterr().out
+    assert "wire_2000" in out and "wire_1200" in out and "tower" not in out.split("body")[-1]
+
+
+def test_run_writes_time_series_and_plots(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["run", "moored_1200", "--out", str(out), "--t-end", "0.05", "--dt", "0.01", "--quiet"]) == 0
+    captured = capsys.readouterr()
+    assert captured.err == ""                                    # --quiet
+    listed = captured.out.split()
+    names = ["scenario.toml", "motions.csv", "lines.csv", "wires.csv", "results.npz", "motions.png",
+             "line_tensions.png"]
+    assert listed == [str(out / n) for n in names]               # no wires: no wire plot
+    with open(out / "lines.csv") as f:
+        rows = list(csv.reader(f))
+    assert rows[0][:2] == ["time_s", "MF01.fairlead_tension_N"]
+    assert [float(r[0]) for r in rows[1:]] == pytest.approx([0.0, 0.01, 0.02, 0.03, 0.04, 0.05])
+    with np.load(out / "results.npz") as z:
+        assert z["motion"].shape == (3, 6, 6)                   # barge + 2 members, 6 records, 6 dofs
+        heave0 = z["motion"][0, 0, 2]
+    eq = cranes.build(cranes.load_scenario("moored_1200")).equilibrium()
+    assert heave0 == pytest.approx(eq.motion[0, 2] + 0.01, abs=2e-4)      # the file's 1 cm heave offset
+    for png in ("motions.png", "line_tensions.png"):
+        assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # what was run reloads to the same scenario
+    assert load_scenario_file(out / "scenario.toml") == load_scenario_file(cranes.cli.resolve_scenario("moored_1200"))
+
+
+def test_run_with_wires_and_a_progress_bar(tmp_path, capsys):
+    assert main(["run", "uprighting", "--out", str(tmp_path), "--t-end", "0.04", "--dt", "0.01"]) == 0
+    err = capsys.readouterr().err
+    assert "[" + "#" * 30 + "] 100.0 %" in err
+    assert "equilibrium after" in err
+    assert (tmp_path / "wire_tensions.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_outputs_table_selects_files(tmp_path, capsys):
+    text = cranes.cli.resolve_scenario("moored_1200").read_text()
+    text = text.replace("npz = true", "npz = false").replace("plots = true", "plots = false")
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    assert main(["run", str(path), "--out", str(tmp_path / "o"), "--t-end", "0.02", "--dt", "0.01", "--quiet"]) == 0
+    written = sorted(p.name for p in (tmp_path / "o").iterdir())
+    assert written == ["lines.csv", "motions.csv", "scenario.toml", "wires.csv"]
+
+
+def test_a_bad_file_exits_2_with_every_problem(tmp_path, capsys):
+    text = cranes.cli.resolve_scenario("moored_2000").read_text()
+    text = text.replace("length = 9.55", "length = -9.55", 1).replace("mass = 3.0", "mass = -3.0", 1)
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    assert main(["static", str(path)]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    lines = captured.err.splitlines()
+    assert lines[0] == f"cranesim: error: 2 problems in scenario file {path}"
+    assert lines[1:] == [f"{path}: barges[0].members[0].mass: must be positive (got -3.0)",
+                         f"{path}: lines[0].length: must be positive (got -9.55)"]
+    assert main(["run", str(path), "--out", str(tmp_path / "o")]) == 2
+    assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["static", "no_such_scenario"], "no scenario file 'no_such_scenario' and no shipped scenario"),
+    (["run", "moored_1200", "--out", "x", "--dt", "-1"], "--dt: must be positive"),
+    (["run", "moored_1200", "--out", "x", "--t-end", "0.01", "--dt", "0.1"], "exceeds t_end"),
+    (["frobnicate"], "invalid choice: 'frobnicate'"),
+    (["run", "moored_1200"], "the following arguments are required: --out"),
+])
+def test_usage_errors_exit_2_with_one_line(argv, words, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and words in err
+
+
+def test_run_needs_an_end_time(tmp_path, capsys):
+    text = cranes.cli.resolve_scenario("moored_1200").read_text()
+    start, end = text.index("[simulation]"), text.index("[outputs]")
+    path = tmp_path / "s.toml"
+    path.write_text(text[:start] + text[end:])
+    assert main(["run", str(path), "--out", str(tmp_path / "o")]) == 2
+    assert "gives no [simulation] t_end: give --t-end" in capsys.readouterr().err
+
+
+def test_a_failed_equilibrium_exits_1(tmp_path, capsys, monkeypatch):
+    def fail(self, **kw):
+        raise cranes.EquilibriumError("equilibrium did not converge", residual=1.0, iterations=60)
+
+    monkeypatch.setattr(cranes.Model, "equilibrium", fail)
+    assert main(["static", "moored_1200"]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err == "cranesim: failed: equilibrium did not converge (last fairlead change 1.000e+00 m after 60 " \
+                  "iterations)"
+
+
+def test_report_delegates_to_the_validation_report(monkeypatch):
+    import validation.__main__ as vm
+
+    calls = []
+    monkeypatch.setattr(vm, "main", lambda argv: calls.append(argv) or 7)
+    assert main(["report", "--out", "rep", "--quick"]) == 7
+    assert main(["report", "--out", "rep"]) == 7
+    assert calls == [["report", "--out", "rep", "--quick"], ["report", "--out", "rep"]]
+
+
+@pytest.mark.parametrize("argv", [[], ["run"], ["static"], ["report"]])
+def test_help_on_every_command(argv, capsys):
+    assert main(argv + ["--help"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("usage: cranesim" + (f" {argv[0]}" if argv else ""))
+    for word in {(): ("run", "static", "report"), ("run",): ("--out", "--t-end", "--dt", "--quiet", "SCENARIO"),
+                 ("static",): ("SCENARIO",), ("report",): ("--out", "--quick")}[tuple(argv)]:
+        assert word in out
+
+
+def test_python_dash_m_cranes():
+    r = subprocess.run([sys.executable, "-m", "cranes", "static", "moored_1200"], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    tensions = [float(ln.split()[2]) for ln in r.stdout.splitlines() if ln.startswith("MF")]
+    assert len(tensions) == 4 and all(math.isclose(t, tensions[0], rel_tol=1e-6) for t in tensions)
