@@ -40,6 +40,7 @@ STUDIES: tuple[Study, ...] = (
     Study("pulling_test", "validation.pulling_test"),
     Study("convergence", "validation.convergence"),
     Study("free_decay", "validation.free_decay"),
+    Study("uprighting", "validation.uprighting"),
 )
 
 
