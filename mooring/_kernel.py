@@ -448,3 +448,88 @@ def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, 
                         v += dhi_next[i, m] * sens[c + m, j]
                 k[i, j] = v
     return nodes, f_hi, f_lo, k, sens
+
+
+@njit(cache=True)
+def predict(state, lo, hi, flip):
+    """Warm-start prediction from a previous solution's state (see fem._warm_start for the rules).
+
+    state = [flip, lo_prev (3), hi_prev (3), u_prev (n), du/dx_moving (n x 3)].
+    """
+    n = (state.shape[0] - 7) // 4
+    n_el = (n + 3) // 4
+    lo_prev = state[1:4]
+    hi_prev = state[4:7]
+    u_prev = state[7:7 + n]
+    sens = state[7 + n:].reshape(n, 3)
+    if flip:
+        dm = lo - lo_prev
+        df = hi - hi_prev
+    else:
+        dm = hi - hi_prev
+        df = lo - lo_prev
+    u = u_prev + sens @ dm
+    min_new = np.inf
+    min_prev = np.inf
+    for e in range(0, n, 4):
+        min_new = min(min_new, u[e])
+        min_prev = min(min_prev, u_prev[e])
+    if min_new < 0.0 <= min_prev:
+        # the linear predictor overshot into compression (a step large against the touchdown's
+        # reach): the previous shape, shifted linearly with the moving end, instead
+        u[:] = u_prev
+        for i in range(1, n_el):
+            t = i / n_el
+            wgt = 1.0 - t if flip else t
+            for k in range(3):
+                u[4 * i - 3 + k] += wgt * dm[k]
+    if df[0] != 0.0 or df[1] != 0.0 or df[2] != 0.0:
+        # the fixed end moved too (a new anchor): shift the interior nodes linearly along the line
+        for i in range(1, n_el):
+            t = i / n_el
+            wgt = t if flip else 1.0 - t
+            for k in range(3):
+                u[4 * i - 3 + k] += wgt * df[k]
+    return u
+
+
+@njit(cache=True)
+def solve(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
+          max_step, flip, lower_grounded):
+    """Newton from u (in place), then everything a LineSolution needs, in one compiled call.
+
+    ``lower_grounded``: the lower end (node 0) rests on the seabed; where the line lies on the seabed
+    there too (node 1 in contact) the seabed carries node 0's lumped weight and friction share.
+    Returns (status, iterations, residual, nodes, f_hi, f_lo, stiffness, state, grounded_length).
+    """
+    status, it, norm, ab, ipiv, acol, bcol = newton(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex,
+                                                    xf, ks, f_scale, l_scale, tol, max_iter, max_step)
+    n = u.shape[0]
+    n_el = (n + 3) // 4
+    if status != CONVERGED:
+        return status, it, norm, np.empty((0, 3)), np.empty(3), np.empty(3), np.empty((3, 3)), np.empty(0), 0.0
+    on_bed = lower_grounded and n_el > 1 and u[3] < zc
+    share = 0.0 if on_bed else w * s0[0] / 2.0
+    cap = mu * w * s0[0] / 2.0 if on_bed else 0.0
+    nodes, f_hi, f_lo, k, sens = postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, share, cap, ex, xf)
+    for i in range(3):
+        for j in range(3):
+            if not math.isfinite(k[i, j]):
+                return SINGULAR, it, norm, np.empty((0, 3)), np.empty(3), np.empty(3), np.empty((3, 3)), \
+                    np.empty(0), 0.0
+    grounded = 0.0
+    if zc > -np.inf:
+        # elements with both ends on the seabed (resolution: one element)
+        prev = on_bed or nodes[0, 2] < zc
+        for e in range(n_el):
+            cur = nodes[e + 1, 2] < zc
+            if prev and cur:
+                grounded += s0[e]
+            prev = cur
+    state = np.empty(7 + 4 * n)
+    state[0] = 1.0 if flip else 0.0
+    state[1:4] = lo
+    state[4:7] = hi
+    state[7:7 + n] = u
+    state[7 + n:] = sens.ravel()
+    return status, it, norm, nodes, f_hi, f_lo, k, state, grounded

@@ -19,6 +19,7 @@ import numpy as np
 
 from . import _kernel
 from . import catenary as _catenary
+from .spring import _point
 from .types import (STRAIN_WARNING, ConvergenceError, LineSolution, LineType, MooringInputError,
                     MooringWarning, Seabed, check_finite, check_point)
 
@@ -37,10 +38,10 @@ _STATUS = {_kernel.MAX_ITER: "iteration limit reached", _kernel.SINGULAR: "singu
 
 def _frame(anchor: np.ndarray, fairlead: np.ndarray):
     """Unit horizontal direction from anchor to fairlead (x if vertical) and the spans."""
-    d = fairlead - anchor
-    xf = math.hypot(d[0], d[1])
-    ex = np.array([d[0], d[1], 0.0]) / xf if xf > 0.0 else np.array([1.0, 0.0, 0.0])
-    return ex, xf, float(d[2])
+    dx, dy, dz = (fairlead - anchor).tolist()
+    xf = math.hypot(dx, dy)
+    ex = np.array([dx / xf, dy / xf, 0.0]) if xf > 0.0 else np.array([1.0, 0.0, 0.0])
+    return ex, xf, dz
 
 
 @dataclass(frozen=True)
@@ -89,28 +90,73 @@ class CatenaryLine:
         ``initial`` is a previous solution of this line (warm start). Raises
         MooringInputError for bad geometry, ConvergenceError if Newton fails.
         """
-        a = check_point("anchor", anchor)
-        b = check_point("fairlead", fairlead)
+        a = _point("anchor", anchor)
+        b = _point("fairlead", fairlead)
         if initial is not None and not isinstance(initial, LineSolution):
             raise MooringInputError(f"initial must be a LineSolution or None, got {type(initial).__name__}")
-        if np.array_equal(a, b):
+        dx, dy, dz = b[0] - a[0], b[1] - a[1], b[2] - a[2]
+        chord = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if chord == 0.0:
             raise MooringInputError(f"fairlead={b.tolist()!r} coincides with anchor={a.tolist()!r}")
-        chord = float(np.linalg.norm(b - a))
-        if math.isinf(float(self.line_type.ea)) and chord >= self.length:
+        if self._ea_inv == 0.0 and chord >= self.length:
             raise MooringInputError(
                 f"an inextensible line of length={self.length!r} m cannot span the chord {chord:.6g} m "
                 f"from anchor={a.tolist()!r} to fairlead={b.tolist()!r}")
-        if self.seabed is not None:
+        seabed = self.seabed
+        if seabed is not None:
+            floor = self._seabed_limits[0]
             for name, p in (("anchor", a), ("fairlead", b)):
-                if p[2] < self.seabed.z - 10 * self.seabed.reference_penetration:
-                    raise MooringInputError(
-                        f"{name}={p.tolist()!r} lies below the seabed at z={self.seabed.z!r}")
+                if p[2] < floor:
+                    raise MooringInputError(f"{name}={p.tolist()!r} lies below the seabed at z={seabed.z!r}")
         # Friction is mobilised toward the lower end, which the kernel takes as node 0.
-        flip = self.seabed is not None and self.seabed.friction > 0.0 and b[2] < a[2]
+        flip = seabed is not None and seabed.friction > 0.0 and b[2] < a[2]
         lo, hi = (b, a) if flip else (a, b)
+        warm = None
+        if initial is not None:
+            st = initial.state
+            if st.shape[0] == 7 + 4 * self._n_unknowns and (st[0] != 0.0) == flip:
+                warm = _kernel.predict(st, lo, hi, flip)
+        return self._solve(lo, hi, warm, flip)
+
+    def _solve(self, lo, hi, warm, flip) -> LineSolution:
         s0 = self._s0
-        u, factors, iterations = self._newton(lo, hi, s0, _warm_start(initial, lo, hi, flip, s0.shape[0]))
-        return self._result(u, lo, hi, s0, factors, iterations, flip)
+        L = float(self.length)
+        w = self._weight
+        zc, kc, onset, mu, ks, tol = self._contact_parameters
+        ex, xf, zf = _frame(lo, hi)
+        if xf == 0.0:
+            mu = 0.0       # a vertical line has no direction to slide along
+        args = (lo, hi, s0, w, self._ea_inv, zc, kc, onset, mu, ex, max(xf, 1e-300), ks, w * L, L, tol,
+                MAX_ITERATIONS)
+        lower_grounded = self._lower_end_grounded(lo)
+        total = 0
+        for u0 in ((warm, None) if warm is not None else (None,)):
+            if u0 is None:
+                u0 = self._cold_start(lo, hi, s0)      # built only if needed
+            for max_step in (math.inf, L / s0.shape[0]):
+                u = u0.copy()
+                status, it, norm, nodes, f_hi, f_lo, stiffness, state, grounded = _kernel.solve(
+                    u, *args, max_step, flip, lower_grounded)
+                total += it
+                if status == _kernel.CONVERGED:
+                    return self._solution(u, nodes, f_hi, f_lo, stiffness, state, grounded, total, flip)
+        raise ConvergenceError(
+            f"line solve failed: {_STATUS.get(status, status)} (length={self.length!r} m, "
+            f"n_elements={self.n_elements!r}, anchor={lo.tolist()!r}, fairlead={hi.tolist()!r})",
+            residual=float(norm), iterations=total)
+
+    def _solution(self, u, nodes, f_hi, f_lo, stiffness, state, grounded, iterations, flip) -> LineSolution:
+        lam = u[0::4].copy()
+        t_max = float(lam.max())
+        if t_max * self._ea_inv > STRAIN_WARNING:
+            warnings.warn(f"line strained {t_max * self._ea_inv:.1%} (largest tension {t_max:.4g} N, EA "
+                          f"{self.line_type.ea:.4g} N), beyond {STRAIN_WARNING:.0%}", MooringWarning,
+                          stacklevel=4)
+        if flip:
+            nodes, lam, f_hi, f_lo = nodes[::-1].copy(), lam[::-1].copy(), f_lo, f_hi
+        return LineSolution._own(nodes=nodes, tensions=lam, fairlead_force=f_hi, anchor_force=f_lo,
+                                 stiffness=stiffness, grounded_length=grounded, iterations=iterations,
+                                 state=state)
 
     @cached_property
     def _s0(self) -> np.ndarray:
@@ -121,6 +167,15 @@ class CatenaryLine:
     def _weight(self) -> float:
         return self.line_type.weight_in_water(self.water_density)
 
+    @cached_property
+    def _ea_inv(self) -> float:
+        ea = float(self.line_type.ea)
+        return 0.0 if math.isinf(ea) else 1.0 / ea
+
+    @cached_property
+    def _n_unknowns(self) -> int:
+        return 4 * int(self.n_elements) - 3
+
     @property
     def _contact_plane(self) -> float:
         """Height of the penalty contact plane, m: 1.25 delta_c above the seabed (see _contact)."""
@@ -128,7 +183,7 @@ class CatenaryLine:
 
     @cached_property
     def _contact_parameters(self):
-        """(z_c, k_c per node, contact onset, mu, sideways stiffness); z_c = -inf without seabed.
+        """(z_c, k_c per node, contact onset, mu, sideways stiffness, tolerance); z_c = -inf without seabed.
 
         k_c = w_c / delta_c (Eq. 19); the penalty ramps up quadratically over the first
         delta_c / 2 of penetration (C1 contact), so a node resting under its own weight sinks
@@ -139,44 +194,24 @@ class CatenaryLine:
         """
         s0 = self._s0
         if self.seabed is None:
-            return -math.inf, np.zeros(s0.shape[0] + 1), 1.0, 0.0, 0.0
+            return -math.inf, np.zeros(s0.shape[0] + 1), 1.0, 0.0, 0.0, TOLERANCE
         w = self.weight
         node_weight = w * np.concatenate([[s0[0] / 2.0], (s0[:-1] + s0[1:]) / 2.0, [s0[-1] / 2.0]])
         delta = self.seabed.reference_penetration
         kc = node_weight / delta
+        # a very stiff contact raises the residual's round-off floor (eps k_c L / (w L)) above TOLERANCE
+        tol = max(TOLERANCE, 10.0 * np.finfo(float).eps * float(np.max(kc)) / w)
         return (self._contact_plane, kc, delta / 2.0, float(self.seabed.friction),
-                SIDEWAYS_FRACTION * float(np.max(kc)))
+                SIDEWAYS_FRACTION * float(np.max(kc)), tol)
 
-    def _newton(self, lo, hi, s0, warm):
-        L = float(self.length)
-        w = self.weight
-        ea = float(self.line_type.ea)
-        ea_inv = 0.0 if math.isinf(ea) else 1.0 / ea
-        zc, kc, onset, mu, ks = self._contact_parameters
-        ex, xf, _ = _frame(lo, hi)
-        if xf == 0.0:
-            mu = 0.0       # a vertical line has no direction to slide along
-        # A very stiff contact raises the residual's round-off floor (eps k_c L) above TOLERANCE.
-        tol = max(TOLERANCE, 10.0 * np.finfo(float).eps * float(np.max(kc)) * L / (w * L))
-        args = (lo, hi, s0, w, ea_inv, zc, kc, onset, mu, ex, max(xf, 1e-300), ks, w * L, L, tol, MAX_ITERATIONS)
-        starts = [lambda: warm] if warm is not None else []
-        starts.append(lambda: self._cold_start(lo, hi, s0))     # built only if needed
-        status, total, norm = None, 0, math.inf
-        for start in starts:
-            u0 = start()
-            for max_step in (math.inf, L / s0.shape[0]):
-                u = u0.copy()
-                status, it, norm, ab, ipiv, acol, bcol = _kernel.newton(u, *args, max_step)
-                total += it
-                if status == _kernel.CONVERGED:
-                    return u, (ab, ipiv, acol, bcol), total
-        raise ConvergenceError(
-            f"line solve failed: {_STATUS.get(status, status)} (length={self.length!r} m, "
-            f"n_elements={self.n_elements!r}, anchor={lo.tolist()!r}, fairlead={hi.tolist()!r})",
-            residual=float(norm), iterations=total)
+    @cached_property
+    def _seabed_limits(self):
+        """Ends lower than the first lie below the seabed; ends lower than the second rest on it, m."""
+        d = 10 * self.seabed.reference_penetration
+        return self.seabed.z - d, self.seabed.z + d
 
     def _lower_end_grounded(self, lo) -> bool:
-        return self.seabed is not None and lo[2] <= self.seabed.z + 10 * self.seabed.reference_penetration
+        return self.seabed is not None and lo[2] <= self._seabed_limits[1]
 
     def _cold_start(self, lo, hi, s0):
         """Initial shape and tensions from the closed-form catenary (grounded nodes on the seabed)."""
@@ -214,69 +249,6 @@ class CatenaryLine:
         for i in range(1, n_el):
             u[4 * i - 3:4 * i] = nodes[i]
         return u
-
-    def _result(self, u, lo, hi, s0, factors, iterations, flip):
-        ab, ipiv, acol, bcol = factors
-        w = self.weight
-        seabed = self.seabed
-        # Where the line lies on the seabed at the lower end (node 1 in contact too) the seabed
-        # carries node 0's lumped weight and friction share; otherwise the end node does.
-        on_bed = self._lower_end_grounded(lo) and u[3] < self._contact_plane if u.shape[0] > 1 else False
-        ex, xf, _ = _frame(lo, hi)
-        share = 0.0 if on_bed else w * s0[0] / 2.0
-        cap = float(seabed.friction) * w * s0[0] / 2.0 if on_bed and xf > 0.0 else 0.0
-        nodes, f_hi, f_lo, stiffness, sens = _kernel.postprocess(
-            u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, share, cap, ex, max(xf, 1e-300))
-        grounded_length = 0.0
-        if seabed is not None:
-            # elements with both ends on the seabed (resolution: one element)
-            contact = nodes[:, 2] < self._contact_plane
-            contact[0] |= on_bed
-            grounded_length = float(np.sum(s0[contact[:-1] & contact[1:]]))
-        if not (np.isfinite(stiffness).all() and np.isfinite(sens).all()):
-            raise ConvergenceError("line solve gave a non-finite tangent", residual=math.inf,
-                                   iterations=iterations)
-        state = np.concatenate([[1.0 if flip else 0.0], lo, hi, u, sens.ravel()])
-        lam = u[0::4]
-        strain = float(np.max(lam)) / float(self.line_type.ea)
-        if strain > STRAIN_WARNING:
-            warnings.warn(f"line strained {strain:.1%} (largest tension {np.max(lam):.4g} N, EA "
-                          f"{self.line_type.ea:.4g} N), beyond {STRAIN_WARNING:.0%}", MooringWarning,
-                          stacklevel=4)
-        if flip:
-            nodes, lam, f_hi, f_lo = nodes[::-1], lam[::-1], f_lo, f_hi
-        return LineSolution(nodes=nodes, tensions=lam, fairlead_force=f_hi, anchor_force=f_lo,
-                            stiffness=stiffness, grounded_length=grounded_length,
-                            iterations=iterations, state=state)
-
-
-def _warm_start(initial: LineSolution | None, lo, hi, flip, n_el):
-    """Predict the unknowns from a previous solution: u_prev + du/dx_moving (x_moving - previous)."""
-    if initial is None:
-        return None
-    st = initial.state
-    n = 4 * n_el - 3
-    if st.shape[0] != 7 + 4 * n or bool(st[0]) != flip:
-        return None      # another model, discretisation or orientation: start cold
-    lo_prev, hi_prev, u_prev = st[1:4], st[4:7], st[7:7 + n]
-    sens = st[7 + n:].reshape(n, 3)
-    fixed, fixed_prev = (hi, hi_prev) if flip else (lo, lo_prev)
-    moving, moving_prev = (lo, lo_prev) if flip else (hi, hi_prev)
-    u = u_prev + sens @ (moving - moving_prev)
-    t = np.arange(1, n_el) / n_el
-    if np.min(u[0::4]) < 0.0 <= np.min(u_prev[0::4]):
-        # the linear predictor overshot into compression (a step large against the touchdown's
-        # reach): start from the previous shape, shifted linearly with the moving end instead
-        u = u_prev.copy()
-        weight = 1.0 - t if flip else t
-        for i in range(1, n_el):
-            u[4 * i - 3:4 * i] += weight[i - 1] * (moving - moving_prev)
-    if not np.array_equal(fixed, fixed_prev):
-        # the fixed end moved too (a new anchor): shift the interior nodes linearly along the line
-        weight = t if flip else 1.0 - t
-        for i in range(1, n_el):
-            u[4 * i - 3:4 * i] += weight[i - 1] * (fixed - fixed_prev)
-    return u
 
 
 def solve_static(line_type: LineType, *, length: float, anchor, fairlead, n_elements: int = 20,

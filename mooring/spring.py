@@ -5,6 +5,7 @@ T = k (l - l0) for l > l0, else 0.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,24 +47,40 @@ class SpringLine:
 
     def solve(self, anchor, fairlead, initial: LineSolution | None = None) -> LineSolution:
         """Force and tangent stiffness of the spring between ``anchor`` and ``fairlead`` (m)."""
-        a = check_point("anchor", anchor)
-        b = check_point("fairlead", fairlead)
-        d = b - a
-        length = float(np.linalg.norm(d))
+        a = _point("anchor", anchor)
+        b = _point("fairlead", fairlead)
+        ax, ay, az = a.tolist()
+        bx, by, bz = b.tolist()
+        dx, dy, dz = bx - ax, by - ay, bz - az
+        length = math.sqrt(dx * dx + dy * dy + dz * dz)
         if length == 0.0:
             raise MooringInputError(f"fairlead={b.tolist()!r} coincides with anchor={a.tolist()!r}")
-        e = d / length
-        k = float(self.stiffness)
-        tension = max(k * (length - self.unstretched_length), 0.0)
+        ex, ey, ez = dx / length, dy / length, dz / length
+        k = self.stiffness
+        tension = k * (length - self.unstretched_length)
         if tension > 0.0:
-            # d(-T e)/db = -(k e e^T + T/l (I - e e^T))
-            stiffness = -(k * np.outer(e, e) + tension / length * (np.eye(3) - np.outer(e, e)))
+            # d(-T e)/db = -(k e e^T + T/l (I - e e^T)) = -(T/l I + (k - T/l) e e^T)
+            g = tension / length
+            c = k - g
+            stiffness = np.array([[-(g + c * ex * ex), -c * ex * ey, -c * ex * ez],
+                                  [-c * ey * ex, -(g + c * ey * ey), -c * ey * ez],
+                                  [-c * ez * ex, -c * ez * ey, -(g + c * ez * ez)]])
         else:
+            tension = 0.0
             stiffness = np.zeros((3, 3))
-        return LineSolution(
-            nodes=np.vstack([a, b]),
-            tensions=np.array([tension]),
-            fairlead_force=-tension * e,
-            anchor_force=tension * e,
-            stiffness=stiffness,
-        )
+        tx, ty, tz = tension * ex, tension * ey, tension * ez
+        return LineSolution._own(nodes=np.array([[ax, ay, az], [bx, by, bz]]), tensions=np.array([tension]),
+                                 fairlead_force=np.array([-tx, -ty, -tz]), anchor_force=np.array([tx, ty, tz]),
+                                 stiffness=stiffness, grounded_length=0.0, iterations=0, state=_NO_STATE)
+
+
+_NO_STATE = np.zeros(0)
+_NO_STATE.setflags(write=False)
+
+
+def _point(name, value) -> np.ndarray:
+    """A finite (3,) float array: the caller's own if it already is one (hot path), else checked."""
+    if type(value) is np.ndarray and value.shape == (3,) and value.dtype == np.float64 \
+            and math.isfinite(value[0] + value[1] + value[2]):
+        return value
+    return check_point(name, value)

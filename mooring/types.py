@@ -170,6 +170,9 @@ class Seabed:
         return float(self.penetration) if self.penetration is not None else 1e-4 * float(self.depth)
 
 
+_ARRAY_FIELDS = ("nodes", "tensions", "fairlead_force", "anchor_force", "stiffness", "state")
+
+
 def _frozen_array(a) -> np.ndarray:
     a = np.array(a, dtype=float)
     a.setflags(write=False)
@@ -210,8 +213,18 @@ class LineSolution:
     state: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
 
     def __post_init__(self):
-        for name in ("nodes", "tensions", "fairlead_force", "anchor_force", "stiffness", "state"):
+        for name in _ARRAY_FIELDS:
             object.__setattr__(self, name, _frozen_array(getattr(self, name)))
+
+    @classmethod
+    def _own(cls, **fields) -> "LineSolution":
+        """Construct from arrays the solver has just made, without copying them (hot path)."""
+        obj = object.__new__(cls)
+        for name, value in fields.items():
+            if name in _ARRAY_FIELDS:
+                value.setflags(write=False)
+            object.__setattr__(obj, name, value)
+        return obj
 
     @property
     def fairlead_tension(self) -> float:
