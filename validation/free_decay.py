@@ -269,7 +269,8 @@ def linear_modes(inp: LinearInputs, *, radius_factors=(1.0, 1.0, 1.0), added_mas
                                       np.asarray(inp.added_mass) * added_mass_factor)
     K = rigid_modes.mooring_stiffness(_mooring_lines(inp, mooring_factor), np.asarray(inp.origin),
                                       np.asarray(inp.rotation), np.asarray(inp.heading),
-                                      reference=(0.0, 0.0, inp.draft)) + rigid_modes.hydrostatic_stiffness(*inp.restoring)
+                                      reference=(0.0, 0.0, inp.draft))
+    K = K + rigid_modes.hydrostatic_stiffness(*inp.restoring)
     return rigid_modes.modes(M, K)
 
 
@@ -431,7 +432,7 @@ def _identify(inp: LinearInputs, measured, crane) -> tuple[Identified, ...]:
         try:
             g_lo, g_hi = period(lo) - target, period(hi) - target
         except Exception as exc:       # noqa: BLE001 - e.g. no anchor distance for that pretension
-            out.append(Identified(dof, name, math.nan, f"search range failed: {decay_reason(exc)}"))
+            out.append(Identified(dof, name, math.nan, f"search range failed: {_reason(exc)}"))
             continue
         if g_lo * g_hi > 0:
             reach = (min(period(lo), period(hi)), max(period(lo), period(hi)))
@@ -463,7 +464,7 @@ def _lowest_feasible_pretension_factor(inp: LinearInputs) -> float:
     return hi
 
 
-def decay_reason(exc: BaseException) -> str:
+def _reason(exc: BaseException) -> str:
     text = str(exc).strip().splitlines()
     return f"{type(exc).__name__}: {text[0] if text else ''}"
 

@@ -338,7 +338,13 @@ def _plot_tower(result, out):
     names = ("surge (m)", "sway (m)", "heave (m)", "roll (deg)", "pitch (deg)", "yaw (deg)")
     for k, ax in enumerate(axes):
         y = m[:, k] if k < 3 else np.degrees(m[:, k])
-        ax.plot(result.time, y, color="C3")
+        if np.max(np.abs(y)) < 1e-6:          # sway, roll, yaw: held by the hinge, round-off only
+            ax.plot(result.time, np.zeros_like(y), color="C3")
+            ax.set_ylim(-1.0, 1.0)
+            ax.text(0.5, 0.6, f"|value| < 1e-6 throughout\n(max {np.max(np.abs(y)):.1e}): the tower's\n"
+                    "revolute hinge allows pitch only", transform=ax.transAxes, ha="center", fontsize=8)
+        else:
+            ax.plot(result.time, y, color="C3")
         ax.set(title=f"flare tower {names[k]}", xlabel="time (s)" if k >= 3 else None)
         ax.grid(alpha=0.3)
     fig.suptitle("Flare tower motions (paper Fig. 19): centre of mass in the tower's heading frame", fontsize=10)
