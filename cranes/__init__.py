@@ -24,13 +24,13 @@ Example::
     res.body_motion("crane_1200")[:, 2]                 # heave history, m
     res.to_csv("out/")
 """
-from .errors import CraneInputError, EquilibriumError, SimulationError
+from .errors import CraneInputError, CraneWarning, EquilibriumError, SimulationError
 from .schedule import Schedule
 from .scenario import Barge, Hull, Member, MooringLine, Scenario, SolverSettings, Tower, Wire, DOF_NAMES
 from .results import Results
 from .model import BargeHydrostatics, Equilibrium, Model, build
 from .data import load_scenario, scenario_names
 
-__all__ = ["CraneInputError", "EquilibriumError", "SimulationError", "Schedule", "Barge", "Hull", "Member",
+__all__ = ["CraneInputError", "CraneWarning", "EquilibriumError", "SimulationError", "Schedule", "Barge", "Hull", "Member",
            "MooringLine", "Scenario", "SolverSettings", "Tower", "Wire", "DOF_NAMES", "Results",
            "BargeHydrostatics", "Equilibrium", "Model", "build", "load_scenario", "scenario_names"]

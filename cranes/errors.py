@@ -28,7 +28,24 @@ class EquilibriumError(RuntimeError):
 
 
 class SimulationError(RuntimeError):
-    """The time integration failed (the Newton iteration of a step did not converge)."""
+    """The time integration failed (a step's Newton iteration or a mooring line solve).
+
+    Attributes
+    ----------
+    time : float or None
+        Model time of the failed step, s.
+    results : cranes.Results or None
+        Everything recorded up to the failure (also written to the checkpoint file, if any).
+    """
+
+    def __init__(self, message: str, *, time: float | None = None, results=None):
+        super().__init__(message)
+        self.time = time
+        self.results = results
+
+
+class CraneWarning(UserWarning):
+    """A physically doubtful state during a simulation (the message quotes the numbers)."""
 
 
 def check_number(name: str, value, *, positive: bool = False, nonnegative: bool = False) -> float:

@@ -30,8 +30,11 @@ from __future__ import annotations
 import logging
 import math
 import sys
+import os
 import time as _time
+import warnings
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import numpy as np
 import exudyn as exu
@@ -39,7 +42,7 @@ import exudyn.itemInterface as eii
 from exudyn.rigidBodyUtilities import HomogeneousTransformation, RigidBodyInertia, RotationMatrix2EulerParameters
 
 from . import hydro
-from .errors import CraneInputError, EquilibriumError, SimulationError, check_number
+from .errors import CraneInputError, CraneWarning, EquilibriumError, SimulationError, check_number
 from .kinematics import roll_pitch_yaw, rot_x, rot_y, rot_z, rotation_vector
 from .results import Results
 from .scenario import Scenario
@@ -644,7 +647,8 @@ class Model:
         raise CraneInputError(f"no member {member!r} on barge {barge!r}")
 
     def simulate(self, t_end: float, dt: float, *, progress: bool = False, record_interval: float | None = None,
-                 spectral_radius: float | None = None) -> Results:
+                 spectral_radius: float | None = None, checkpoint=None,
+                 checkpoint_interval: float = 30.0) -> Results:
         """Integrate from the initial state (the equilibrium, if computed) to ``t_end`` with step ``dt``.
 
         Parameters
@@ -657,6 +661,19 @@ class Model:
             Output interval (s); default the scenario's ``solver.record_interval`` (0: every step).
         spectral_radius : float, optional
             Generalized-alpha spectral radius; default the scenario's.
+        checkpoint : path, optional
+            NPZ file (``Results.to_npz``) rewritten every ``checkpoint_interval`` wall seconds and at
+            the end, so that an interrupted run (Ctrl-C) or a failed step loses nothing recorded.
+        checkpoint_interval : float
+            Wall seconds between checkpoint writes.
+
+        Raises
+        ------
+        SimulationError
+            A step failed (Newton divergence or a mooring line that cannot be solved); the message
+            names the model time and the cause, and ``.results`` holds everything recorded so far.
+        KeyboardInterrupt
+            Re-raised after writing the checkpoint.
         """
         t_end = check_number("t_end", t_end, positive=True)
         dt = check_number("dt", dt, positive=True)
@@ -668,6 +685,11 @@ class Model:
         rho = cfg.spectral_radius if spectral_radius is None else check_number("spectral_radius", spectral_radius)
         if not 0.0 <= rho <= 1.0:
             raise CraneInputError(f"spectral_radius must be in [0, 1], got {spectral_radius!r}")
+        checkpoint_interval = check_number("checkpoint_interval", checkpoint_interval, positive=True)
+        if checkpoint is not None:
+            checkpoint = Path(checkpoint)
+            if not checkpoint.parent.is_dir():
+                raise CraneInputError(f"checkpoint={str(checkpoint)!r}: folder does not exist")
         mbs = self._mbs
         sd = mbs.systemData
         sd.SetODE2Coordinates(sd.GetODE2Coordinates(exu.ConfigurationType.Initial), _CURRENT)
@@ -678,7 +700,53 @@ class Model:
         n_steps = int(round(t_end / dt))
         records = dict(t=[], p=[], R=[], ft=[], at=[], fp=[], wt=[])
         shapes = dict(t=[], nodes=[])
-        state = dict(next_record=0.0, next_shape=0.0, next_progress=0.0, last_post=0.0, wall0=_time.perf_counter())
+        state = dict(next_record=0.0, next_shape=0.0, next_progress=0.0, last_post=0.0, wall0=_time.perf_counter(),
+                     last_checkpoint=_time.perf_counter(), failure=None, interrupted=None, warned=set())
+        n_lines = len(self._lines)
+
+        def collect():
+            """Results from everything recorded so far."""
+            n = len(records["t"])
+            motion = (np.transpose(self._motions_from(np.array(records["p"]), np.array(records["R"])), (1, 0, 2))
+                      if n else np.zeros((len(self._bodies), 0, 6)))
+            return Results(time=np.array(records["t"]), body_names=self.body_names, motion=motion,
+                           line_names=tuple(ln["spec"].name for ln in self._lines),
+                           fairlead_tension=np.array(records["ft"]).reshape(n, n_lines).T,
+                           anchor_tension=np.array(records["at"]).reshape(n, n_lines).T,
+                           fairlead_position=np.transpose(np.array(records["fp"]).reshape(n, n_lines, 3), (1, 0, 2)),
+                           wire_names=tuple(w["spec"].name for w in self._wires),
+                           wire_tension=np.array(records["wt"]).reshape(n, len(self._wires)).T,
+                           shape_time=np.array(shapes["t"]),
+                           line_shapes=tuple(np.array([nodes[i] for nodes in shapes["nodes"]]).reshape(-1, *(
+                               self._lines[i]["solution"].nodes.shape)) for i in range(n_lines)),
+                           line_solve_seconds=self._line_seconds, wall_seconds=_time.perf_counter() - state["wall0"])
+
+        def write_checkpoint(results=None):
+            if checkpoint is None:
+                return
+            tmp = checkpoint.with_name(checkpoint.name + ".tmp.npz")
+            (results or collect()).to_npz(tmp)
+            os.replace(tmp, checkpoint)            # atomic: a reader never sees a half-written file
+            state["last_checkpoint"] = _time.perf_counter()
+
+        def sanity(t):
+            """Warn once per barge whose deck edge goes under water and once per wire that goes slack."""
+            for info, barge in zip(self._barges, self.scenario.barges):
+                if barge.name in state["warned"]:
+                    continue
+                p, R = self.hull_pose(barge.name)
+                h = barge.hull
+                corners = np.array([[sx * h.length / 2, sy * h.breadth / 2, h.depth] for sx in (-1, 1) for sy in (-1, 1)])
+                z = (p + corners @ R.T)[:, 2]
+                if z.min() < 0.0:
+                    state["warned"].add(barge.name)
+                    warnings.warn(f"barge {barge.name!r}: deck edge {-z.min():.4g} m under water at t={t:.4g} s "
+                                  f"(freeboard {h.depth - h.draft:.4g} m)", CraneWarning, stacklevel=2)
+            for w in self._wires:
+                key = ("wire", w["spec"].name)
+                if not w["active"] and key not in state["warned"]:
+                    state["warned"].add(key)
+                    warnings.warn(f"wire {w['spec'].name!r} went slack at t={t:.4g} s", CraneWarning, stacklevel=2)
 
         def record(t):
             if t + 0.5 * dt >= state["next_record"] or t >= ti.endTime - 0.5 * dt:
@@ -691,11 +759,14 @@ class Model:
                 records["at"].append([s.anchor_tension for s in sols])
                 records["fp"].append([ln["x0"] for ln in self._lines])
                 records["wt"].append(self._wire_tensions())
+                sanity(t)
                 state["next_record"] = (math.floor((t + 0.5 * dt) / rec) + 1) * rec if rec > 0 else t
             if t + 0.5 * dt >= state["next_shape"] or t >= ti.endTime - 0.5 * dt:
                 shapes["t"].append(t)
                 shapes["nodes"].append([np.array(ln["solution"].nodes) for ln in self._lines])
                 state["next_shape"] = (math.floor((t + 0.5 * dt) / cfg.shape_interval) + 1) * cfg.shape_interval
+            if checkpoint is not None and _time.perf_counter() - state["last_checkpoint"] > checkpoint_interval:
+                write_checkpoint()
 
         def prestep(mbs_, t):
             # t is the time at the END of the step being solved; the wires follow their schedules there
@@ -714,8 +785,15 @@ class Model:
             # (a wire damper force of +40 N was seen): skip steps much shorter than dt.
             if t <= state["last_post"] + 1e-6 * dt:
                 return True
+            try:
+                self._update_lines()
+            except KeyboardInterrupt:
+                state["interrupted"] = t
+                raise
+            except Exception as exc:
+                state["failure"] = (t, exc)
+                raise
             state["last_post"] = t
-            self._update_lines()
             record(t)
             return True
 
@@ -730,33 +808,37 @@ class Model:
         record(0.0)
         mbs.SetPreStepUserFunction(prestep)
         mbs.SetPostStepUserFunction(poststep)
+        def failed(cause):
+            """SimulationError naming the failed step's time and cause, with the results so far."""
+            if state["interrupted"] is not None:
+                write_checkpoint()
+                raise KeyboardInterrupt(f"interrupted at t={state['interrupted']:.6g} s")
+            t_fail = state["failure"][0] if state["failure"] else state["last_post"] + dt
+            partial = collect()
+            write_checkpoint()
+            where = f"; results up to t={state['last_post']:.6g} s are in {str(checkpoint)!r}" if checkpoint else ""
+            return SimulationError(f"time step at t={t_fail:.6g} s failed: {cause}{where}", time=t_fail,
+                                   results=partial)
+
         try:
             ok = exu.SolveDynamic(mbs, ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
-        except Exception as exc:   # Exudyn raises its own error types
-            raise SimulationError(f"time integration failed: {exc}") from exc
+        except KeyboardInterrupt:
+            state["interrupted"] = state["last_post"]
+            raise failed("interrupted") from None
+        except Exception as exc:   # Exudyn wraps errors raised in user functions in its own
+            cause = state["failure"][1] if state["failure"] else exc
+            raise failed(f"{type(cause).__name__}: {cause}") from exc
         finally:
             mbs.SetPreStepUserFunction(0)
             mbs.SetPostStepUserFunction(0)
             self._static = True
         if not ok:
-            raise SimulationError("time integration failed (Newton did not converge)")
+            raise failed("Newton iteration did not converge")
         if progress:
             sys.stderr.write("\n")
-        wall = _time.perf_counter() - state["wall0"]
-        n_lines = len(self._lines)
-        n = len(records["t"])
-        return Results(time=np.array(records["t"]), body_names=self.body_names,
-                       motion=np.transpose(self._motions_from(np.array(records["p"]), np.array(records["R"])),
-                                           (1, 0, 2)),
-                       line_names=tuple(ln["spec"].name for ln in self._lines),
-                       fairlead_tension=np.array(records["ft"]).reshape(n, n_lines).T,
-                       anchor_tension=np.array(records["at"]).reshape(n, n_lines).T,
-                       fairlead_position=np.transpose(np.array(records["fp"]).reshape(n, n_lines, 3), (1, 0, 2)),
-                       wire_names=tuple(w["spec"].name for w in self._wires),
-                       wire_tension=np.array(records["wt"]).reshape(n, len(self._wires)).T,
-                       shape_time=np.array(shapes["t"]),
-                       line_shapes=tuple(np.array([nodes[i] for nodes in shapes["nodes"]]) for i in range(n_lines)),
-                       line_solve_seconds=self._line_seconds, wall_seconds=wall)
+        results = collect()
+        write_checkpoint(results)
+        return results
 
 
 def _solve3(S, f):

@@ -85,6 +85,18 @@ class Results:
         span = float(self.time[-1] - self.time[0]) if len(self.time) else 0.0
         return span / self.wall_seconds if self.wall_seconds > 0 else float("inf")
 
+    @classmethod
+    def from_npz(cls, path) -> "Results":
+        """Read a file written by :meth:`to_npz` (e.g. a simulation checkpoint)."""
+        with np.load(Path(path)) as f:
+            line_names = tuple(str(x) for x in f["line_names"])
+            return cls(time=f["time"], body_names=tuple(str(x) for x in f["body_names"]), motion=f["motion"],
+                       line_names=line_names, fairlead_tension=f["fairlead_tension"],
+                       anchor_tension=f["anchor_tension"], fairlead_position=f["fairlead_position"],
+                       wire_names=tuple(str(x) for x in f["wire_names"]), wire_tension=f["wire_tension"],
+                       shape_time=f["shape_time"], line_shapes=tuple(f[f"shape_{n}"] for n in line_names),
+                       line_solve_seconds=float(f["line_solve_seconds"]), wall_seconds=float(f["wall_seconds"]))
+
     def to_npz(self, path) -> Path:
         """Write every array to a compressed ``.npz`` file; returns its path."""
         path = Path(path)

@@ -1,0 +1,97 @@
+"""Simulation robustness (issue #5): failed steps, interruptions, checkpoints and sanity warnings."""
+import numpy as np
+import pytest
+
+import cranes
+import mooring
+
+
+@pytest.fixture()
+def model():
+    m = cranes.build(cranes.load_scenario("moored_2000"))
+    m.equilibrium()
+    return m
+
+
+def _fail_after(model, calls, exc):
+    """Make the first catenary line's solver raise ``exc`` from its ``calls``-th solve on."""
+    ln = next(ln for ln in model._lines if isinstance(ln["spec"].line, mooring.CatenaryLine))
+    real = ln["spec"].line
+
+    class Failing:
+        n = 0
+
+        def solve(self, anchor, fairlead, initial=None):
+            Failing.n += 1
+            if Failing.n >= calls:
+                raise exc
+            return real.solve(anchor, fairlead, initial)
+
+    spec = ln["spec"]
+    object.__setattr__(spec, "line", Failing())     # the frozen spec is rebuilt per test
+    return spec, real
+
+
+def test_failed_line_solve_names_time_and_cause_and_keeps_results(model, tmp_path):
+    spec, real = _fail_after(model, 101, mooring.ConvergenceError("line solve failed: test", residual=1.0,
+                                                                   iterations=3))
+    ck = tmp_path / "run.npz"
+    try:
+        with pytest.raises(cranes.SimulationError) as err:
+            model.simulate(5.0, 0.01, record_interval=0.0, checkpoint=ck)
+    finally:
+        object.__setattr__(spec, "line", real)
+    e = err.value
+    # solve 1 is the initial linearisation at t = 0, solve k follows the step ending at (k - 1) dt
+    assert "ConvergenceError" in str(e) and "t=1 s" in str(e) and str(ck) in str(e)
+    assert e.time == pytest.approx(1.0, abs=1e-9)
+    assert e.results.time[-1] == pytest.approx(0.99, abs=1e-9)      # the last accepted step
+    saved = cranes.Results.from_npz(ck)
+    np.testing.assert_array_equal(saved.time, e.results.time)
+    np.testing.assert_array_equal(saved.fairlead_tension, e.results.fairlead_tension)
+
+
+def test_interrupt_writes_the_checkpoint(model, tmp_path):
+    spec, real = _fail_after(model, 51, KeyboardInterrupt())
+    ck = tmp_path / "run.npz"
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            model.simulate(5.0, 0.01, record_interval=0.0, checkpoint=ck)
+    finally:
+        object.__setattr__(spec, "line", real)
+    saved = cranes.Results.from_npz(ck)
+    assert saved.time[-1] == pytest.approx(0.49, abs=1e-9)          # interrupted after the step to 0.50
+
+
+def test_checkpoint_of_a_finished_run_equals_its_results(model, tmp_path):
+    ck = tmp_path / "run.npz"
+    res = model.simulate(0.5, 0.01, checkpoint=ck, checkpoint_interval=1e-3)
+    saved = cranes.Results.from_npz(ck)
+    np.testing.assert_array_equal(saved.time, res.time)
+    np.testing.assert_allclose(saved.motion, res.motion)
+    assert not list(tmp_path.glob("*.tmp.npz"))
+
+
+def test_deck_under_water_warns_with_numbers(model):
+    model.displace("crane_2000", heave=-0.2)           # freeboard 0.175 m: the deck goes under
+    with pytest.warns(cranes.CraneWarning, match=r"deck edge [0-9.]+ m under water at t=0 s"):
+        model.simulate(0.05, 0.01)
+
+
+def test_checkpoint_folder_must_exist(model, tmp_path):
+    with pytest.raises(cranes.CraneInputError, match="checkpoint"):
+        model.simulate(0.1, 0.01, checkpoint=tmp_path / "missing" / "run.npz")
+
+
+def test_slack_wire_warns_once_with_its_time():
+    """Pay the 1200-ton crane's tag line out by 5 cm over 1 s: it goes slack and says when."""
+    from dataclasses import replace
+    sc = cranes.load_scenario("uprighting")
+    wires = tuple(replace(w, length_change=cranes.Schedule((0.0, 1.0), (0.0, 0.05))) if w.name == "wire_1200" else w
+                  for w in sc.wires)
+    m = cranes.build(replace(sc, wires=wires))
+    m.equilibrium()
+    with pytest.warns(cranes.CraneWarning, match=r"wire 'wire_1200' went slack at t=0\.\d+ s") as rec:
+        res = m.simulate(1.5, 0.01, record_interval=0.05)
+    assert sum("went slack" in str(w.message) for w in rec) == 1
+    assert res.wire_tension[res.wire_names.index("wire_1200"), -1] == 0.0
