@@ -125,6 +125,9 @@ def test_sensitivity_follows_the_physics(decay_result):
     roll = by[("roll radius of gyration", 1.2)]
     assert roll[3] > 0.05 and np.all(np.abs(np.delete(roll, 3)) < 1e-3)
     assert by[("added mass", 0.8)][2] < -0.05                   # heave is added-mass dominated
+    # Table 3 as printed (aft lines crossing): the horizontal pattern changes, the hydrostatics do not
+    printed = by[(free_decay.PRINTED_TABLE3.split(" (")[0], 1.0)]
+    assert abs(printed[5]) > 0.05 and abs(printed[2]) < 1e-3
 
 
 def test_free_decay_report(decay_result, tmp_path):

@@ -13,7 +13,8 @@ linearisation (:mod:`validation.rigid_modes`: mass, added mass, hydrostatics, an
 mooring wrench by central differences of the line solutions), which labels each mode by its
 dominant DOF. The latter also gives the cheap sensitivity of every period to the main unknowns
 (radii of gyration, added mass, mooring stiffness: the spring constant of the 1200-ton lines, the
-pretension, i.e. the anchor distance, of the 2000-ton lines) and the value of each unknown that would
+pretension, i.e. the anchor distance, of the 2000-ton lines; the 1200-ton line placement as Table 3
+prints it) and the value of each unknown that would
 reproduce the measured period (reported, never used: a period reproduced that way would not count
 as validated).
 
@@ -397,7 +398,36 @@ def _sensitivity(inp: LinearInputs, frac: float) -> tuple[Sensitivity, ...]:
             cases.append(Sensitivity(name, f, floats(linear_modes(inp, radius_factors=tuple(rf)).periods)))
         cases.append(Sensitivity("added mass (all six)", f, floats(linear_modes(inp, added_mass_factor=f).periods)))
         cases.append(Sensitivity(mooring_parameter(inp), f, floats(linear_modes(inp, mooring_factor=f).periods)))
+    if inp.mooring_model == "spring":
+        cases.append(Sensitivity(PRINTED_TABLE3, 1.0, floats(linear_modes(printed_table3(inp)).periods)))
     return tuple(cases)
+
+
+PRINTED_TABLE3 = "line placement: Table 3 as printed (aft fairleads MF03/MF04 not swapped)"
+
+
+def printed_table3(inp: LinearInputs) -> LinearInputs:
+    """The spring mooring with the aft fairleads' y as Table 3 prints them (the two aft lines cross).
+
+    mooring_table3.toml note 3 swaps MF03 and MF04 (y = +-0.6) so that no lines cross; this undoes
+    the swap, each spring again at the stated pretension at the nominal pose.
+    """
+    import mooring
+    from dataclasses import replace
+
+    lines, fls = [], []
+    R_nom = np.asarray(inp.heading)
+    for ln, fl in zip(inp.lines, inp.nominal_fairleads):
+        local = np.array(ln.fairlead)
+        fl = np.asarray(fl)
+        if local[0] < 0.0:
+            flipped = local * np.array([1.0, -1.0, 1.0])
+            fl = fl + R_nom @ (flipped - local)
+            local = flipped
+        line = mooring.SpringLine.from_pretension(inp.spring_stiffness, inp.pretension, ln.anchor, fl)
+        lines.append(rigid_modes.LineAttachment(line, ln.anchor, tuple(local)))
+        fls.append(tuple(fl))
+    return replace(inp, lines=tuple(lines), nominal_fairleads=tuple(fls))
 
 
 def _identify(inp: LinearInputs, measured, crane) -> tuple[Identified, ...]:
@@ -590,7 +620,9 @@ def tables(result: Result) -> list[Table]:
                      ("crane", "unknown", "factor") + tuple(f"{d} change (%)" for d in DOF_NAMES), tuple(srows),
                      "Radii of gyration are those of the barge body (hull with the fixed crane parts) about its "
                      "own centre of mass; the members' inertia is kept. Mooring: the spring constant (1200-ton) "
-                     "or the pretension, which places the anchors (2000-ton, mooring_table3.toml note 4)."))
+                     "or the pretension, which places the anchors (2000-ton, mooring_table3.toml note 4). "
+                     "1200-ton line placement: Table 3 as printed, i.e. without the swap of the aft fairleads "
+                     "of mooring_table3.toml note 3 (factor 1: an alternative, not a scaling)."))
     return out
 
 
@@ -667,8 +699,8 @@ def _plot_sensitivity(result: Result, out: Path) -> list:
                     continue
                 change = 100.0 * (np.asarray(s.periods) / base - 1.0)
                 ax.bar(x - 0.4 + (i + 0.5) * width, change, width, color=f"C{i}",
-                       alpha=1.0 if s.factor > 1 else 0.45,
-                       label=p.split(" (")[0] if s.factor > 1 else None)
+                       alpha=1.0 if s.factor >= 1 else 0.45,
+                       label=p.split(" (")[0] if s.factor >= 1 else None)
         ax.axhline(0.0, color="k", lw=0.6)
         ax.set_xticks(x, DOF_NAMES)
         ax.set(ylabel="period change (%)",
