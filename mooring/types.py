@@ -220,10 +220,9 @@ class LineSolution:
     def _own(cls, **fields) -> "LineSolution":
         """Construct from arrays the solver has just made, without copying them (hot path)."""
         obj = object.__new__(cls)
-        for name, value in fields.items():
-            if name in _ARRAY_FIELDS:
-                value.setflags(write=False)
-            object.__setattr__(obj, name, value)
+        for name in _ARRAY_FIELDS:
+            fields[name].setflags(write=False)
+        obj.__dict__.update(fields)          # a frozen dataclass: bypass its __setattr__
         return obj
 
     @property
