@@ -32,7 +32,11 @@ def _save(plt, fig, path: Path) -> Path:
 
 
 def standard_plots(results, directory) -> list:
-    """Write ``motions.png``, ``line_tensions.png`` and (with wires) ``wire_tensions.png``; their paths."""
+    """Write ``motions.png``, ``line_tensions.png`` and (with wires) ``wire_tensions.png``; their paths.
+
+    The motion plot shows the barges and the tower; the crane members (``barge.member``, which
+    move with their barge plus the prescribed luffing) are in the CSV and NPZ files only.
+    """
     d = Path(directory)
     t = results.time
     files = []
@@ -40,11 +44,13 @@ def standard_plots(results, directory) -> list:
     for j, dof in enumerate(DOF_NAMES):
         ax = axes[j, 0]
         for i, name in enumerate(results.body_names):
+            if "." in name:
+                continue
             y = results.motion[i, :, j]
             ax.plot(t, y if j < 3 else np.degrees(y), label=name)
         ax.set_ylabel(f"{dof} ({'m' if j < 3 else 'deg'})")
         ax.grid(True, alpha=0.3)
-    axes[0, 0].legend(fontsize="small", ncol=min(3, len(results.body_names)))
+    axes[0, 0].legend(fontsize="small", ncol=3)
     axes[-1, 0].set_xlabel("time (s)")
     fig.suptitle("body motions from the nominal pose")
     files.append(_save(plt, fig, d / "motions.png"))

@@ -546,3 +546,13 @@ def test_moordyn_deck_errors_are_problems(tmp_path):
     with pytest.raises(ScenarioFileError) as e:
         load_scenario_file(_write(tmp_path, DECK_SCENARIO.replace('"lines.txt"', '"missing.txt"')))
     assert [(p.key, p.value) for p in e.value.problems] == [("mooring_deck.file", "missing.txt")]
+
+
+def test_the_documented_example_loads(tmp_path):
+    import re
+
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "scenario_format.md").read_text()
+    (example,) = re.findall(r"```toml\n(.*?)```", doc, re.S)
+    s = load_scenario_file(_write(tmp_path, example))
+    assert [ln.name for ln in s.lines] == ["bow", "stern", "port", "starboard"]
+    assert s.lines[0].line.line_type == mooring.catalogue.line_type("studless_chain", 0.05)
