@@ -535,7 +535,9 @@ def _nominal_fairlead(barge: Barge, local) -> np.ndarray:
 def _line(c, t, path, ctx):
     """One ``[[lines]]`` entry (or an imported deck line) -> MooringLine, or None with problems."""
     model = t.get("model") if isinstance(t, dict) else None
-    extra = _LINE_MODEL_KEYS.get(model if isinstance(model, str) else None) or tuple(k for ks in _LINE_MODEL_KEYS.values() for k in ks)
+    # an unknown model: accept either model's keys, so that only the model itself is reported
+    extra = _LINE_MODEL_KEYS.get(model if isinstance(model, str) else None) or \
+        tuple(k for keys in _LINE_MODEL_KEYS.values() for k in keys)
     if not c.keys(t, path, _LINE_COMMON + extra, ("name", "barge", "fairlead", "anchor", "model")):
         return None
     name = c.string(t, "name", path)
@@ -774,7 +776,7 @@ def _outputs(c, doc):
 def _unique_names(c, entries):
     seen = {}
     for path, name in entries:
-        if name is None:
+        if not isinstance(name, str):
             continue
         if name in seen:
             c.add(path, f"duplicate name (also {seen[name]}); names of barges, lines, wires and the tower must be "

@@ -556,3 +556,47 @@ def test_the_documented_example_loads(tmp_path):
     s = load_scenario_file(_write(tmp_path, example))
     assert [ln.name for ln in s.lines] == ["bow", "stern", "port", "starboard"]
     assert s.lines[0].line.line_type == mooring.catalogue.line_type("studless_chain", 0.05)
+
+
+def _leaves(node, path=()):
+    """Paths of every value, tables and arrays included (not the root)."""
+    if path:
+        yield path
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from _leaves(v, path + (k,))
+    elif isinstance(node, list) and node and all(isinstance(x, dict) for x in node):
+        for i, v in enumerate(node):
+            yield from _leaves(v, path + (i,))
+
+
+def _set(node, path, value):
+    for k in path[:-1]:
+        node = node[k]
+    node[path[-1]] = value
+
+
+def test_any_malformed_value_gives_a_scenario_file_error(tmp_path):
+    """Every value of a good file replaced by values of the wrong kind: a ScenarioFileError, never a crash."""
+    import copy
+
+    try:
+        import tomllib
+    except ImportError:
+        import tomli as tomllib
+    from cranes.scenario_writer import _key, _value
+
+    good = tomllib.loads(GOOD)
+    bad_values = ["x", -1.0, 0, [], {}, True, [1.0, "a", 3.0], float("inf")]
+    failures = 0
+    for leaf in _leaves(good):
+        for bad in bad_values:
+            doc = copy.deepcopy(good)
+            _set(doc, leaf, bad)
+            path = _write(tmp_path, "\n".join(f"{_key(k)} = {_value(v)}" for k, v in doc.items()))
+            try:
+                load_scenario_file(path)
+            except ScenarioFileError as exc:
+                failures += 1
+                assert exc.problems and all(str(p).startswith(f"{path}: ") for p in exc.problems)
+    assert failures > 0.8 * len(list(_leaves(good))) * len(bad_values)
