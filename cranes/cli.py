@@ -206,6 +206,7 @@ def _static(args) -> int:
 
 
 def _run(args) -> int:
+    from .errors import SimulationError
     from .model import build
     from .scenario_file import dump_scenario_file
 
@@ -233,29 +234,52 @@ def _run(args) -> int:
         _say(args.quiet, f"{scenario.name}: displaced {d.barge} by surge {d.surge} m, sway {d.sway} m, heave "
              f"{d.heave} m, roll {math.degrees(d.roll):.4g} deg, pitch {math.degrees(d.pitch):.4g} deg, yaw "
              f"{math.degrees(d.yaw):.4g} deg")
-    _say(args.quiet, f"{scenario.name}: simulating {t_end} s with dt = {dt} s ...")
-    if args.quiet:
-        res = model.simulate(t_end, dt)
-    else:
-        with _ProgressBar(sys.stderr, scenario.name) as bar:
-            res = model.simulate(t_end, dt, progress=True)
-        bar.finish()
-    _say(args.quiet, f"{scenario.name}: done in {res.wall_seconds:.1f} s wall ({res.real_time_factor:.2f}x real "
-         f"time; line solves {res.line_solve_seconds:.1f} s)")
     files = [dump_scenario_file(scenario, out / "scenario.toml", run=doc.run, outputs=doc.outputs,
                                 header=f"the scenario run by cranesim (from {doc.path}), with t_end = {t_end} s, "
                                        f"dt = {dt} s")]
-    if doc.outputs.csv:
+    checkpoint = out / "results.npz" if doc.outputs.npz else None
+    _say(args.quiet, f"{scenario.name}: simulating {t_end} s with dt = {dt} s"
+         + (f" (checkpoints in {checkpoint})" if checkpoint else "") + " ...")
+    try:
+        if args.quiet:
+            res = model.simulate(t_end, dt, checkpoint=checkpoint)
+        else:
+            with _ProgressBar(sys.stderr, scenario.name) as bar:
+                res = model.simulate(t_end, dt, progress=True, checkpoint=checkpoint)
+            bar.finish()
+    except SimulationError as exc:
+        partial = exc.results
+        if partial is not None and len(partial.time):
+            if not args.quiet:
+                print(file=sys.stderr)
+            _say(args.quiet, f"{scenario.name}: the simulation failed; writing the results up to "
+                 f"t = {partial.time[-1]:.4g} s")
+            for f in files + _write_results(partial, out, doc.outputs):
+                print(f)
+        raise
+    except KeyboardInterrupt:
+        kept = f"; the results so far are in {checkpoint}" if checkpoint is not None and checkpoint.is_file() else ""
+        print(f"\n{_PROG}: interrupted{kept}", file=sys.stderr)
+        return 130
+    _say(args.quiet, f"{scenario.name}: done in {res.wall_seconds:.1f} s wall ({res.real_time_factor:.2f}x real "
+         f"time; line solves {res.line_solve_seconds:.1f} s)")
+    for f in files + _write_results(res, out, doc.outputs):
+        print(f)
+    return 0
+
+
+def _write_results(res, out: Path, outputs) -> list:
+    """The result files that ``outputs`` selects; their paths."""
+    files = []
+    if outputs.csv:
         files += res.to_csv(out)
-    if doc.outputs.npz:
+    if outputs.npz:
         files.append(res.to_npz(out / "results.npz"))
-    if doc.outputs.plots:
+    if outputs.plots:
         from ._cli_plots import standard_plots
 
         files += standard_plots(res, out)
-    for f in files:
-        print(f)
-    return 0
+    return files
 
 
 def _report(args) -> int:

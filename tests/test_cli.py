@@ -149,3 +149,48 @@ def test_python_dash_m_cranes():
     assert r.returncode == 0, r.stderr
     tensions = [float(ln.split()[2]) for ln in r.stdout.splitlines() if ln.startswith("MF")]
     assert len(tensions) == 4 and all(math.isclose(t, tensions[0], rel_tol=1e-6) for t in tensions)
+
+
+def test_a_failed_simulation_keeps_the_results_so_far(tmp_path, capsys, monkeypatch):
+    model = cranes.build(cranes.load_scenario("moored_1200"))
+    model.equilibrium()
+    partial = model.simulate(0.03, 0.01)
+
+    def fail(self, t_end, dt, **kw):
+        raise cranes.SimulationError("the step to t = 0.04 s failed: Newton did not converge", time=0.04,
+                                     results=partial)
+
+    monkeypatch.setattr(cranes.Model, "simulate", fail)
+    out = tmp_path / "o"
+    assert main(["run", "moored_1200", "--out", str(out), "--t-end", "1", "--quiet"]) == 1
+    captured = capsys.readouterr()
+    assert captured.err.strip() == "cranesim: failed: the step to t = 0.04 s failed: Newton did not converge"
+    assert str(out / "results.npz") in captured.out.split() and str(out / "motions.png") in captured.out.split()
+    with np.load(out / "results.npz") as z:
+        assert z["time"][-1] == pytest.approx(0.03)
+    with open(out / "motions.csv") as f:
+        assert len(list(csv.reader(f))) == 1 + 4               # header + t = 0, 0.01, 0.02, 0.03
+
+
+def test_run_writes_a_checkpoint(tmp_path, monkeypatch, capsys):
+    seen = {}
+    original = cranes.Model.simulate
+
+    def spy(self, t_end, dt, **kw):
+        seen.update(kw)
+        return original(self, t_end, dt, **kw)
+
+    monkeypatch.setattr(cranes.Model, "simulate", spy)
+    assert main(["run", "moored_1200", "--out", str(tmp_path), "--t-end", "0.02", "--quiet"]) == 0
+    assert seen["checkpoint"] == tmp_path / "results.npz"
+
+
+def test_ctrl_c_exits_130_naming_the_checkpoint(tmp_path, capsys, monkeypatch):
+    def interrupted(self, t_end, dt, checkpoint=None, **kw):
+        checkpoint.write_bytes(b"stand-in for the checkpoint simulate writes before re-raising")
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cranes.Model, "simulate", interrupted)
+    assert main(["run", "moored_1200", "--out", str(tmp_path), "--t-end", "1", "--quiet"]) == 130
+    err = capsys.readouterr().err.strip()
+    assert err == f"cranesim: interrupted; the results so far are in {tmp_path / 'results.npz'}"
