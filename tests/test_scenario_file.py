@@ -600,3 +600,12 @@ def test_any_malformed_value_gives_a_scenario_file_error(tmp_path):
                 failures += 1
                 assert exc.problems and all(str(p).startswith(f"{path}: ") for p in exc.problems)
     assert failures > 0.8 * len(list(_leaves(good))) * len(bad_values)
+
+
+def test_moordyn_deck_short_form(tmp_path):
+    """``mooring_deck = "file"`` with a single barge: that barge carries the vessel points."""
+    _write(tmp_path, DECK, "lines.txt")
+    head, table = DECK_SCENARIO.split("[mooring_deck]")
+    s = load_scenario_file(_write(tmp_path, 'mooring_deck = "lines.txt"\n' + head))
+    assert [(ln.name, ln.barge) for ln in s.lines] == [("line1", "barge"), ("line2", "barge")]
+    assert s.lines[0].fairlead == (45.0, 0.0, 4.0)
