@@ -2,9 +2,9 @@
 from __future__ import annotations
 
 import math
+from bisect import bisect_left
 from dataclasses import dataclass
 
-import numpy as np
 
 from .errors import CraneInputError
 
@@ -54,7 +54,7 @@ class Schedule:
             return vs[0]
         if t >= ts[-1]:
             return vs[-1]
-        i = int(np.searchsorted(ts, t)) - 1
+        i = bisect_left(ts, t) - 1
         s = (t - ts[i]) / (ts[i + 1] - ts[i])
         return vs[i] + (vs[i + 1] - vs[i]) * s * s * (3.0 - 2.0 * s)
 
@@ -63,7 +63,7 @@ class Schedule:
         ts, vs = self.times, self.values
         if t <= ts[0] or t >= ts[-1]:
             return 0.0
-        i = int(np.searchsorted(ts, t)) - 1
+        i = bisect_left(ts, t) - 1
         dt = ts[i + 1] - ts[i]
         s = (t - ts[i]) / dt
         return (vs[i + 1] - vs[i]) * 6.0 * s * (1.0 - s) / dt
