@@ -30,7 +30,9 @@ from .scenario import Barge, Hull, Member, MooringLine, Scenario, SolverSettings
 from .results import Results
 from .model import BargeHydrostatics, Equilibrium, Model, build
 from .data import load_scenario, scenario_names
+from .scenario_file import ScenarioFileError, dump_scenario_file, load_scenario_document, load_scenario_file
 
 __all__ = ["CraneInputError", "CraneWarning", "EquilibriumError", "SimulationError", "Schedule", "Barge", "Hull", "Member",
            "MooringLine", "Scenario", "SolverSettings", "Tower", "Wire", "DOF_NAMES", "Results",
-           "BargeHydrostatics", "Equilibrium", "Model", "build", "load_scenario", "scenario_names"]
+           "BargeHydrostatics", "Equilibrium", "Model", "build", "load_scenario", "scenario_names",
+           "ScenarioFileError", "dump_scenario_file", "load_scenario_document", "load_scenario_file"]

@@ -26,6 +26,7 @@ import argparse
 import math
 import os
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -283,9 +284,12 @@ def _write_results(res, out: Path, outputs) -> list:
 
 
 def _report(args) -> int:
-    from validation.__main__ import main as validation_main     # the validation package's own CLI
+    # a separate process: cranes must not import validation (data flows validation -> cranes)
+    return subprocess.call(_report_command(args))
 
-    return validation_main(["report", "--out", args.out] + (["--quick"] if args.quick else []))
+
+def _report_command(args) -> list:
+    return [sys.executable, "-m", "validation", "report", "--out", args.out] + (["--quick"] if args.quick else [])
 
 
 def main(argv=None) -> int:

@@ -514,6 +514,9 @@ class Model:
         ss = self._settings()
         ss.staticSolver.newton.relativeTolerance = 1e-12
         ss.staticSolver.newton.absoluteTolerance = 1e-10
+        # Exudyn's adaptive load stepping goes down to 1e-8 by default: on a system without a
+        # stable equilibrium (a boom too heavy for the barge) that ran for minutes. Give up sooner.
+        ss.staticSolver.minimumStepSize = 1e-3
         sd = mbs.systemData
         sd.SetODE2Coordinates(sd.GetODE2Coordinates(exu.ConfigurationType.Initial), _CURRENT)
         for info in self._barges:
@@ -532,7 +535,10 @@ class Model:
                     offset = [disp[0], disp[1], info["f_buoy"] / info["c33"], 0.0, 0.0, rot[2]]
                     mbs.SetObjectParameter(info["hydro"], "offset", offset)
                 if not _solve_static(mbs, ss):
-                    raise EquilibriumError("the static solver failed", residual=change, iterations=it)
+                    raise EquilibriumError(
+                        "the static solver failed (no equilibrium found by load stepping: is a barge "
+                        "overloaded or unstable, e.g. a member too heavy for its GM and freeboard?)",
+                        residual=change, iterations=it)
                 new = np.array([self._pose(ln["body"])[0] for ln in self._lines] +
                                [self._pose(b)[0] for b in range(len(self._bodies))])
                 change = math.inf if positions is None else float(np.max(np.abs(new - positions)))

@@ -124,13 +124,14 @@ def test_a_failed_equilibrium_exits_1(tmp_path, capsys, monkeypatch):
 
 
 def test_report_delegates_to_the_validation_report(monkeypatch):
-    import validation.__main__ as vm
+    import subprocess
 
     calls = []
-    monkeypatch.setattr(vm, "main", lambda argv: calls.append(argv) or 7)
+    monkeypatch.setattr(subprocess, "call", lambda cmd: calls.append(cmd) or 7)
     assert main(["report", "--out", "rep", "--quick"]) == 7
     assert main(["report", "--out", "rep"]) == 7
-    assert calls == [["report", "--out", "rep", "--quick"], ["report", "--out", "rep"]]
+    assert [c[1:] for c in calls] == [["-m", "validation", "report", "--out", "rep", "--quick"],
+                                      ["-m", "validation", "report", "--out", "rep"]]
 
 
 @pytest.mark.parametrize("argv", [[], ["run"], ["static"], ["report"]])

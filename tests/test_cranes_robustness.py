@@ -95,3 +95,22 @@ def test_slack_wire_warns_once_with_its_time():
         res = m.simulate(1.5, 0.01, record_interval=0.05)
     assert sum("went slack" in str(w.message) for w in rec) == 1
     assert res.wire_tension[res.wire_names.index("wire_1200"), -1] == 0.0
+
+
+def test_overloaded_barge_fails_fast_instead_of_hanging(tmp_path):
+    """The documented example with a 200 t boom on its 90 m barge has no static equilibrium.
+
+    Exudyn's load stepping used to shrink its step down to 1e-8 and run for minutes; now the
+    equilibrium gives up with a clear EquilibriumError.
+    """
+    import re
+    from pathlib import Path
+
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "scenario_format.md").read_text()
+    (example,) = re.findall(r"```toml\n(.*?)```", doc, re.S)
+    assert "mass = 6.0e4" in example
+    path = tmp_path / "heavy.toml"
+    path.write_text(example.replace("mass = 6.0e4", "mass = 2.0e5"))
+    m = cranes.build(cranes.load_scenario_file(path))
+    with pytest.raises(cranes.EquilibriumError, match="no equilibrium found"):
+        m.equilibrium()
