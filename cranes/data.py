@@ -26,7 +26,8 @@ from .errors import CraneInputError
 from .schedule import Schedule
 from .scenario import Barge, Hull, Member, MooringLine, Scenario, Tower, Wire
 
-__all__ = ["load_scenario", "scenario_names", "default_data_dir", "anchor_for_pretension"]
+__all__ = ["load_scenario", "scenario_names", "default_data_dir", "anchor_for_pretension", "with_elements",
+           "advance_schedules", "without_damping", "example_path"]
 
 _SCENARIOS = ("moored_1200", "moored_2000", "uprighting")
 _CRANES = ("crane_1200", "crane_2000")
@@ -156,19 +157,12 @@ def load_scenario(name: str, *, data_dir=None, n_elements: int | None = None, ti
     depth = float(_v(moor["depth"]))
     wanted = {"moored_1200": ("crane_1200",), "moored_2000": ("crane_2000",), "uprighting": _CRANES}[name]
 
-    def sched(table):
-        s = _schedule(table)
-        if time_offset:
-            s = Schedule(tuple(t - time_offset for t in s.times), s.values) if len(s.times) > 1 else s
-            s = _clip_start(s)
-        return s
+    sched = _schedule
 
     barges, lines = [], []
     for crane in wanted:
         h = models[crane]["hull"]
         hull = Hull(**{k: (tuple(_v(v)) if isinstance(_v(v), list) else _v(v)) for k, v in h.items()})
-        if not damping:
-            hull = replace(hull, damping_ratio=(0.0,) * 6)
         members = []
         for mname in ("boom", "backstay"):
             m = models[crane][mname]
@@ -181,7 +175,7 @@ def load_scenario(name: str, *, data_dir=None, n_elements: int | None = None, ti
         position = tuple(_v(cfg["position"]))
         heading = _angle(cfg["heading"])
         barges.append(Barge(crane, hull, position, heading, tuple(members)))
-        lines += _lines(cfg, crane, hull, position, heading, depth, rho, n_elements)
+        lines += _lines(cfg, crane, hull, position, heading, depth, rho, None)
     tower, wires = None, []
     if name == "uprighting":
         t = upright["tower"]
@@ -190,9 +184,50 @@ def load_scenario(name: str, *, data_dir=None, n_elements: int | None = None, ti
         for w in upright["wires"]:
             wires.append(Wire(w["name"], w["barge"], w["member"], _v(w["tower_point"]), _v(w["axial_stiffness"]),
                               _v(w["damping"]), _v(w["initial_tension"]), sched(w)))
-    return Scenario(name=name, barges=tuple(barges), lines=tuple(lines), tower=tower, wires=tuple(wires),
-                    water_density=rho, gravity=g,
-                    description=f"Bae et al. 2021 scenario {name!r} from {d}")
+    scenario = Scenario(name=name, barges=tuple(barges), lines=tuple(lines), tower=tower, wires=tuple(wires),
+                        water_density=rho, gravity=g,
+                        description=f"Bae et al. 2021 scenario {name!r} from {d}")
+    if n_elements is not None:
+        scenario = with_elements(scenario, n_elements)
+    if time_offset:
+        scenario = advance_schedules(scenario, time_offset)
+    if not damping:
+        scenario = without_damping(scenario)
+    return scenario
+
+
+def with_elements(scenario: Scenario, n_elements: int) -> Scenario:
+    """The scenario with every catenary line discretised by ``n_elements`` elements."""
+    lines = tuple(replace(ln, line=replace(ln.line, n_elements=int(n_elements)))
+                  if isinstance(ln.line, mooring.CatenaryLine) else ln for ln in scenario.lines)
+    return replace(scenario, lines=lines)
+
+
+def advance_schedules(scenario: Scenario, offset: float) -> Scenario:
+    """Every control schedule moved ``offset`` seconds earlier (a short form of an operation).
+
+    Knots before t = 0 are dropped, keeping the value the schedule had at ``offset``.
+    """
+    def advance(s):
+        return _clip_start(Schedule(tuple(t - offset for t in s.times), s.values)) if len(s.times) > 1 else s
+
+    barges = tuple(replace(b, members=tuple(replace(m, angle=advance(m.angle)) for m in b.members))
+                   for b in scenario.barges)
+    wires = tuple(replace(w, length_change=advance(w.length_change)) for w in scenario.wires)
+    return replace(scenario, barges=barges, wires=wires)
+
+
+def without_damping(scenario: Scenario) -> Scenario:
+    """The scenario with every hull damping ratio set to zero (undamped free oscillations)."""
+    return replace(scenario, barges=tuple(replace(b, hull=replace(b.hull, damping_ratio=(0.0,) * 6))
+                                          for b in scenario.barges))
+
+
+def example_path(name: str) -> Path:
+    """The shipped scenario file of ``name`` (``validation/data/scenarios/<name>.toml``)."""
+    if name not in _SCENARIOS:
+        raise CraneInputError(f"name must be one of {_SCENARIOS!r}, got {name!r}")
+    return default_data_dir() / "scenarios" / f"{name}.toml"
 
 
 def _clip_start(s: Schedule) -> Schedule:

@@ -529,7 +529,10 @@ def _simulate_dof(scenario, crane, dof, config, lin_period, assumed_zeta):
 def run_crane(crane: str, config: Config, measured) -> CraneDecay:
     import cranes
 
-    scenario = cranes.load_scenario(SCENARIOS[crane], n_elements=config.n_elements)
+    # the shipped example file (tests/test_scenario_file.py keeps it equal to the cited data)
+    scenario = cranes.load_scenario_file(cranes.example_path(SCENARIOS[crane]))
+    if config.n_elements is not None:
+        scenario = cranes.with_elements(scenario, config.n_elements)
     model = cranes.build(scenario)
     eq = model.equilibrium()
     inp = linear_inputs(model, scenario)

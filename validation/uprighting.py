@@ -256,7 +256,12 @@ def run(config: Config = Config()) -> Result:
     """Equilibrium, then the operation; the start checks and the snapshots."""
     import cranes
 
-    scenario = cranes.load_scenario("uprighting", time_offset=config.time_offset, n_elements=config.n_elements)
+    # the shipped example file (tests/test_scenario_file.py keeps it equal to the cited data)
+    scenario = cranes.load_scenario_file(cranes.example_path("uprighting"))
+    if config.n_elements is not None:
+        scenario = cranes.with_elements(scenario, config.n_elements)
+    if config.time_offset:
+        scenario = cranes.advance_schedules(scenario, config.time_offset)
     model = cranes.build(scenario)
     eq = model.equilibrium()
     res = model.simulate(config.t_end, config.dt, record_interval=config.record_interval)
