@@ -87,7 +87,7 @@ def main(argv=None):
         f"| warm catenary solve (standalone, {args.n_elements} elements) | {us_cat:.0f} us |",
         f"| warm spring solve (standalone) | {us_spr:.0f} us |",
         f"| tower pitch change over the run | {np.degrees(tower[-1, 4] - tower[0, 4]):.1f} deg |",
-        f"| wire tensions at the end | " + ", ".join(f"{n} {t:.1f} N" for n, t in
+        "| wire tensions at the end | " + ", ".join(f"{n} {t:.1f} N" for n, t in
                                                     zip(res.wire_names, res.wire_tension[:, -1])) + " |",
         "",
     ]

@@ -19,9 +19,8 @@ import numpy as np
 
 from . import _kernel
 from . import catenary as _catenary
-from .spring import _point
 from .types import (STRAIN_WARNING, ConvergenceError, LineSolution, LineType, MooringInputError,
-                    MooringWarning, Seabed, check_finite, check_point)
+                    MooringWarning, Seabed, as_point, check_finite)
 
 TOLERANCE = 1e-11
 """Newton tolerance on the scaled residual (forces / total weight, lengths / line length)."""
@@ -90,8 +89,8 @@ class CatenaryLine:
         ``initial`` is a previous solution of this line (warm start). Raises
         MooringInputError for bad geometry, ConvergenceError if Newton fails.
         """
-        a = _point("anchor", anchor)
-        b = _point("fairlead", fairlead)
+        a = as_point("anchor", anchor)
+        b = as_point("fairlead", fairlead)
         if initial is not None and not isinstance(initial, LineSolution):
             raise MooringInputError(f"initial must be a LineSolution or None, got {type(initial).__name__}")
         dx, dy, dz = b[0] - a[0], b[1] - a[1], b[2] - a[2]

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .types import LineSolution, MooringInputError, check_finite, check_point
+from .types import LineSolution, MooringInputError, as_point, check_finite, check_point
 
 
 @dataclass(frozen=True)
@@ -47,8 +47,8 @@ class SpringLine:
 
     def solve(self, anchor, fairlead, initial: LineSolution | None = None) -> LineSolution:
         """Force and tangent stiffness of the spring between ``anchor`` and ``fairlead`` (m)."""
-        a = _point("anchor", anchor)
-        b = _point("fairlead", fairlead)
+        a = as_point("anchor", anchor)
+        b = as_point("fairlead", fairlead)
         ax, ay, az = a.tolist()
         bx, by, bz = b.tolist()
         dx, dy, dz = bx - ax, by - ay, bz - az
@@ -76,11 +76,3 @@ class SpringLine:
 
 _NO_STATE = np.zeros(0)
 _NO_STATE.setflags(write=False)
-
-
-def _point(name, value) -> np.ndarray:
-    """A finite (3,) float array: the caller's own if it already is one (hot path), else checked."""
-    if type(value) is np.ndarray and value.shape == (3,) and value.dtype == np.float64 \
-            and math.isfinite(value[0] + value[1] + value[2]):
-        return value
-    return check_point(name, value)

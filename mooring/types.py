@@ -73,6 +73,14 @@ def check_point(name: str, value) -> np.ndarray:
     return p
 
 
+def as_point(name, value) -> np.ndarray:
+    """A finite (3,) float array: the caller's own if it already is one (hot path), else checked."""
+    if type(value) is np.ndarray and value.shape == (3,) and value.dtype == np.float64 \
+            and math.isfinite(value[0] + value[1] + value[2]):
+        return value
+    return check_point(name, value)
+
+
 @dataclass(frozen=True)
 class LineType:
     """Cross-section properties of a mooring line.

@@ -4,7 +4,6 @@ Closed forms used: floating at the listed draft (weight = rho g V), 2 pi sqrt((m
 heave, roll and pitch periods of the unmoored vessel, the hinge reaction of a member carrying only
 its own weight.
 """
-import math
 from dataclasses import replace
 
 import numpy as np
