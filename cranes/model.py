@@ -20,10 +20,14 @@ How the physics maps onto Exudyn items (see DESIGN.md section 4):
   force and torque are outputs;
 - the tower is hinged to ground by a revolute joint; each hoisting wire is a ``SpringDamper`` whose
   reference length (and stiffness EA / length) follows its schedule, switched off while slack;
-- each mooring line is a ``RigidBodySpringDamper`` from a ground point to the fairlead with the 3x3
-  translational stiffness -K and an offset chosen so that its force is F0 + K (x - x0): a pre-step
-  user function solves the line once per step at the current fairlead x0 (warm started) and updates
-  stiffness and offset, so the line's tangent acts inside the implicit Newton iterations (paper Fig. 2).
+- each catenary mooring line is a ``RigidBodySpringDamper`` from a ground point to the fairlead with
+  the 3x3 translational stiffness -K and an offset chosen so that its force is F0 + K (x - x0): after
+  each accepted step a user function solves the line once at the current fairlead x0 (warm started)
+  and updates stiffness and offset, so the line's tangent acts inside the implicit Newton iterations
+  (paper Fig. 2);
+- each linear spring line is Exudyn's own ``SpringDamper`` from the anchor to the fairlead (exact
+  force and Jacobian inside Newton), switched off while slack; it is solved by ``mooring.SpringLine``
+  only for the recorded tensions. This halves the cost of a step of the two-crane uprighting.
 """
 from __future__ import annotations
 
@@ -40,6 +44,8 @@ import numpy as np
 import exudyn as exu
 import exudyn.itemInterface as eii
 from exudyn.rigidBodyUtilities import HomogeneousTransformation, RigidBodyInertia, RotationMatrix2EulerParameters
+
+import mooring
 
 from . import hydro
 from .errors import CraneInputError, CraneWarning, EquilibriumError, SimulationError, check_number
@@ -332,16 +338,27 @@ class Model:
             body = self._bodies[info["body"]]
             local = np.array(ln.fairlead) - info["com"]
             p_nominal = info["origin"] + info["Rh"] @ np.array(ln.fairlead)
-            m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=self._ground, localPosition=p_nominal.tolist()))
-            m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=body.obj, localPosition=local.tolist()))
-            conn = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(markerNumbers=[m0, m1],
-                                                                          stiffness=np.zeros((6, 6)),
-                                                                          damping=np.zeros((6, 6))))
-            mp = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=body.obj, localPosition=local.tolist()))
-            load = mbs.AddLoad(eii.LoadForceVector(markerNumber=mp, loadVector=[0.0, 0.0, 0.0]))
-            self._lines.append(dict(spec=ln, body=info["body"], local=local, p_nominal=p_nominal, obj=conn, load=load,
-                                    anchor=np.array(ln.anchor), solution=None, residual_load=False,
-                                    stiffness=np.zeros((6, 6)), offset=np.zeros(6)))
+            entry = dict(spec=ln, body=info["body"], local=local, p_nominal=p_nominal, anchor=np.array(ln.anchor),
+                         solution=None, native=isinstance(ln.line, mooring.SpringLine))
+            if entry["native"]:
+                # A linear spring line is Exudyn's own spring-damper between the anchor and the
+                # fairlead: its exact force and Jacobian act inside Newton, no per-step linearisation.
+                # It is tension-only: switched off while shorter than its unstretched length.
+                ma = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=self._ground, localPosition=list(ln.anchor)))
+                mf = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=body.obj, localPosition=local.tolist()))
+                entry.update(obj=mbs.AddObject(eii.ObjectConnectorSpringDamper(
+                    markerNumbers=[ma, mf], referenceLength=ln.line.unstretched_length,
+                    stiffness=ln.line.stiffness, damping=0.0)), active=True)
+            else:
+                m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=self._ground, localPosition=p_nominal.tolist()))
+                m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=body.obj, localPosition=local.tolist()))
+                conn = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(markerNumbers=[m0, m1],
+                                                                              stiffness=np.zeros((6, 6)),
+                                                                              damping=np.zeros((6, 6))))
+                mp = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=body.obj, localPosition=local.tolist()))
+                load = mbs.AddLoad(eii.LoadForceVector(markerNumber=mp, loadVector=[0.0, 0.0, 0.0]))
+                entry.update(obj=conn, load=load, residual_load=False, stiffness=np.zeros((6, 6)), offset=np.zeros(6))
+            self._lines.append(entry)
         mbs.Assemble()
         self._set_damping()
 
@@ -419,8 +436,12 @@ class Model:
     def _motions(self):
         return self._motions_from(*self._raw_poses())
 
-    def _update_lines(self):
-        """Solve every line at its current fairlead; set the linearised force F0 + K (x - x0)."""
+    def _update_lines(self, *, spring_solutions: bool = True):
+        """Solve every catenary line at its current fairlead; set the linearised force F0 + K (x - x0).
+
+        Spring lines are Exudyn connectors: here they are only switched off while slack, and solved
+        (for their recorded tensions) when ``spring_solutions``.
+        """
         mbs = self._mbs
         poses = {}
         for ln in self._lines:
@@ -428,14 +449,26 @@ class Model:
                 poses[ln["body"]] = self._pose(ln["body"])
             p, R = poses[ln["body"]]
             x0 = p + R @ ln["local"]
+            if ln["native"]:
+                spring = ln["spec"].line
+                d = x0 - ln["anchor"]
+                active = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) > spring.unstretched_length
+                if active != ln["active"]:
+                    mbs.SetObjectParameter(ln["obj"], "activeConnector", active)
+                    ln["active"] = active
+                if spring_solutions:
+                    t0 = _time.perf_counter()
+                    ln["solution"], ln["x0"] = spring.solve(ln["anchor"], x0), x0
+                    self._line_seconds += _time.perf_counter() - t0
+                continue
             t0 = _time.perf_counter()
             sol = ln["spec"].line.solve(ln["anchor"], x0, initial=ln["solution"])
             self._line_seconds += _time.perf_counter() - t0
             ln["solution"], ln["x0"] = sol, x0
             stiffness, offset = ln["stiffness"], ln["offset"]
-            stiffness[:3, :3] = -sol.stiffness                 # the connector's stiffness S = -K
+            np.negative(sol.stiffness, out=stiffness[:3, :3])  # the connector's stiffness S = -K
             shift = _solve3(stiffness[:3, :3], sol.fairlead_force)
-            offset[:3] = x0 - ln["p_nominal"]
+            np.subtract(x0, ln["p_nominal"], out=offset[:3])
             residual = None
             if shift is not None:
                 offset[:3] += shift                            # -S (x - x0 - S^-1 F0) = F0 + K (x - x0)
@@ -447,6 +480,21 @@ class Model:
                 mbs.SetLoadParameter(ln["load"], "loadVector",
                                      (residual if residual is not None else np.zeros(3)).tolist())
                 ln["residual_load"] = residual is not None
+
+    @property
+    def _springs(self) -> bool:
+        return any(ln["native"] for ln in self._lines)
+
+    def _solve_springs(self):
+        """Solutions of the spring lines at the current fairleads (for records; their force is Exudyn's)."""
+        poses = {}
+        for ln in self._lines:
+            if ln["native"]:
+                if ln["body"] not in poses:
+                    poses[ln["body"]] = self._pose(ln["body"])
+                p, R = poses[ln["body"]]
+                x0 = p + R @ ln["local"]
+                ln["solution"], ln["x0"] = ln["spec"].line.solve(ln["anchor"], x0), x0
 
     def _update_wires(self, t):
         """Unstretched length and stiffness EA / length at ``t``; switch a wire off while it is slack.
@@ -755,7 +803,11 @@ class Model:
                     warnings.warn(f"wire {w['spec'].name!r} went slack at t={t:.4g} s", CraneWarning, stacklevel=2)
 
         def record(t):
-            if t + 0.5 * dt >= state["next_record"] or t >= ti.endTime - 0.5 * dt:
+            due_record = t + 0.5 * dt >= state["next_record"] or t >= ti.endTime - 0.5 * dt
+            due_shape = t + 0.5 * dt >= state["next_shape"] or t >= ti.endTime - 0.5 * dt
+            if (due_record or due_shape) and self._springs:
+                self._solve_springs()
+            if due_record:
                 records["t"].append(t)
                 p, R = self._raw_poses()
                 records["p"].append(p)
@@ -767,7 +819,7 @@ class Model:
                 records["wt"].append(self._wire_tensions())
                 sanity(t)
                 state["next_record"] = (math.floor((t + 0.5 * dt) / rec) + 1) * rec if rec > 0 else t
-            if t + 0.5 * dt >= state["next_shape"] or t >= ti.endTime - 0.5 * dt:
+            if due_shape:
                 shapes["t"].append(t)
                 shapes["nodes"].append([np.array(ln["solution"].nodes) for ln in self._lines])
                 state["next_shape"] = (math.floor((t + 0.5 * dt) / cfg.shape_interval) + 1) * cfg.shape_interval
@@ -792,7 +844,7 @@ class Model:
             if t <= state["last_post"] + 1e-6 * dt:
                 return True
             try:
-                self._update_lines()
+                self._update_lines(spring_solutions=False)
             except KeyboardInterrupt:
                 state["interrupted"] = t
                 raise

@@ -42,7 +42,7 @@ def _col(i):
 
 @njit(cache=True)
 def _add(ab, i, j, val):
-    ab[KV + i - j, j] += val
+    ab[j, KV + i - j] += val
 
 
 @njit(cache=True)
@@ -213,14 +213,14 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
 @njit(cache=True)
 def band_lu(ab, ipiv):
     """In-place banded LU with partial pivoting (the LAPACK dgbtf2 algorithm). False if singular."""
-    n = ab.shape[1]
+    n = ab.shape[0]
     ju = 0
     for j in range(n):
         km = min(KL, n - 1 - j)
         jp = 0
-        best = abs(ab[KV, j])
+        best = abs(ab[j, KV])
         for rr in range(1, km + 1):
-            v = abs(ab[KV + rr, j])
+            v = abs(ab[j, KV + rr])
             if v > best:
                 best = v
                 jp = rr
@@ -230,24 +230,24 @@ def band_lu(ab, ipiv):
         ju = max(ju, min(j + KU + jp, n - 1))
         if jp != 0:
             for c in range(j, ju + 1):
-                t = ab[KV + jp + j - c, c]
-                ab[KV + jp + j - c, c] = ab[KV + j - c, c]
-                ab[KV + j - c, c] = t
-        piv = ab[KV, j]
+                t = ab[c, KV + jp + j - c]
+                ab[c, KV + jp + j - c] = ab[c, KV + j - c]
+                ab[c, KV + j - c] = t
+        piv = ab[j, KV]
         for rr in range(1, km + 1):
-            ab[KV + rr, j] /= piv
+            ab[j, KV + rr] /= piv
         for c in range(j + 1, ju + 1):
-            t = ab[KV + j - c, c]
+            t = ab[c, KV + j - c]
             if t != 0.0:
                 for rr in range(1, km + 1):
-                    ab[KV + rr + j - c, c] -= ab[KV + rr, j] * t
+                    ab[c, KV + rr + j - c] -= ab[j, KV + rr] * t
     return True
 
 
 @njit(cache=True)
 def band_solve(ab, ipiv, b):
     """Solve A x = b in place with the factors from band_lu."""
-    n = ab.shape[1]
+    n = ab.shape[0]
     for j in range(n - 1):
         lm = min(KL, n - 1 - j)
         p = ipiv[j]
@@ -256,12 +256,12 @@ def band_solve(ab, ipiv, b):
             b[p] = b[j]
             b[j] = t
         for rr in range(1, lm + 1):
-            b[j + rr] -= ab[KV + rr, j] * b[j]
+            b[j + rr] -= ab[j, KV + rr] * b[j]
     for j in range(n - 1, -1, -1):
-        b[j] /= ab[KV, j]
+        b[j] /= ab[j, KV]
         t = b[j]
         for i in range(max(0, j - KV), j):
-            b[i] -= ab[KV + i - j, j] * t
+            b[i] -= ab[j, KV + i - j] * t
 
 
 @njit(cache=True)
@@ -295,7 +295,7 @@ def newton(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_sc
     """
     n = u.shape[0]
     r = np.empty(n)
-    ab = np.empty((LDAB, n))
+    ab = np.empty((n, LDAB))
     bcol = np.empty((n, 3))
     ipiv = np.empty(n, dtype=np.int64)
     du = np.empty(n)

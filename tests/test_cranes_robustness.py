@@ -114,3 +114,24 @@ def test_overloaded_barge_fails_fast_instead_of_hanging(tmp_path):
     m = cranes.build(cranes.load_scenario_file(path))
     with pytest.raises(cranes.EquilibriumError, match="no equilibrium found"):
         m.equilibrium()
+
+
+def test_slack_spring_lines_pull_nothing():
+    """The 1200-ton spring lines stretch 0.53 m at their pretension: 1 m of surge slackens the fore pair.
+
+    The springs are Exudyn connectors switched off while slack. From the same displaced start, the
+    run with all four lines must then move exactly as the run without the fore pair.
+    """
+    from dataclasses import replace
+
+    sc = cranes.without_damping(cranes.load_scenario("moored_1200"))   # damping depends on the line set
+    runs = []
+    for lines in (sc.lines, tuple(ln for ln in sc.lines if ln.name in ("MF03", "MF04"))):
+        m = cranes.build(replace(sc, lines=lines))
+        m.displace("crane_1200", surge=1.0)
+        runs.append(m.simulate(0.3, 0.01, record_interval=0.0))
+    full, aft_only = runs
+    fore = [full.line_names.index(n) for n in ("MF01", "MF02")]
+    assert np.all(full.fairlead_tension[fore] == 0.0)
+    assert np.all(aft_only.fairlead_tension > 15.0)
+    np.testing.assert_allclose(full.body_motion("crane_1200"), aft_only.body_motion("crane_1200"), atol=1e-12)
