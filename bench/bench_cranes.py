@@ -40,6 +40,8 @@ def main(argv=None):
     ap.add_argument("--dt", type=float, default=0.01)
     ap.add_argument("--n-elements", type=int, default=20)
     ap.add_argument("--record-interval", type=float, default=0.1)
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="runs of the same simulation; the median run is reported (this machine is noisy)")
     ap.add_argument("--out", default=str(Path(__file__).with_name("results_cranes.md")))
     args = ap.parse_args(argv)
 
@@ -49,7 +51,9 @@ def main(argv=None):
     eq = model.equilibrium()
     t_setup = time.perf_counter() - t0
     load_before = os.getloadavg()
-    res = model.simulate(args.t_end, args.dt, record_interval=args.record_interval, progress=True)
+    runs = sorted((model.simulate(args.t_end, args.dt, record_interval=args.record_interval, progress=True)
+                   for _ in range(max(1, args.repeat))), key=lambda r: r.real_time_factor)
+    res = runs[len(runs) // 2]                          # the median run
     load_after = os.getloadavg()
     steps = int(round(args.t_end / args.dt))
     rest = res.wall_seconds - res.line_solve_seconds
@@ -78,9 +82,11 @@ def main(argv=None):
         "|---|---|",
         f"| build + equilibrium | {t_setup:.2f} s ({eq.iterations} outer iterations) |",
         f"| wall time of simulate | {res.wall_seconds:.1f} s |",
-        f"| **real-time factor** (model s / wall s) | **{res.real_time_factor:.1f}x** (target >= 20x) |",
+        f"| **real-time factor** (model s / wall s), median of {len(runs)} runs | **{res.real_time_factor:.1f}x** "
+        f"(target >= 20x; runs: {', '.join(f'{r.real_time_factor:.1f}x' for r in runs)}) |",
         f"| line solves | {res.line_solve_seconds:.1f} s ({100 * res.line_solve_seconds / res.wall_seconds:.0f} %), "
-        f"{res.line_solve_seconds / steps * 1e6:.0f} us per step for {len(sc.lines)} lines |",
+        f"{res.line_solve_seconds / steps * 1e6:.0f} us per step for {n_cat} catenary lines (the springs are "
+        f"Exudyn connectors, solved only at the records) |",
         f"| the rest (Exudyn steps, coupling glue, recording) | {rest:.1f} s ({100 * rest / res.wall_seconds:.0f} %), "
         f"{rest / steps * 1e6:.0f} us per step |",
         f"| real-time factor if line solves were free | {args.t_end / rest:.1f}x |",
