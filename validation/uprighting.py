@@ -264,7 +264,8 @@ def run(config: Config = Config()) -> Result:
         scenario = cranes.advance_schedules(scenario, config.time_offset)
     model = cranes.build(scenario)
     eq = model.equilibrium()
-    res = model.simulate(config.t_end, config.dt, record_interval=config.record_interval)
+    # the longest study: show the simulation's own progress line (stderr) while it runs
+    res = model.simulate(config.t_end, config.dt, record_interval=config.record_interval, progress=True)
     t = np.asarray(res.time)
     t_first = first_control_time(scenario)
     starts = _line_starts(scenario, eq, res, _pretensions(), t_first)
