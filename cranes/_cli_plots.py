@@ -54,26 +54,25 @@ def standard_plots(results, directory) -> list:
     axes[-1, 0].set_xlabel("time (s)")
     fig.suptitle("body motions from the nominal pose")
     files.append(_save(plt, fig, d / "motions.png"))
-    if results.line_names:
-        plt, fig, axes = _figure(1, height=4.0)
-        ax = axes[0, 0]
-        for i, name in enumerate(results.line_names):
-            ax.plot(t, results.fairlead_tension[i], label=name)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("fairlead tension (N)")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize="small", ncol=max(1, math.ceil(len(results.line_names) / 8)))
-        ax.set_title("mooring line tensions")
-        files.append(_save(plt, fig, d / "line_tensions.png"))
-    if results.wire_names:
-        plt, fig, axes = _figure(1, height=4.0)
-        ax = axes[0, 0]
-        for i, name in enumerate(results.wire_names):
-            ax.plot(t, results.wire_tension[i], label=name)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("wire tension (N)")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize="small")
-        ax.set_title("hoisting wire tensions")
-        files.append(_save(plt, fig, d / "wire_tensions.png"))
+    for names, series, what, title, name in (
+            (results.line_names, results.fairlead_tension, "fairlead tension", "mooring line tensions",
+             "line_tensions.png"),
+            (results.wire_names, results.wire_tension, "wire tension", "hoisting wire tensions",
+             "wire_tensions.png")):
+        if names:
+            files.append(_save(*_tension_figure(t, names, series, what, title), d / name))
     return files
+
+
+def _tension_figure(t, names, series, what, title):
+    """(pyplot, figure) with one panel of tension histories, one curve per line or wire."""
+    plt, fig, axes = _figure(1, height=4.0)
+    ax = axes[0, 0]
+    for i, name in enumerate(names):
+        ax.plot(t, series[i], label=name)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(f"{what} (N)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small", ncol=max(1, math.ceil(len(names) / 8)))
+    ax.set_title(title)
+    return plt, fig

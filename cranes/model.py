@@ -436,6 +436,15 @@ class Model:
     def _motions(self):
         return self._motions_from(*self._raw_poses())
 
+    def _fairleads(self, lines):
+        """(line entry, current global fairlead position) for each of ``lines``; one pose per body."""
+        poses = {}
+        for ln in lines:
+            if ln["body"] not in poses:
+                poses[ln["body"]] = self._pose(ln["body"])
+            p, R = poses[ln["body"]]
+            yield ln, p + R @ ln["local"]
+
     def _update_lines(self, *, spring_solutions: bool = True):
         """Solve every catenary line at its current fairlead; set the linearised force F0 + K (x - x0).
 
@@ -443,23 +452,13 @@ class Model:
         (for their recorded tensions) when ``spring_solutions``.
         """
         mbs = self._mbs
-        poses = {}
-        for ln in self._lines:
-            if ln["body"] not in poses:
-                poses[ln["body"]] = self._pose(ln["body"])
-            p, R = poses[ln["body"]]
-            x0 = p + R @ ln["local"]
+        for ln, x0 in self._fairleads(self._lines):
             if ln["native"]:
-                spring = ln["spec"].line
                 d = x0 - ln["anchor"]
-                active = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) > spring.unstretched_length
+                active = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) > ln["spec"].line.unstretched_length
                 if active != ln["active"]:
                     mbs.SetObjectParameter(ln["obj"], "activeConnector", active)
                     ln["active"] = active
-                if spring_solutions:
-                    t0 = _time.perf_counter()
-                    ln["solution"], ln["x0"] = spring.solve(ln["anchor"], x0), x0
-                    self._line_seconds += _time.perf_counter() - t0
                 continue
             t0 = _time.perf_counter()
             sol = ln["spec"].line.solve(ln["anchor"], x0, initial=ln["solution"])
@@ -480,6 +479,8 @@ class Model:
                 mbs.SetLoadParameter(ln["load"], "loadVector",
                                      (residual if residual is not None else np.zeros(3)).tolist())
                 ln["residual_load"] = residual is not None
+        if spring_solutions:
+            self._solve_springs()
 
     @property
     def _springs(self) -> bool:
@@ -487,14 +488,10 @@ class Model:
 
     def _solve_springs(self):
         """Solutions of the spring lines at the current fairleads (for records; their force is Exudyn's)."""
-        poses = {}
-        for ln in self._lines:
-            if ln["native"]:
-                if ln["body"] not in poses:
-                    poses[ln["body"]] = self._pose(ln["body"])
-                p, R = poses[ln["body"]]
-                x0 = p + R @ ln["local"]
-                ln["solution"], ln["x0"] = ln["spec"].line.solve(ln["anchor"], x0), x0
+        t0 = _time.perf_counter()
+        for ln, x0 in self._fairleads([ln for ln in self._lines if ln["native"]]):
+            ln["solution"], ln["x0"] = ln["spec"].line.solve(ln["anchor"], x0), x0
+        self._line_seconds += _time.perf_counter() - t0
 
     def _update_wires(self, t):
         """Unstretched length and stiffness EA / length at ``t``; switch a wire off while it is slack.

@@ -22,22 +22,18 @@ from .types import ConvergenceError, MooringInputError, check_finite
 _MAX_ITER = 100
 
 
-def _asinh(x):
-    return np.arcsinh(x)
-
-
 def _spans(h: float, v: float, L: float, ea_inv: float, w: float, cb: float, grounded_ok: bool):
     """Horizontal and vertical spans (xf, zf) produced by fairlead forces h > 0, v."""
     if grounded_ok and v < w * L:
         lb = L - v / w                      # grounded length
-        xf = lb + h / w * _asinh(v / h) + h * L * ea_inv
+        xf = lb + h / w * math.asinh(v / h) + h * L * ea_inv
         if cb > 0.0 and ea_inv > 0.0:
             s_star = lb - h / (cb * w)
             xf += cb * w / 2.0 * ea_inv * (-lb * lb + s_star * max(s_star, 0.0))
         zf = h / w * (math.sqrt(1.0 + (v / h) ** 2) - 1.0) + v * v / (2.0 * w) * ea_inv
         return xf, zf
     va = v - w * L
-    xf = h / w * (_asinh(v / h) - _asinh(va / h)) + h * L * ea_inv
+    xf = h / w * (math.asinh(v / h) - math.asinh(va / h)) + h * L * ea_inv
     zf = h / w * (math.sqrt(1.0 + (v / h) ** 2) - math.sqrt(1.0 + (va / h) ** 2)) \
         + (v * L - w * L * L / 2.0) * ea_inv
     return xf, zf
@@ -121,7 +117,7 @@ class CatenarySolution:
             else:
                 x0, ss, va = 0.0, s[sus], v - w * L
             if h > 0.0:
-                x[sus] = x0 + h / w * (_asinh((va + w * ss) / h) - _asinh(va / h)) + h * ss * ea_inv
+                x[sus] = x0 + h / w * (np.arcsinh((va + w * ss) / h) - np.arcsinh(va / h)) + h * ss * ea_inv
                 z[sus] = h / w * (np.sqrt(1.0 + ((va + w * ss) / h) ** 2) - math.sqrt(1.0 + (va / h) ** 2)) \
                     + (va * ss + w * ss * ss / 2.0) * ea_inv
             else:  # hanging vertically from a slack grounded part
