@@ -174,6 +174,8 @@ class MooringLine:
     fairlead: tuple
     anchor: tuple
     line: object
+    model: str = "quasi_static"   # or "dynamic": a CatenaryLine run by MoorDyn (cranes.dynamic_lines)
+    hydro: object = None          # dynamic: a mooring.moordyn_writer.LineHydro (default: chain)
 
     def __post_init__(self):
         object.__setattr__(self, "fairlead", check_vector(f"{self.name}.fairlead", self.fairlead))
@@ -181,6 +183,13 @@ class MooringLine:
         if not callable(getattr(self.line, "solve", None)):
             raise CraneInputError(f"{self.name}.line must have a solve(anchor, fairlead, initial) method, "
                                   f"got {self.line!r}")
+        if self.model not in ("quasi_static", "dynamic"):
+            raise CraneInputError(f"{self.name}.model must be 'quasi_static' or 'dynamic', got {self.model!r}")
+        if self.model == "dynamic" and not hasattr(self.line, "line_type"):
+            raise CraneInputError(f"{self.name}: a dynamic line must be a catenary line (mooring.CatenaryLine), "
+                                  f"got {self.line!r}")
+        if self.hydro is not None and not all(hasattr(self.hydro, k) for k in ("cd", "ca", "cd_axial", "ca_axial")):
+            raise CraneInputError(f"{self.name}.hydro must be a mooring.moordyn_writer.LineHydro, got {self.hydro!r}")
 
 
 @dataclass(frozen=True)
