@@ -58,7 +58,7 @@ class MooringCoupling(Load):
     # ------------------------------------------------------------------ build
     def add(self, asm):
         mbs = asm.mbs
-        for ln in asm.scenario.lines:
+        for ln in (x for x in asm.scenario.lines if getattr(x, "model", "quasi_static") != "dynamic"):
             info = asm.barges[asm.barge_index(ln.barge)]
             body = asm.bodies[info.body]
             local = np.array(ln.fairlead) - info.com
