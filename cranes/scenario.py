@@ -14,9 +14,11 @@ from dataclasses import dataclass, field
 from .errors import CraneInputError, check_number, check_vector
 from .schedule import Schedule
 
-__all__ = ["Hull", "Member", "Barge", "MooringLine", "Tower", "Wire", "SolverSettings", "Scenario"]
+__all__ = ["Hull", "Hydrodynamics", "Member", "Barge", "MooringLine", "Tower", "Wire", "SolverSettings", "Scenario"]
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+HYDROSTATICS = ("geometry", "stated")
+HYDRODYNAMICS = ("simple", "bem")
 
 
 def _six(name, value, *, nonnegative=True):
@@ -38,8 +40,10 @@ class Hull:
         Displaced volume at ``draft``, m^3 (the vessel's mass is water_density * displacement).
     waterplane_area : float
         m^2.
-    gm_transverse : float
-        Transverse metacentric height, m.
+    gm_transverse : float or None
+        Stated transverse metacentric height, m (Table 2 states one). Required with
+        ``hydrostatics="stated"``; with ``"geometry"`` it is only compared with the geometry's GM (a
+        difference above 5 % warns, quoting both and the KG each implies).
     kg : float
         Centre of gravity of the whole vessel (hull and crane at its nominal pose) above the keel, m.
     kb : float, optional
@@ -55,7 +59,15 @@ class Hull:
         of :func:`cranes.hydro.barge_added_mass`.
     damping_ratio : (6,) float
         Linear damping per degree of freedom as a fraction of critical damping of the moored,
-        floating vessel at its nominal pose.
+        floating vessel at its nominal pose (``hydrodynamics = "simple"`` only).
+    shape : BoxHull, RakedHull or MeshHull (:mod:`cranes.hull`), optional
+        The hull's shape, for the hydrostatics from the geometry and the BEM; default a box of
+        ``length`` x ``breadth`` x ``depth``.
+    hydrostatics : {"geometry", "stated"}
+        Where the restoring comes from: "geometry" (default) computes KB, BM_T, BM_L, the waterplane
+        and its couplings from ``shape`` at ``draft`` with the stated ``kg``
+        (:mod:`cranes.hydrostatics`); "stated" uses ``gm_transverse`` as given, ``kb`` (or Morrish's
+        approximation) and ``waterplane_inertia_longitudinal`` (the model of the first release).
     """
 
     length: float
@@ -71,10 +83,24 @@ class Hull:
     kb: float | None = None
     waterplane_inertia_longitudinal: float | None = None
     added_mass: tuple | None = None
+    shape: object | None = None
+    hydrostatics: str = "stated"   # FLIP-AT-END: "geometry" once the helpers are done
 
     def __post_init__(self):
-        for n in ("length", "breadth", "depth", "draft", "displacement", "waterplane_area", "gm_transverse"):
+        for n in ("length", "breadth", "depth", "draft", "displacement", "waterplane_area"):
             object.__setattr__(self, n, check_number(n, getattr(self, n), positive=True))
+        if self.hydrostatics not in HYDROSTATICS:
+            raise CraneInputError(f"hydrostatics must be one of {HYDROSTATICS!r}, got {self.hydrostatics!r}")
+        if self.gm_transverse is None:
+            if self.hydrostatics == "stated":
+                raise CraneInputError("gm_transverse is required with hydrostatics='stated', got None")
+        else:
+            object.__setattr__(self, "gm_transverse", check_number("gm_transverse", self.gm_transverse, positive=True))
+        if self.shape is not None:
+            from .hull import BoxHull, MeshHull, RakedHull
+
+            if not isinstance(self.shape, (BoxHull, RakedHull, MeshHull)):
+                raise CraneInputError(f"shape must be a cranes.hull BoxHull, RakedHull or MeshHull, got {self.shape!r}")
         object.__setattr__(self, "kg", check_number("kg", self.kg))
         if not self.draft < self.depth:
             raise CraneInputError(f"draft={self.draft!r} must be less than depth={self.depth!r}")
@@ -131,6 +157,56 @@ class Member:
 
 
 @dataclass(frozen=True)
+class Hydrodynamics:
+    """How the water's reaction to a barge's motion is modelled.
+
+    Parameters
+    ----------
+    model : {"simple", "bem"}
+        "simple" (default; the first release's model): constant added mass (``Hull.added_mass`` or
+        flat-plate estimates) and linear damping as fractions of critical (``Hull.damping_ratio``).
+        "bem": the Cummins equation from a boundary-element database (:mod:`cranes.bem`): the
+        infinite-frequency added mass (6 x 6, with its couplings) in the mass matrix and the
+        radiation memory as a state-space model fitted to B(omega) (:mod:`cranes.radiation`), plus
+        the viscous terms below.
+    database : str, optional
+        NetCDF database (``cranesim hydro``) with the barge's A(omega), B(omega) and A_inf; required
+        with "bem". A relative path in a scenario file is relative to that file.
+    body : str, optional
+        The body's name in the database; default the barge's name, or the only body.
+    viscous_linear : (6,) float
+        Linear viscous damping per mode about the database's reference point (on the free surface above
+        the keel origin), heading frame: N s/m (surge, sway, heave), N m s/rad (roll, pitch, yaw).
+    viscous_quadratic : (6,) float
+        Quadratic viscous damping per mode, force -b |v| v: N s^2/m^2, N m s^2/rad^2.
+    viscous_damping_ratio : (6,) float, optional
+        Alternatively to ``viscous_linear``: the linear term as fractions of the critical damping
+        2 sqrt(k (m + a_inf)) of each mode (k: hydrostatic restoring for heave, roll, pitch; the
+        other loads' stiffness, e.g. the mooring's, for surge, sway, yaw). Both given: added.
+    """
+
+    model: str = "simple"
+    database: str | None = None
+    body: str | None = None
+    viscous_linear: tuple = (0.0,) * 6
+    viscous_quadratic: tuple = (0.0,) * 6
+    viscous_damping_ratio: tuple | None = None
+
+    def __post_init__(self):
+        if self.model not in HYDRODYNAMICS:
+            raise CraneInputError(f"hydrodynamics.model must be one of {HYDRODYNAMICS!r}, got {self.model!r}")
+        if self.model == "bem" and not self.database:
+            raise CraneInputError(f"hydrodynamics.database is required with model='bem', got {self.database!r}")
+        if self.database is not None:
+            object.__setattr__(self, "database", str(self.database))
+        object.__setattr__(self, "viscous_linear", _six("hydrodynamics.viscous_linear", self.viscous_linear))
+        object.__setattr__(self, "viscous_quadratic", _six("hydrodynamics.viscous_quadratic", self.viscous_quadratic))
+        if self.viscous_damping_ratio is not None:
+            object.__setattr__(self, "viscous_damping_ratio",
+                               _six("hydrodynamics.viscous_damping_ratio", self.viscous_damping_ratio))
+
+
+@dataclass(frozen=True)
 class Barge:
     """A floating crane: hull, nominal pose in the basin, crane members on deck.
 
@@ -145,9 +221,12 @@ class Barge:
     position: tuple
     heading: float = 0.0
     members: tuple = ()
+    hydrodynamics: Hydrodynamics = Hydrodynamics()
 
     def __post_init__(self):
         object.__setattr__(self, "position", check_vector(f"{self.name}.position", self.position, 2))
+        if not isinstance(self.hydrodynamics, Hydrodynamics):
+            raise CraneInputError(f"{self.name}.hydrodynamics must be a Hydrodynamics, got {self.hydrodynamics!r}")
         object.__setattr__(self, "heading", check_number(f"{self.name}.heading (rad)", self.heading))
         object.__setattr__(self, "members", tuple(self.members))
         names = [m.name for m in self.members]
@@ -310,8 +389,16 @@ class Scenario:
     gravity: float = 9.81
     solver: SolverSettings = field(default_factory=SolverSettings)
     description: str = ""
+    # the sea (cranes.waves): a RegularWave or IrregularWave (None: still water), a Current (None: none)
+    waves: object = None
+    current: object = None
 
     def __post_init__(self):
+        from .waves import Current, IrregularWave, RegularWave
+        if self.waves is not None and not isinstance(self.waves, (RegularWave, IrregularWave)):
+            raise CraneInputError(f"waves must be a cranes.waves.RegularWave or IrregularWave (or None), got {self.waves!r}")
+        if self.current is not None and not isinstance(self.current, Current):
+            raise CraneInputError(f"current must be a cranes.waves.Current (or None), got {self.current!r}")
         object.__setattr__(self, "barges", tuple(self.barges))
         object.__setattr__(self, "lines", tuple(self.lines))
         object.__setattr__(self, "wires", tuple(self.wires))
