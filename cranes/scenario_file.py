@@ -92,6 +92,7 @@ from mooring import catalogue
 from ._scenario_checks import (HALF_TURN_LIMIT, Problem, ScenarioFileError, ScenarioFileWarning, _attempt,
                                _Checker, _unknown_barge)
 from ._scenario_deck import deck_lines as _deck_lines, read_deck as _read_deck
+from ._scenario_environment import read_environment as _read_environment     # [waves], [current]
 from .schedule import Schedule
 from .scenario import Barge, Hull, Member, MooringLine, Scenario, SolverSettings, Tower, Wire
 
@@ -147,7 +148,7 @@ class ScenarioDocument:
 # ----------------------------------------------------------------------------- the schema
 
 _TOP = ("format_version", "scenario", "environment", "seabed", "line_types", "barges", "lines", "mooring_deck",
-        "tower", "wires", "solver", "simulation", "outputs")
+        "tower", "wires", "solver", "simulation", "outputs", "waves", "current")
 _HULL_REQUIRED = ("length", "breadth", "depth", "draft", "displacement", "waterplane_area", "gm_transverse", "kg",
                   "radii_of_gyration")
 _HULL_OPTIONAL = ("damping_ratio", "kb", "waterplane_inertia_longitudinal", "added_mass")
@@ -662,13 +663,13 @@ def load_scenario_document(path) -> ScenarioDocument:
     _unique_names(c, name_entries)
     solver = _solver(c, doc)
     run = _run(c, doc, parts)
-    outputs = _outputs(c, doc)
+    outputs, (waves, current) = _outputs(c, doc), _read_environment(c, doc, _raw_depth(doc))
     _warn(c)
     if c.problems:
         raise ScenarioFileError(file, c.problems)
     scenario = _attempt(c, "", lambda: Scenario(name=name, barges=tuple(barge_list), lines=tuple(lines), tower=tower,
                                                  wires=tuple(wires), water_density=rho, gravity=g, solver=solver,
-                                                 description=description or ""))
+                                                 description=description or "", waves=waves, current=current))
     if c.problems:
         raise ScenarioFileError(file, c.problems)
     return ScenarioDocument(path=file, scenario=scenario, run=run, outputs=outputs)

@@ -208,4 +208,6 @@ def scenario_to_toml(scenario: Scenario, *, run=None, outputs=None, header: str 
             type_name = next(n for n, lt in types.items() if lt == line.line_type)
             out += [_kv("model", "catenary"), _kv("type", type_name), _kv("length", float(line.length)),
                     _kv("elements", int(line.n_elements))]
-    return "\n".join(out) + "\n"
+    from ._scenario_environment import environment_toml      # [waves], [current] (issue 10)
+    env = environment_toml(scenario)
+    return "\n".join(out + ([""] + env[:-1] if env else [])) + "\n"

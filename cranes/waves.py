@@ -141,13 +141,15 @@ def spreading(theta, heading, s):
 @dataclass(frozen=True)
 class RegularWave:
     """A regular (Airy) wave: ``height`` (crest to trough, m), ``period`` (s), ``heading`` (rad,
-    direction of travel), ``phase`` (rad, at the global origin at t = 0), ``ramp`` (s)."""
+    direction of travel), ``phase`` (rad, at the global origin at t = 0), ``ramp`` (s), ``depth``
+    (water depth of the dispersion, m; ``inf``: deep water)."""
 
     height: float
     period: float
     heading: float = 0.0
     phase: float = 0.0
     ramp: float = 0.0
+    depth: float = math.inf
 
     def __post_init__(self):
         object.__setattr__(self, "height", check_number("waves.height", self.height, nonnegative=True))
@@ -155,6 +157,17 @@ class RegularWave:
         object.__setattr__(self, "heading", check_number("waves.heading", self.heading))
         object.__setattr__(self, "phase", check_number("waves.phase", self.phase))
         object.__setattr__(self, "ramp", check_number("waves.ramp", self.ramp, nonnegative=True))
+        object.__setattr__(self, "depth", _check_depth(self.depth))
+
+
+def _check_depth(depth):
+    try:
+        d = float(depth)
+    except (TypeError, ValueError):
+        d = math.nan
+    if not d > 0:
+        raise CraneInputError(f"waves.water_depth must be positive (or inf), got {depth!r}")
+    return d
 
 
 @dataclass(frozen=True)
@@ -183,6 +196,8 @@ class IrregularWave:
         cos-2s exponent s (None: long-crested).
     ramp : float
         s.
+    depth : float
+        Water depth of the dispersion, m (``inf``: deep water).
     """
 
     spectrum: str = "jonswap"
@@ -200,6 +215,7 @@ class IrregularWave:
     omega_max: float | None = None
     spreading: float | None = None
     ramp: float = 0.0
+    depth: float = math.inf
 
     def __post_init__(self):
         if self.spectrum not in SPECTRA:
@@ -234,6 +250,7 @@ class IrregularWave:
         if not hi > lo:
             raise CraneInputError(f"waves.omega_max={hi!r} must exceed waves.omega_min={lo!r} rad/s")
         object.__setattr__(self, "ramp", check_number("waves.ramp", self.ramp, nonnegative=True))
+        object.__setattr__(self, "depth", _check_depth(self.depth))
 
     def density(self, omega):
         """S(omega), m^2 s/rad."""
@@ -255,12 +272,15 @@ class IrregularWave:
 class Current:
     """A current: ``speed`` (m/s) at the surface towards ``heading`` (rad from +x); optional depth
     profile: ``profile_depths`` (m below the still water level, increasing from 0) with the speed
-    ``profile_factors`` (fractions of ``speed``), linear between them and held beyond the last one."""
+    ``profile_factors`` (fractions of ``speed``), linear between them and held beyond the last one.
+    ``hull_drag_coefficients`` (C_x, C_y): the barges' drag coefficients on their submerged frontal
+    (breadth x draft) and lateral (length x draft) areas (:mod:`cranes.current_load`)."""
 
     speed: float
     heading: float = 0.0
     profile_depths: tuple = ()
     profile_factors: tuple = ()
+    hull_drag_coefficients: tuple = (1.0, 1.0)
 
     def __post_init__(self):
         object.__setattr__(self, "speed", check_number("current.speed", self.speed, nonnegative=True))
@@ -276,6 +296,11 @@ class Current:
                 raise CraneInputError(f"current.profile_factors must be non-negative, got {f!r}")
         object.__setattr__(self, "profile_depths", d)
         object.__setattr__(self, "profile_factors", f)
+        cd = tuple(self.hull_drag_coefficients)
+        if len(cd) != 2 or any(isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x)
+                               or x < 0 for x in cd):
+            raise CraneInputError(f"current.hull_drag_coefficients must be two non-negative numbers, got {cd!r}")
+        object.__setattr__(self, "hull_drag_coefficients", tuple(float(x) for x in cd))
 
     def velocity(self, z=0.0) -> np.ndarray:
         """Current velocity (..., 3) at height(s) ``z`` (m, negative below the still water level)."""
@@ -322,9 +347,10 @@ def ramp(t, duration):
     return r if t.ndim else float(r)
 
 
-def components(sea, depth=math.inf, gravity=9.81) -> WaveComponents:
-    """The components of ``sea`` (RegularWave or IrregularWave) in water of ``depth`` (m)."""
+def components(sea, depth=None, gravity=9.81) -> WaveComponents:
+    """The components of ``sea`` (RegularWave or IrregularWave) in water of ``depth`` (m; default the sea's)."""
     g = _finite_positive("gravity", gravity)
+    depth = sea.depth if depth is None and hasattr(sea, "depth") else (math.inf if depth is None else depth)
     if isinstance(sea, RegularWave):
         w = np.array([2.0 * math.pi / sea.period])
         return WaveComponents(omega=w, amplitude=np.array([0.5 * sea.height]), phase=np.array([sea.phase]),
