@@ -6,6 +6,8 @@
     cranesim static SCENARIO [--tolerance M] [--units N|kN|te] [--out DIR]
     cranesim hydro SCENARIO --out FILE|DIR [--together] [--resolution NX NY NZ] [--water-depth M] [--no-cache] [--quiet]
     cranesim report --out DIR [--quick]
+    cranesim sweep SWEEP.toml --out DIR [--scheduler ADDRESS] [--workers N] [--tls-ca/--tls-cert/--tls-key FILE]
+    cranesim sweep-report DIR [--out FILE]
 
 ``SCENARIO`` is a scenario file (``docs/scenario_format.md``) or the name of a shipped one
 (``moored_1200``, ``moored_2000``, ``uprighting``: the files in ``validation/data/scenarios``).
@@ -24,7 +26,8 @@ Python API (:class:`cranes.Results`) stays in SI units and radians. ``hydro`` so
 linear potential-flow problems (:mod:`cranes.bem`, Capytaine) and writes the NetCDF database(s):
 ``--out`` ending in ``.nc`` is the one file (one barge, or ``--together``); otherwise a folder that
 gets ``<barge>.nc`` per barge (``<barge>+<barge>.nc`` together). ``report`` runs the validation
-report (``python -m validation report``).
+report (``python -m validation report``). ``sweep`` and ``sweep-report``: load-case sweeps on Dask
+(:mod:`cranes._cli_sweep`, ``docs/sweeps.md``).
 
 Exit status: 0 on success; 2 for bad input (a scenario file's problems are printed one per line);
 1 when the equilibrium or the simulation fails; 130 when interrupted (Ctrl-C), 143 when stopped by
@@ -114,6 +117,8 @@ def _parser() -> argparse.ArgumentParser:
                        description="Run every validation study and write DIR/index.html.")
     v.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     v.add_argument("--quick", action="store_true", help="run the short form of each study")
+    from ._cli_sweep import add_parsers as _sweep_parsers
+    _sweep_parsers(sub, _positive_length)
     return p
 
 
@@ -584,7 +589,9 @@ def main(argv=None) -> int:
     from .scenario_file import ScenarioFileError
     import mooring
 
-    command = {"run": _run, "static": _static, "hydro": _hydro, "report": _report}[args.command]
+    from ._cli_sweep import sweep_command, sweep_report_command
+    command = {"run": _run, "static": _static, "hydro": _hydro, "report": _report, "sweep": sweep_command,
+               "sweep-report": sweep_report_command}[args.command]
     try:
         with warnings.catch_warnings():
             warnings.showwarning = _show_warning
