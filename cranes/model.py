@@ -23,6 +23,7 @@ import numpy as np
 from . import statics, timeloop
 from .assembly import Assembly, vessel_mass_properties as _vessel_mass_properties  # noqa: F401 (cranes.replay)
 from .hydrostatic_load import BargeHydrostatics, HydrostaticLoad
+from .dynamic_lines import DynamicLines
 from .mooring_coupling import MooringCoupling, _solve3  # noqa: F401 (tests)
 from .results import Results
 from .scenario import Scenario
@@ -34,7 +35,7 @@ __all__ = ["Model", "build", "Equilibrium", "BargeHydrostatics", "Mode", "load_p
 
 def load_providers() -> list:
     """The load providers of a model, in the order their items are added and their hooks called."""
-    return [Wires(), HydrostaticLoad(), MooringCoupling()]
+    return [Wires(), HydrostaticLoad(), MooringCoupling(), DynamicLines()]
 
 
 class Model:

@@ -1,0 +1,327 @@
+"""Dynamic mooring lines: MoorDyn v2 coupled to the cranes at every accepted step (issue 11).
+
+A line with ``MooringLine.model == "dynamic"`` (a :class:`mooring.CatenaryLine`) is left out of the
+quasi-static coupling (:mod:`cranes.mooring_coupling`) and handled here. The Kim FEM stays the
+quasi-static model: it gives these lines' statics (the equilibrium, the linearisation) and, during a
+run, each step's stiffness predictor; MoorDyn (:mod:`mooring.moordyn_engine`, a lumped-mass model
+with drag, added mass and seabed contact) gives their dynamic force.
+
+Start
+    Before a run (:meth:`DynamicLines.start`) a MoorDyn input is written from the lines' types and
+    geometry (:mod:`mooring.moordyn_writer`: one fixed anchor and one coupled fairlead point per
+    line) and MoorDyn's initial-condition solve runs with the fairleads at the initial state (the
+    equilibrium, or a displaced free-decay start). Its fairlead tensions are compared with the Kim
+    FEM's there: a difference above :data:`IC_TOLERANCE` (0.5 %) is a warning quoting both
+    (``ic_differences`` holds them). Its files go into ``folder`` (the run's output folder), or a
+    temporary folder removed when the provider is garbage-collected: never the current directory.
+The exchange, per accepted step t_n -> t_n+1 (:meth:`DynamicLines.update`)
+    1. MoorDyn advances from t_n to t_n+1 with each fairlead moving linearly from x_n to x_n+1 (the
+       positions the multibody step accepted; MoorDyn sub-steps at its own dtM): force F_n+1;
+    2. the Kim FEM is solved at x_n+1 (warm start) for its 3x3 tangent K_n+1 = dF/dx;
+    3. the line's connector (the same ``RigidBodySpringDamper`` as a quasi-static line) is set to
+       F(x) = F_n+1 + K_n+1 (x - x_n+1) for the next step.
+    So inside the next step's Newton iterations the line's force follows the fairlead with the
+    quasi-static tangent (implicit), and only the dynamic remainder F_dyn - F_qs (drag, inertia, the
+    dynamic excess of stiffness) lags by one step. Why: a spring force applied explicitly with a
+    one-step lag, F(t) = -k x(t - dt) = -k x(t) + k dt v(t) + O(dt^2), is the spring plus a negative
+    damper of coefficient k dt, which for the crane's 4-line mooring (k ~ 1e2 N/m, dt = 0.01 s) is of
+    the order of the whole hull damping in surge; with the tangent inside Newton only the dynamic
+    remainder lags, whose stiffness at the barge's slow frequencies is a small fraction of K, and
+    whose drag part is itself a damping (delayed by dt, which scales it by cos(omega dt) ~ 1).
+    The tension histories converge with the coupling step (``tests/test_dynamic_lines.py``: halving
+    dt changes them by well under 1 % RMS of the peak).
+Statics and linearisation
+    As a quasi-static line: the FEM force with its tangent in the connector (so the natural periods
+    and the equilibrium are the quasi-static model's).
+Outputs
+    ``line_names``, ``fairlead_tension``, ``anchor_tension``, ``fairlead_position`` and ``line_shapes``
+    cover every line of the scenario, in its order: the quasi-static coupling's records for its lines
+    and MoorDyn's for the dynamic ones (the fairlead force on the coupled point and the anchor point's
+    force; the shapes are MoorDyn's nodes). ``history`` keeps, per accepted step, the time, the dynamic
+    and the quasi-static (Kim FEM at the same fairlead) tensions of the dynamic lines.
+"""
+from __future__ import annotations
+
+import math
+import time as _time
+import weakref
+
+import numpy as np
+import exudyn.itemInterface as eii
+
+import mooring
+from mooring.moordyn_writer import CHAIN, DeckLine, write_deck
+
+from .loads import Load
+from .mooring_coupling import MooringCoupling, _solve3
+
+__all__ = ["DynamicLines", "IC_TOLERANCE", "with_dynamic_lines", "dynamic_line_names"]
+
+IC_TOLERANCE = 0.005
+"""Largest relative difference of MoorDyn's initial fairlead tension from the Kim FEM's, before a warning."""
+
+
+def dynamic_line_names(scenario) -> tuple:
+    """Names of the scenario's dynamic lines."""
+    return tuple(ln.name for ln in scenario.lines if ln.model == "dynamic")
+
+
+def with_dynamic_lines(scenario, names=None, *, hydro=None):
+    """``scenario`` with its catenary lines (or those called ``names``) made dynamic; ``hydro`` their
+    MoorDyn coefficients (a :class:`mooring.moordyn_writer.LineHydro`, default chain)."""
+    from dataclasses import replace
+
+    from .errors import CraneInputError
+
+    known = {ln.name for ln in scenario.lines}
+    for n in names or ():
+        if n not in known:
+            raise CraneInputError(f"names: {n!r} is not a line of {scenario.name!r} (lines: {', '.join(known)})")
+    lines = tuple(replace(ln, model="dynamic", hydro=hydro if hydro is not None else ln.hydro)
+                  if (names is None and isinstance(ln.line, mooring.CatenaryLine)) or (names and ln.name in names)
+                  else ln for ln in scenario.lines)
+    return replace(scenario, lines=lines)
+
+
+class DynamicLines(Load):
+    """The dynamic lines of a scenario (module docstring); a no-op for a scenario without any.
+
+    ``folder``: where MoorDyn's input and files go (default: a temporary folder).
+    ``lines``: one dict per dynamic line (``spec``, ``body``, ``local``, ``anchor``, ``solution`` (the
+    FEM's), ``force`` (the applied force at ``x0``), ``x0``, Exudyn items).
+    ``ic_differences``: per line, |T_MoorDyn - T_FEM| / T_FEM at the last start.
+    ``history``: dict of lists ``t``, ``dynamic`` and ``quasi_static`` tensions (per step, per line).
+    ``moordyn_seconds``, ``line_seconds``: wall time in MoorDyn and in the FEM since the last start.
+    """
+
+    def __init__(self, folder=None):
+        self.folder = folder
+        self.lines: list[dict] = []
+        self.engine = None
+        self.ic_differences = ()
+        self.history = {"t": [], "dynamic": [], "quasi_static": []}
+        self.moordyn_seconds = self.line_seconds = 0.0
+        self._qs = None
+        self._problems = []
+        self._t = 0.0
+
+    # ------------------------------------------------------------------ build
+    def add(self, asm):
+        mbs = asm.mbs
+        self._order = tuple(ln.name for ln in asm.scenario.lines)
+        for ln in asm.scenario.lines:
+            if ln.model != "dynamic":
+                continue
+            info = asm.barges[asm.barge_index(ln.barge)]
+            body = asm.bodies[info.body]
+            local = np.array(ln.fairlead) - info.com
+            p_nominal = info.origin + info.Rh @ np.array(ln.fairlead)
+            m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.ground, localPosition=p_nominal.tolist()))
+            m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=body.obj, localPosition=local.tolist()))
+            conn = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(markerNumbers=[m0, m1],
+                                                                          stiffness=np.zeros((6, 6)),
+                                                                          damping=np.zeros((6, 6))))
+            mp = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=body.obj, localPosition=local.tolist()))
+            load = mbs.AddLoad(eii.LoadForceVector(markerNumber=mp, loadVector=[0.0, 0.0, 0.0]))
+            self.lines.append(dict(spec=ln, body=info.body, local=local, p_nominal=p_nominal,
+                                   anchor=np.array(ln.anchor), solution=None, force=None, x0=None, obj=conn,
+                                   load=load, residual_load=False, stiffness=np.zeros((6, 6)), offset=np.zeros(6)))
+
+    def setup(self, asm, loads):
+        self._qs = next((p for p in loads if isinstance(p, MooringCoupling)), None)
+        if self.lines and self._qs is not None:
+            # this provider reports every line (the recorder appends each provider's channels, so two
+            # providers cannot share them): the quasi-static coupling's output hooks go quiet on its instance
+            for hook in ("names", "channel_shapes", "summary"):
+                setattr(self._qs, hook, dict)
+            for hook in ("record", "shapes"):
+                setattr(self._qs, hook, lambda asm: {})
+
+    def nominal_stiffness(self, asm, barge):
+        """As the quasi-static lines' (the same formula, :meth:`MooringCoupling.nominal_stiffness`): the
+        hull's damping ratios become coefficients with the stiffness of every line."""
+        qs = MooringCoupling()
+        qs.lines = self.lines
+        return qs.nominal_stiffness(asm, barge) if self.lines else np.zeros(6)
+
+    # ------------------------------------------------------------------ state
+    def _fairleads(self, asm):
+        q = asm.mbs.systemData.GetODE2Coordinates()
+        poses = {}
+        out = []
+        for ln in self.lines:
+            if ln["body"] not in poses:
+                poses[ln["body"]] = asm.pose(ln["body"], q)
+            p, R = poses[ln["body"]]
+            out.append(p + R @ ln["local"])
+        return out
+
+    def _close(self):
+        if self.engine is not None:
+            self.engine.close()
+            self.engine = None
+
+    def start(self, asm):
+        """A fresh MoorDyn system, initialised at the current (initial) fairleads."""
+        self._close()
+        self.history = {"t": [], "dynamic": [], "quasi_static": []}
+        self.moordyn_seconds = self.line_seconds = 0.0
+        self._problems = []
+        self._t = 0.0
+        if not self.lines:
+            return
+        from mooring.moordyn_engine import MoorDynEngine
+
+        xs = self._fairleads(asm)
+        first = self.lines[0]["spec"].line
+        for ln in self.lines[1:]:
+            other = ln["spec"].line
+            if (other.seabed, other.water_density) != (first.seabed, first.water_density):
+                raise mooring.MooringInputError(
+                    f"dynamic lines {self.lines[0]['spec'].name!r} and {ln['spec'].name!r} have different seabeds "
+                    f"or water densities; one MoorDyn system needs one environment")
+        deck = [DeckLine(ln["spec"].line.line_type, ln["spec"].line.length, ln["spec"].line.n_elements,
+                         tuple(ln["anchor"]), tuple(x), ln["spec"].hydro or CHAIN) for ln, x in zip(self.lines, xs)]
+        bed = first.seabed
+        text = write_deck(deck, water_density=first.water_density, depth=None if bed is None else bed.depth,
+                          friction=0.0 if bed is None else bed.friction, gravity=asm.scenario.gravity,
+                          title=f"{asm.scenario.name}: dynamic lines {', '.join(ln['spec'].name for ln in self.lines)}")
+        folder = self.folder
+        self.engine = MoorDynEngine(text, folder, name="moordyn_lines")
+        if folder is None:           # a temporary folder: removed with the provider
+            weakref.finalize(self, self.engine.close)
+        t0 = _time.perf_counter()
+        forces = self.engine.initialise(np.array(xs))
+        self.moordyn_seconds += _time.perf_counter() - t0
+        diffs = []
+        for ln, x, f in zip(self.lines, xs, forces):
+            sol = ln["spec"].line.solve(ln["anchor"], x, initial=ln["solution"])
+            t_fem, t_md = sol.fairlead_tension, float(np.linalg.norm(f))
+            d = abs(t_md - t_fem) / max(t_fem, 1e-300)
+            diffs.append(d)
+            if d > IC_TOLERANCE:
+                self._problems.append(f"dynamic line {ln['spec'].name}: MoorDyn's initial fairlead tension "
+                                      f"{t_md:.6g} N differs from the Kim FEM's {t_fem:.6g} N by {100 * d:.3g} % "
+                                      f"(more than {100 * IC_TOLERANCE:g} %)")
+            ln["solution"], ln["x0"], ln["force"] = sol, x, f
+        self.ic_differences = tuple(diffs)
+        self._xs = [np.array(x) for x in xs]
+
+    # ------------------------------------------------------------------ per step
+    def _set(self, asm, ln, x0, force, sol):
+        """The connector's force F(x) = force + K (x - x0), K the FEM's tangent at x0 (see mooring_coupling)."""
+        mbs = asm.mbs
+        stiffness, offset = ln["stiffness"], ln["offset"]
+        np.negative(sol.stiffness, out=stiffness[:3, :3])
+        shift = _solve3(stiffness[:3, :3], force)
+        np.subtract(x0, ln["p_nominal"], out=offset[:3])
+        residual = None
+        if shift is not None:
+            offset[:3] += shift
+        else:
+            residual = force
+        mbs.SetObjectParameter(ln["obj"], "stiffness", stiffness)
+        mbs.SetObjectParameter(ln["obj"], "offset", offset)
+        if residual is not None or ln["residual_load"]:
+            mbs.SetLoadParameter(ln["load"], "loadVector", (residual if residual is not None else np.zeros(3)).tolist())
+            ln["residual_load"] = residual is not None
+
+    def update(self, asm, t=0.0):
+        if not self.lines:
+            return
+        xs = self._fairleads(asm)
+        dynamic = self.engine is not None and not asm.static
+        if dynamic and t > self._t + 1e-12:
+            t0 = _time.perf_counter()
+            forces = self.engine.advance(np.array(self._xs), np.array(xs), t - self._t)
+            self.moordyn_seconds += _time.perf_counter() - t0
+            self._t, self._xs = t, [np.array(x) for x in xs]
+        elif dynamic:
+            forces = [ln["force"] for ln in self.lines]       # t = 0 (or a repeated call): keep the current force
+            xs = self._xs
+        else:
+            forces = None
+        t0 = _time.perf_counter()
+        for i, (ln, x) in enumerate(zip(self.lines, xs)):
+            sol = ln["spec"].line.solve(ln["anchor"], x, initial=ln["solution"])
+            f = sol.fairlead_force if forces is None else np.asarray(forces[i], dtype=float)
+            ln["solution"], ln["x0"], ln["force"] = sol, x, f
+            self._set(asm, ln, x, f, sol)
+        self.line_seconds += _time.perf_counter() - t0
+        if dynamic:
+            self.history["t"].append(t)
+            self.history["dynamic"].append([float(np.linalg.norm(ln["force"])) for ln in self.lines])
+            self.history["quasi_static"].append([ln["solution"].fairlead_tension for ln in self.lines])
+
+    def statics_end(self, asm):
+        self._close()          # a run starts its own MoorDyn system from the new initial state
+
+    # ------------------------------------------------------------------ outputs (every line of the scenario)
+    def _all(self, asm):
+        """[(scenario line name, ('qs', entry) or ('dyn', index))] in the scenario's order."""
+        qs = {ln["spec"].name: ln for ln in (self._qs.lines if self._qs is not None else [])}
+        dyn = {ln["spec"].name: i for i, ln in enumerate(self.lines)}
+        return [(ln.name, ("qs", qs[ln.name]) if ln.name in qs else ("dyn", dyn[ln.name]))
+                for ln in asm.scenario.lines if ln.name in qs or ln.name in dyn]
+
+    def names(self):
+        if not self.lines:
+            return {}
+        return {"line_names": self._order}
+
+    def channel_shapes(self):
+        if not self.lines:
+            return {}
+        n = len(self.lines) + (len(self._qs.lines) if self._qs is not None else 0)
+        return {"fairlead_tension": (n,), "anchor_tension": (n,), "fairlead_position": (n, 3)}
+
+    def _anchor_tension(self, i):
+        ln = self.lines[i]
+        if self.engine is not None and ln["force"] is not None and self.engine.time > 0.0:
+            return float(np.linalg.norm(self.engine.point_force(2 * i + 1)))
+        return ln["solution"].anchor_tension
+
+    def record(self, asm):
+        if not self.lines:
+            return {}
+        ft, at, fp = [], [], []
+        for _, (kind, ref) in self._all(asm):
+            if kind == "qs":
+                ft.append(ref["solution"].fairlead_tension)
+                at.append(ref["solution"].anchor_tension)
+                fp.append(ref["x0"])
+            else:
+                ln = self.lines[ref]
+                ft.append(float(np.linalg.norm(ln["force"])))
+                at.append(self._anchor_tension(ref))
+                fp.append(ln["x0"])
+        return {"fairlead_tension": ft, "anchor_tension": at, "fairlead_position": fp}
+
+    def shapes(self, asm):
+        if not self.lines:
+            return {}
+        out = []
+        for _, (kind, ref) in self._all(asm):
+            if kind == "qs":
+                out.append(np.array(ref["solution"].nodes))
+            elif self.engine is not None and self.engine.time > 0.0:
+                out.append(self.engine.line_nodes(ref))
+            else:
+                out.append(np.array(self.lines[ref]["solution"].nodes))
+        return {"line_shapes": out}
+
+    def summary(self):
+        if not self.lines:
+            return {}
+        qs = self._qs.line_seconds if self._qs is not None else 0.0
+        return {"line_solve_seconds": qs + self.line_seconds + self.moordyn_seconds}
+
+    def problems(self, asm, t):
+        out, self._problems = self._problems, []
+        return out
+
+    def static_problems(self, asm, *, failed):
+        return []
+
+    def periods(self, asm):
+        return {}

@@ -1,0 +1,185 @@
+"""Write a MoorDyn v2 input file for dynamic lines (used by :mod:`cranes.dynamic_lines`).
+
+Each line becomes a MoorDyn line from a ``Fixed`` point (its anchor) to a ``Coupled`` point (its
+fairlead, global position): line ``i`` of the input is MoorDyn line ``i + 1`` between points
+``2 i + 1`` and ``2 i + 2``, and coupled point ``i`` is its fairlead, so that the coupled degrees of
+freedom come in the order of the lines. The line type comes from the :class:`mooring.LineType`
+(volume-equivalent diameter, mass per length in air, EA) with the hydrodynamic coefficients of a
+:class:`LineHydro`; the environment (water density, gravity, flat seabed with friction) from the
+Kim FEM's line, so that MoorDyn's statics are the FEM's.
+
+Two settings follow from the lines and are stated here, since MoorDyn's defaults are full-scale
+ones:
+
+* the seabed contact: MoorDyn's stiffness ``kBot`` (3e6 Pa/m) and a damping ``cBot`` chosen for a
+  critical damping ratio of the lightest line's node on the seabed,
+  ``cBot = 2 sqrt(kBot m / d)`` for the smallest ``m / d`` (MoorDyn's default 3e5 Pa s/m is 13 times
+  critical for the paper's 0.304 kg/m model line, and its explicit integration then diverges);
+* the internal time step ``dtM``: half the time an axial wave needs to cross the shortest segment
+  (``l / sqrt(EA / m)``) and a fifth of 1 / (the contact frequency sqrt(kBot d / m)), whichever is
+  smaller (:func:`stable_time_step`).
+
+The initial-condition solve runs to ``threshIC = 1e-6`` (MoorDyn's default 1 % leaves a tension
+error of that order); MoorDyn's console progress and its main output file are switched off
+(``disableOutTime``, ``disableOutput``). The file ends with the customary closing line after the
+OPTIONS: MoorDyn-C 2.7.2 reads past a file's end and crashed at random without one.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .types import GRAVITY, LineType, MooringInputError, check_finite
+
+__all__ = ["LineHydro", "CHAIN", "WIRE", "DeckLine", "write_deck", "stable_time_step", "contact_damping",
+           "KBOT"]
+
+KBOT = 3.0e6
+"""Seabed contact stiffness per unit area of line (diameter times length), Pa/m: MoorDyn's default."""
+
+
+@dataclass(frozen=True)
+class LineHydro:
+    """A line type's MoorDyn coefficients on its volume-equivalent diameter.
+
+    Attributes
+    ----------
+    cd, ca : float
+        Transverse drag and added-mass coefficients.
+    cd_axial, ca_axial : float
+        Axial drag and added-mass coefficients.
+    damping : float
+        MoorDyn's BA/-zeta: internal axial damping, N s, or (negative) minus the critical damping
+        ratio of a segment's axial mode.
+    """
+
+    cd: float = 1.333
+    ca: float = 1.0
+    cd_axial: float = 0.639
+    ca_axial: float = 0.5
+    damping: float = -0.8
+
+    def __post_init__(self):
+        for name in ("cd", "ca", "cd_axial", "ca_axial"):
+            check_finite(name, getattr(self, name), nonnegative=True)
+        check_finite("damping", self.damping)
+
+
+CHAIN = LineHydro()
+"""Studless chain: Cd 1.333, CdAx 0.639 (DNV-OS-E301, for the volume-equivalent diameter), Ca 1.0,
+CaAx 0.5 (BV NR 493), as in MoorPy's line-property library (MoorProps_default.yaml, ``chain``)."""
+
+WIRE = LineHydro(cd=1.021, ca=1.0, cd_axial=0.0, ca_axial=0.0)
+"""Wire rope: Cd 1.021 (DNV-OS-E301 for the volume-equivalent diameter; axial drag neglected), as
+MoorPy's library (``wire``); Ca 1.0 assumed."""
+
+
+@dataclass(frozen=True)
+class DeckLine:
+    """One line of the deck: type, unstretched length (m), segments, anchor and fairlead (global, m)."""
+
+    line_type: LineType
+    length: float
+    n_segments: int
+    anchor: tuple
+    fairlead: tuple
+    hydro: LineHydro = CHAIN
+
+
+def _mass_and_diameter(lt: LineType, rho: float):
+    """(mass per length in air, kg/m; volume-equivalent diameter, m) as MoorDyn needs them."""
+    d = float(lt.diameter)
+    m = lt.mass_in_air(rho)
+    if not m > rho * math.pi * d * d / 4.0:
+        raise MooringInputError(f"a dynamic line needs a line heavier than the water it displaces: mass "
+                                f"{m!r} kg/m, diameter {d!r} m")
+    if d <= 0.0:
+        # MoorDyn needs a diameter for drag, added mass and contact: take the steel-equivalent one
+        d = math.sqrt(4.0 * m / (math.pi * 7850.0))
+    return m, d
+
+
+def contact_damping(lines, rho: float, kbot: float = KBOT) -> float:
+    """cBot (Pa s/m) for a critically damped node on the seabed, for the line with the smallest m / d."""
+    ratio = min(m / d for m, d in (_mass_and_diameter(ln.line_type, rho) for ln in lines))
+    return 2.0 * math.sqrt(kbot * ratio)
+
+
+def stable_time_step(lines, rho: float, kbot: float = KBOT) -> float:
+    """dtM, s: min(0.5 l / sqrt(EA / m), 0.2 / sqrt(kBot d / m)) over the lines (module docstring)."""
+    dt = math.inf
+    for ln in lines:
+        m, d = _mass_and_diameter(ln.line_type, rho)
+        if math.isfinite(ln.line_type.ea):
+            dt = min(dt, 0.5 * (ln.length / ln.n_segments) / math.sqrt(ln.line_type.ea / m))
+        dt = min(dt, 0.2 / math.sqrt(kbot * d / m))
+    return dt
+
+
+def write_deck(lines, *, water_density: float, depth: float | None, friction: float = 0.0,
+               gravity: float = GRAVITY, dt: float | None = None, title: str = "dynamic lines") -> str:
+    """The text of a MoorDyn v2 input file for ``lines`` (a sequence of :class:`DeckLine`).
+
+    ``depth``: the flat seabed's depth (m); None for suspended lines (the seabed is then put 10 %
+    below the deepest anchor, out of reach). ``dt``: MoorDyn's dtM (s); default
+    :func:`stable_time_step`.
+    """
+    lines = list(lines)
+    if not lines:
+        raise MooringInputError("write_deck needs at least one line")
+    rho = check_finite("water_density", water_density, positive=True)
+    check_finite("gravity", gravity, positive=True)
+    check_finite("friction", friction, nonnegative=True)
+    if depth is None:
+        depth = 1.1 * max(-min(float(ln.anchor[2]) for ln in lines), 1.0)
+    check_finite("depth", depth, positive=True)
+    dt = stable_time_step(lines, rho) if dt is None else check_finite("dt", dt, positive=True)
+    types, rows_t = {}, []
+    for ln in lines:
+        ea = ln.line_type.ea
+        if not math.isfinite(ea):
+            raise MooringInputError(f"a dynamic line needs a finite EA, got {ea!r}")
+        m, d = _mass_and_diameter(ln.line_type, rho)
+        h = ln.hydro
+        key = (m, d, ea, h)
+        if key not in types:
+            types[key] = f"type{len(types) + 1}"
+            rows_t.append(f"{types[key]:<8} {d!r} {m!r} {ea!r} {h.damping!r} 0.0 {h.cd!r} {h.ca!r} "
+                          f"{h.cd_axial!r} {h.ca_axial!r}")
+    points, rows_l = [], []
+    for i, ln in enumerate(lines):
+        a = [float(v) for v in ln.anchor]
+        b = [float(v) for v in ln.fairlead]
+        points.append(f"{2 * i + 1:<4} Fixed    {a[0]!r} {a[1]!r} {a[2]!r} 0 0 0 0")
+        points.append(f"{2 * i + 2:<4} Coupled  {b[0]!r} {b[1]!r} {b[2]!r} 0 0 0 0")
+        if not (int(ln.n_segments) >= 1 and ln.length > 0):
+            raise MooringInputError(f"line {i}: needs length > 0 and n_segments >= 1, got {ln.length!r}, "
+                                    f"{ln.n_segments!r}")
+        m, d = _mass_and_diameter(ln.line_type, rho)
+        rows_l.append(f"{i + 1:<4} {types[(m, d, ln.line_type.ea, ln.hydro)]:<8} {2 * i + 1} {2 * i + 2} "
+                      f"{float(ln.length)!r} {int(ln.n_segments)} -")
+    options = [(dt, "dtM"), (rho, "WtrDnsty"), (depth, "WtrDpth"), (gravity, "g"), (KBOT, "kBot"),
+               (contact_damping(lines, rho), "cBot"), (0, "writeLog"), (1, "disableOutTime"),
+               (1, "disableOutput"), (1e-6, "threshIC"), (max(60.0, 2000 * dt), "TmaxIC")]
+    if friction > 0.0:
+        options.append((friction, "FrictionCoefficient"))
+    text = [
+        "--------------------- MoorDyn Input File ------------------------------------",
+        f"{title} (written by mooring.moordyn_writer)",
+        "----------------------- LINE TYPES ------------------------------------------",
+        "TypeName Diam MassDen EA BA/-zeta EI Cd Ca CdAx CaAx",
+        "(name) (m) (kg/m) (N) (N-s/-) (N-m^2) (-) (-) (-) (-)",
+        *rows_t,
+        "---------------------- POINTS --------------------------------",
+        "ID Attachment X Y Z Mass Volume CdA CA",
+        "(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)",
+        *points,
+        "---------------------- LINES --------------------------------------",
+        "ID LineType AttachA AttachB UnstrLen NumSegs Outputs",
+        "(#) (name) (#) (#) (m) (-) (-)",
+        *rows_l,
+        "---------------------- OPTIONS -----------------------------------------",
+        *(f"{v!r:<24} {name}" for v, name in options),
+        "------------------------- need this line -------------------------------------",
+    ]
+    return "\n".join(text) + "\n"
