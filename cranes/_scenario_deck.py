@@ -1,7 +1,10 @@
 """``[mooring_deck]`` of a scenario file: the MoorDyn deck it names, its seabed and its lines.
 
 Used by :mod:`cranes.scenario_file`; the lines come back as ``[[lines]]``-like entries that the reader
-checks like any other line.
+checks like any other line. ``model = "dynamic"`` (for the deck, or a ``[[lines]]`` entry) makes the
+lines dynamic (:mod:`cranes.dynamic_lines`): a deck's own Cd, Ca, CdAx, CaAx and BA/-zeta become their
+MoorDyn coefficients; a ``[[lines]]`` entry may give them as ``hydro = {cd, ca, cd_axial, ca_axial,
+damping}`` (default: studless chain, :data:`mooring.moordyn_writer.CHAIN`).
 """
 from __future__ import annotations
 
@@ -10,7 +13,26 @@ from pathlib import Path
 
 import mooring
 
+from mooring.moordyn_writer import CHAIN, LineHydro
+
 from ._scenario_checks import _attempt, _unknown_barge
+
+DECK_MODELS = ("quasi_static", "dynamic")
+_HYDRO_KEYS = ("cd", "ca", "cd_axial", "ca_axial", "damping")
+
+
+def dynamic_fields(c, t, path, model):
+    """MooringLine's ``model``/``hydro`` for a ``[[lines]]`` entry of ``model`` (``{}`` unless "dynamic")."""
+    if model != "dynamic":
+        return {}
+    h = t.get("hydro", {})
+    p = f"{path}.hydro"
+    if not c.keys(h, p, _HYDRO_KEYS):
+        return {"model": "dynamic"}
+    values = {k: c.number(h, k, p, default=getattr(CHAIN, k), nonnegative=(k != "damping")) for k in _HYDRO_KEYS}
+    if None in values.values():
+        return {"model": "dynamic"}
+    return {"model": "dynamic", "hydro": _attempt(c, p, lambda: LineHydro(**values))}
 
 
 def read_deck(c, doc, base_dir):
@@ -19,14 +41,15 @@ def read_deck(c, doc, base_dir):
     path = "mooring_deck"
     if isinstance(spec, str):
         spec = {"file": spec}
-    if not c.keys(spec, path, ("file", "barge", "vessel_origin", "name_prefix", "outboard"), ("file",)):
+    if not c.keys(spec, path, ("file", "barge", "vessel_origin", "name_prefix", "outboard", "model"), ("file",)):
         return None
+    model = c.string(spec, "model", path, default="quasi_static", choices=DECK_MODELS)
     fname = c.string(spec, "file", path)
     barge_name = c.string(spec, "barge", path, default=None)
     origin = c.vector(spec, "vessel_origin", path, 3, default=None)
     prefix = c.string(spec, "name_prefix", path, default="line")
     outboard = c.boolean(spec, "outboard", path, default=False)
-    if None in (fname, prefix, outboard) or ("vessel_origin" in spec and origin is None) or \
+    if None in (fname, prefix, outboard, model) or ("vessel_origin" in spec and origin is None) or \
             ("barge" in spec and barge_name is None):
         return None
     deck_path = Path(fname) if os.path.isabs(fname) else base_dir / fname
@@ -39,7 +62,7 @@ def read_deck(c, doc, base_dir):
         c.add(f"{path}.file", f"cannot read the MoorDyn file: {exc.strerror or exc}", fname)
         return None
     return {"deck": deck, "barge": barge_name, "barge_given": "barge" in spec, "origin": origin, "prefix": prefix,
-            "outboard": outboard}
+            "outboard": outboard, "model": model}
 
 
 def _deck_seabed(c, doc, ctx, deck):
@@ -96,9 +119,15 @@ def deck_lines(c, doc, ctx, spec):
             continue
         anchor, vessel = (a, b) if a.attachment == "fixed" else (b, a)
         local = [float(o + p) for o, p in zip(origin, vessel.position)]
+        dynamic = spec["model"] == "dynamic"
         entry = {"name": f"{prefix}{ln.id}", "barge": barge.name, "fairlead": local,
-                 "anchor": [float(x) for x in anchor.position], "model": "catenary",
+                 "anchor": [float(x) for x in anchor.position], "model": "dynamic" if dynamic else "catenary",
                  "type": f"moordyn:{ln.line_type}", "length": float(ln.length), "elements": int(ln.n_segments),
                  "outboard": outboard}
+        if dynamic:
+            h = deck.line_type_hydro[ln.line_type]
+            ba = h.damping if isinstance(h.damping, float) else CHAIN.damping
+            entry["hydro"] = {"cd": h.normal_drag, "ca": h.normal_added_mass, "cd_axial": h.axial_drag,
+                              "ca_axial": h.axial_added_mass, "damping": ba}
         out.append((lp, entry))
     return out

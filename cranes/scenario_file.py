@@ -33,7 +33,8 @@ errors (a typo must not silently fall back to a default).
                           ``type`` (a line_types name), ``length`` (unstretched, m), ``elements``
                           (default 20); or ``model = "spring"`` with ``stiffness`` (N/m) and either
                           ``pretension`` (N, at the barge's nominal pose) or ``unstretched_length``
-                          (m). ``outboard = true`` allows a fairlead outside the hull box.
+                          (m); ``model = "dynamic"``: a catenary line run by MoorDyn (cranes.dynamic_lines).
+                          ``outboard = true`` allows a fairlead outside the hull box.
 ``[mooring_deck]``        ``file`` (a MoorDyn input file, relative to this file), ``barge`` (the
                           vessel points become fairleads on it; optional with one barge),
                           ``vessel_origin`` (hull-frame position of the deck's vessel reference
@@ -91,7 +92,7 @@ from mooring import catalogue
 
 from ._scenario_checks import (HALF_TURN_LIMIT, Problem, ScenarioFileError, ScenarioFileWarning, _attempt,
                                _Checker, _unknown_barge)
-from ._scenario_deck import deck_lines as _deck_lines, read_deck as _read_deck
+from ._scenario_deck import deck_lines as _deck_lines, dynamic_fields as _dynamic_fields, read_deck as _read_deck
 from ._scenario_environment import read_environment as _read_environment     # [waves], [current]
 from .schedule import Schedule
 from .scenario import Barge, Hull, Member, MooringLine, Scenario, SolverSettings, Tower, Wire
@@ -154,7 +155,8 @@ _HULL_REQUIRED = ("length", "breadth", "depth", "draft", "displacement", "waterp
 _HULL_OPTIONAL = ("damping_ratio", "kb", "waterplane_inertia_longitudinal", "added_mass")
 _LINE_COMMON = ("name", "barge", "fairlead", "anchor", "model", "outboard")
 _LINE_MODEL_KEYS = {"catenary": ("type", "length", "elements"),
-                    "spring": ("stiffness", "pretension", "unstretched_length")}
+                    "spring": ("stiffness", "pretension", "unstretched_length"),
+                    "dynamic": ("type", "length", "elements", "hydro")}
 _DOFS = ("surge", "sway", "heave")
 _ROTS = ("roll", "pitch", "yaw")
 
@@ -389,7 +391,7 @@ def _line(c, t, path, ctx):
                             lambda: mooring.SpringLine.from_pretension(k, size, anchor, _nominal_fairlead(barge, fl)))
         else:
             line = _attempt(c, f"{path}.unstretched_length", lambda: mooring.SpringLine(k, size))
-    elif model == "catenary":
+    elif model in ("catenary", "dynamic"):
         type_name = c.string(t, "type", path)
         if "type" not in t:
             c.add(f"{path}.type", "missing (required for model = 'catenary')")
@@ -414,7 +416,8 @@ def _line(c, t, path, ctx):
         return None
     if line is None:
         return None
-    return _attempt(c, path, lambda: MooringLine(name, barge.name, fl, anchor, line))
+    dyn = _dynamic_fields(c, t, path, model)
+    return _attempt(c, path, lambda: MooringLine(name, barge.name, fl, anchor, line, **dyn))
 
 
 def _tower(c, doc):
