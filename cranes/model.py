@@ -25,6 +25,7 @@ from .assembly import Assembly, vessel_mass_properties as _vessel_mass_propertie
 from .hydrostatic_load import BargeHydrostatics, HydrostaticLoad
 from .dynamic_lines import DynamicLines
 from .mooring_coupling import MooringCoupling, _solve3  # noqa: F401 (tests)
+from .wave_load import sea_loads
 from .results import Results
 from .scenario import Scenario
 from .statics import Equilibrium, Mode
@@ -33,9 +34,10 @@ from .wires import Wires
 __all__ = ["Model", "build", "Equilibrium", "BargeHydrostatics", "Mode", "load_providers"]
 
 
-def load_providers() -> list:
-    """The load providers of a model, in the order their items are added and their hooks called."""
-    return [Wires(), HydrostaticLoad(), MooringCoupling(), DynamicLines()]
+def load_providers(scenario=None) -> list:
+    """The load providers of a model, in the order their items are added and their hooks called (the sea's
+    loads, :func:`cranes.wave_load.sea_loads`, only when ``scenario`` has waves or a current)."""
+    return [Wires(), HydrostaticLoad(), MooringCoupling(), DynamicLines()] + sea_loads(scenario)
 
 
 class Model:
@@ -48,7 +50,7 @@ class Model:
         """``extra_loads``: further :class:`cranes.loads.Load` providers, after :func:`load_providers`'s."""
         self._asm = Assembly(scenario)
         self.scenario = scenario
-        self._loads = load_providers() + list(extra_loads)
+        self._loads = load_providers(scenario) + list(extra_loads)
         self._wire_load, self._hydro, self._mooring = self._loads[:3]
         for p in self._loads:
             p.add(self._asm)
