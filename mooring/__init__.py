@@ -4,13 +4,14 @@ from .types import GRAVITY, ConvergenceError, LineSolution, LineType, MooringInp
 from .spring import SpringLine
 from .fem import CatenaryLine, solve_static
 from . import catenary
+from .current import Current
 from .moordyn import MoorDynDeck, read_moordyn
 from . import catalogue
 from .system import BodyPoint, FixedPoint, FreePoint, System, SystemLine, SystemSolution
 from .system_stiffness import BodyStiffness, OffsetCurve
 
 __all__ = ["GRAVITY", "ConvergenceError", "LineSolution", "LineType", "MooringInputError", "MooringWarning", "Seabed",
-           "SpringLine", "CatenaryLine", "solve_static", "catenary",
+           "SpringLine", "CatenaryLine", "solve_static", "catenary", "Current",
            "MoorDynDeck", "read_moordyn", "catalogue",
            "System", "SystemLine", "FixedPoint", "FreePoint", "BodyPoint", "SystemSolution", "BodyStiffness",
            "OffsetCurve"]

@@ -22,6 +22,9 @@ import math
 import numpy as np
 from numba import njit
 
+from ._kernel_current import add_loads, end_loads
+from ._kernel_seabed import RESTING_BAND, SLACK_BLEND, resting_share, weight_transfer  # noqa: F401
+
 KL = 6
 KU = 6
 KV = KL + KU
@@ -58,113 +61,6 @@ def nodes_from(u, xa, xb):
         x[i, 2] = u[c + 2]
     return x
 
-
-SLACK_BLEND = 0.05
-"""Geometric slack (s0 - l) / s0 over which a slack element's weight split blends to the hanging rule."""
-
-
-RESTING_BAND = 0.05
-"""Height above the contact plane, as a fraction of the element length, over which a node's resting
-share falls smoothly from 1 to 0 (weight_transfer)."""
-
-
-@njit(cache=True)
-def resting_share(height, band):
-    """How far a node rests on the seabed, 1 at or below the contact plane falling smoothly
-    (C1) to 0 at ``height`` = ``band`` above it; and its derivative d/d(height)."""
-    if height <= 0.0:
-        return 1.0, 0.0
-    if height >= band:
-        return 0.0, 0.0
-    t = height / band
-    return 1.0 - t * t * (3.0 - 2.0 * t), -6.0 * t * (1.0 - t) / band
-
-
-@njit(cache=True)
-def _hang_part(p, q, le, sz2, s0e, w, zc, onset, g):
-    """Weight of the element between p (lower, resting) and q that hangs from q, beyond the usual
-    half (see weight_transfer); its gradient d/dp into g[0:3], d/dq into g[3:6]."""
-    half = w * s0e / 2.0
-    a_part = half * sz2 * sz2
-    h_up = q[2] - zc                          # height above the contact plane
-    # the chain hangs from q down to the resting plane (2.5 onset below the contact plane), and
-    # from no lower than that where q itself is in contact
-    b_part = w * (max(h_up, 0.0) + 2.5 * onset) - half
-    psi = (s0e - le) / (SLACK_BLEND * s0e)
-    dpsi_on = 0.0 < psi < 1.0
-    psi = min(max(psi, 0.0), 1.0)
-    use_b = b_part < a_part
-    m_part = b_part if use_b else a_part
-    core = a_part + psi * (m_part - a_part)
-    dz = q[2] - p[2]
-    le2 = le * le
-    for k in range(3):
-        ek = (q[k] - p[k]) / le
-        dsz2 = 2.0 * dz / le2 * ((1.0 if k == 2 else 0.0) - dz / le * ek)
-        da = half * 2.0 * sz2 * dsz2
-        dpsi = -ek / (SLACK_BLEND * s0e) if dpsi_on else 0.0
-        dm = 0.0 if use_b else da
-        dq = da + psi * (dm - da) + (m_part - a_part) * dpsi
-        g[3 + k] = dq
-        g[k] = -dq
-    if use_b and h_up > 0.0:
-        g[5] += psi * w
-    return core
-
-
-@njit(cache=True)
-def weight_transfer(pa, pb, s0e, w, zc, onset, grad, g, work):
-    """Weight moved from node a to node b of an element with a node resting on the seabed, N.
-
-    Lumping half an element's weight on each node (w s0 / 2) is right for a line that touches
-    down tangentially, but where a slack line leaves the seabed at a kink (hanging nearly vertically
-    from its upper node) the seabed under the lower node would carry the hanging half element,
-    an error of w s0 / 2 in the suspended weight that is first order in the element length (issue 8:
-    a 100 m line 1 m above the seabed). The hanging part is moved to the upper node instead:
-    C(p -> q) = A + psi (min(A, w h_q - w s0 / 2) - A), A = (w s0 / 2) sin^4(theta), theta the
-    element's inclination (A is negligible at a tangential touchdown and the whole other half for a
-    vertical element), psi the element's geometric slack blended over SLACK_BLEND s0 (a slack
-    element's chain hangs from q only as far as the seabed, h_q above it), and
-    T = phi_a C(a -> b) - phi_b C(b -> a) with phi the resting share of a node (resting_share, by its
-    height over RESTING_BAND s0): continuous, zero where neither node rests or where both rest on a
-    flat element. (A node slightly raised by h above a slack element carries w h of it, more as it
-    rises: a restoring, not a snap-through, weight.) Returns T and, if
-    ``grad``, dT/d(pa, pb) in ``g`` (6,) (``work``: scratch, (12,)).
-    """
-    for k in range(6):
-        g[k] = 0.0
-    for k in range(12):
-        work[k] = 0.0     # a side not computed below must read 0, not the scratch's garbage (0 * NaN)
-    plane = zc                                # heights from the contact plane (1.25 delta_c up)
-    band = RESTING_BAND * s0e
-    phi_a, dphi_a = resting_share(pa[2] - plane, band)
-    phi_b, dphi_b = resting_share(pb[2] - plane, band)
-    fab = phi_a
-    fba = phi_b
-    if fab == 0.0 and fba == 0.0:
-        return 0.0, g
-    dx = pb[0] - pa[0]
-    dy = pb[1] - pa[1]
-    dz = pb[2] - pa[2]
-    le2 = dx * dx + dy * dy + dz * dz
-    le = math.sqrt(le2)
-    if le < 1e-300:
-        return 0.0, g
-    sz2 = dz * dz / le2
-    gab = work[0:6]
-    gba = work[6:12]
-    c_ab = _hang_part(pa, pb, le, sz2, s0e, w, zc, onset, gab) if fab != 0.0 else 0.0
-    c_ba = _hang_part(pb, pa, le, sz2, s0e, w, zc, onset, gba) if fba != 0.0 else 0.0
-    t = fab * c_ab - fba * c_ba
-    if not grad:
-        return t, g
-    for k in range(3):
-        # gba is ordered (d/dpb, d/dpa)
-        g[k] = fab * gab[k] - fba * gba[3 + k]
-        g[3 + k] = fab * gab[3 + k] - fba * gba[k]
-    g[2] += dphi_a * c_ab
-    g[5] -= dphi_b * c_ba
-    return t, g
 
 
 @njit(cache=True)
@@ -431,7 +327,16 @@ def _merit(r, f_scale, l_scale):
 
 @njit(cache=True)
 def newton(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter, max_step):
-    """Safeguarded Newton-Raphson on u (modified in place).
+    """newton_loaded without distributed loads."""
+    return newton_loaded(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol,
+                         max_iter, max_step, np.empty(0))
+
+
+@njit(cache=True)
+def newton_loaded(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
+                  max_step, load):
+    """Safeguarded Newton-Raphson on u (modified in place); ``load``: the distributed loads
+    (mooring._kernel_current; empty for none).
 
     Backtracking line search on the scaled residual, node moves limited to ``max_step`` (m)
     per iteration. Returns (status, iterations, scaled residual norm, ab, ipiv, acol, bcol) with
@@ -451,6 +356,8 @@ def newton(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_sc
     it = 0
     while True:
         assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True)
+        if load.shape[0] > 0:
+            add_loads(u, xa, xb, s0, load, r, ab, acol, bcol, True)
         # forces are measured against the weight or the largest tension, whichever is larger, so
         # the tolerance never falls below the round-off of a very taut line's force balance
         fs = f_scale
@@ -489,6 +396,8 @@ def newton(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_sc
             for i in range(n):
                 trial[i] = u[i] + alpha * du[i]
             assemble(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, dummy_ab, dummy_c, dummy_c, False)
+            if load.shape[0] > 0:
+                add_loads(trial, xa, xb, s0, load, rt, dummy_ab, dummy_c, dummy_c, False)
             m = _merit(rt, fs, l_scale)
             if m <= (1.0 - 1e-4 * alpha) * merit0 or scaled_norm(rt, fs, l_scale) < tol:
                 accepted = True
@@ -617,6 +526,31 @@ def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, 
 
 
 @njit(cache=True)
+def _end_loads(nodes, s0, load, flip, sens, f_hi, f_lo, k):
+    """Add the end nodes' shares of the distributed loads to f_hi, f_lo and their derivative, through
+    the moving end's neighbour (sensitivity ``sens``), to the stiffness k (all in place)."""
+    n_el = nodes.shape[0] - 1
+    for end in range(2):
+        i_end, i_next = (n_el, n_el - 1) if end == 0 else (0, 1)
+        force, d_end, d_next = end_loads(nodes[i_end], nodes[i_next], s0[min(i_end, i_next)], load)
+        for m in range(3):
+            if end == 0:
+                f_hi[m] += force[m]
+            else:
+                f_lo[m] += force[m]
+        if (end == 1) != flip:
+            continue                         # the fixed end: no stiffness term
+        c = _col(i_next)
+        for i in range(3):
+            for j in range(3):
+                v = d_end[i, j]
+                if n_el > 1:
+                    for m in range(3):
+                        v += d_next[i, m] * sens[c + m, j]
+                k[i, j] += v
+
+
+@njit(cache=True)
 def predict(state, lo, hi, flip):
     """Warm-start prediction from a previous solution's state (see fem._warm_start for the rules).
 
@@ -668,7 +602,18 @@ def predict(state, lo, hi, flip):
 @njit(cache=True)
 def solve(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
           max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs):
+    """solve_loaded without distributed loads."""
+    return solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol,
+                        max_iter, max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, np.empty(0))
+
+
+@njit(cache=True)
+def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
+                 max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, load):
     """Newton from u (in place), then everything a LineSolution needs, in one compiled call.
+
+    ``load``: the distributed loads (mooring._kernel_current; empty for none); the end nodes'
+    shares go into the end forces and their derivatives into the stiffness.
 
     ``lower_grounded``: the lower end (node 0) rests on the seabed; where the line lies on the seabed
     there too (node 1 in contact) the seabed carries node 0's lumped weight and friction share.
@@ -677,8 +622,8 @@ def solve(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_sca
     and the warm-start state.
     Returns (status, iterations, residual, nodes, f_hi, f_lo, stiffness, state, grounded_length).
     """
-    status, it, norm, ab, ipiv, acol, bcol = newton(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex,
-                                                    xf, ks, f_scale, l_scale, tol, max_iter, max_step)
+    status, it, norm, ab, ipiv, acol, bcol = newton_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex,
+                                                           xf, ks, f_scale, l_scale, tol, max_iter, max_step, load)
     n = u.shape[0]
     n_el = (n + 3) // 4
     if status != CONVERGED:
@@ -690,6 +635,8 @@ def solve(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_sca
     hi_share = 0.0 if hi_on_bed else w * s0[n_el - 1] / 2.0
     nodes, f_hi, f_lo, k, sens = postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, share, cap, ex, xf, zc,
                                              contact_onset, hi_share)
+    if load.shape[0] > 0:
+        _end_loads(nodes, s0, load, flip, sens, f_hi, f_lo, k)
     for i in range(3):
         for j in range(3):
             if not math.isfinite(k[i, j]):

@@ -44,6 +44,7 @@ import numpy as np
 
 from . import _kernel
 from . import catenary as _catenary
+from .current import Current, check_load, pack_load
 from .types import (STRAIN_WARNING, ConvergenceError, LineSolution, LineType, MooringInputError,
                     MooringWarning, Seabed, as_point, check_finite)
 
@@ -113,6 +114,14 @@ class CatenaryLine:
         FEM's fairlead force, smooth in the fairlead position; "discrete", the FEM's own consistent
         tangent, whose touchdown term jumps each time a node lifts off (a saw-tooth of about
         +-2 / N). Elsewhere (suspended lines, other contact) both are the FEM's consistent tangent.
+        A line loaded by a current or a distributed load always reports the FEM's own tangent.
+    current : mooring.current.Current, optional
+        A steady current: Morison drag on each element with the line type's ``cd_normal``,
+        ``cd_tangential`` and drag diameter, by the element's direction and the current at its
+        midpoint's height (docs/current.md). Its derivative is in the Newton tangent and the
+        fairlead stiffness.
+    distributed_load : array_like, shape (3,), optional
+        A constant load per unstretched length, N/m, global frame (added to the weight).
     """
 
     line_type: LineType
@@ -121,6 +130,8 @@ class CatenaryLine:
     seabed: Seabed | None = None
     water_density: float = 1025.0
     touchdown_tangent: str = "closed_form"
+    current: Current | None = None
+    distributed_load: tuple | None = None
 
     def __post_init__(self):
         if not isinstance(self.line_type, LineType):
@@ -139,6 +150,9 @@ class CatenaryLine:
             raise MooringInputError(f"touchdown_tangent must be one of {', '.join(map(repr, TOUCHDOWN_TANGENTS))}, "
                                     f"got {self.touchdown_tangent!r}")
         self.line_type.weight_in_water(self.water_density)   # raises for a buoyant line
+        if self.current is not None and not isinstance(self.current, Current):
+            raise MooringInputError(f"current must be a mooring.Current or None, got {self.current!r}")
+        object.__setattr__(self, "distributed_load", check_load("distributed_load", self.distributed_load))
         element = float(self.length) / int(self.n_elements)
         if self.seabed is not None and element > self.seabed.depth:
             warnings.warn(f"element length {element:.4g} m (length={self.length!r} m / n_elements="
@@ -208,17 +222,25 @@ class CatenaryLine:
         else:
             rest = self._seabed_limits[1]
             lower_grounded, upper_grounded = bool(lo[2] <= rest), bool(hi[2] <= rest)
+        load = self._load
+        if load.shape[0] > 0:
+            load = load.copy()
+            load[8] = lo[2]                  # the kernel's heights are relative to lo
         total = 0
         for u0 in ((warm, None) if warm is not None else (None,)):
             if u0 is None:
                 u0 = self._cold_start(origin, rel_hi, lo[2], s0)      # built only if needed
             for max_step in (math.inf, L / s0.shape[0]):
                 u = u0.copy()
-                status, it, norm, nodes, f_hi, f_lo, stiffness, state, grounded = _kernel.solve(
-                    u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi)
+                if load.shape[0] == 0:
+                    status, it, norm, nodes, f_hi, f_lo, stiffness, state, grounded = _kernel.solve(
+                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi)
+                else:
+                    status, it, norm, nodes, f_hi, f_lo, stiffness, state, grounded = _kernel.solve_loaded(
+                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, load)
                 total += it
                 if status == _kernel.CONVERGED:
-                    if (grounded > 0.0 and lower_grounded and not upper_grounded and not flip and xf > 0.0
+                    if (load.shape[0] == 0 and grounded > 0.0 and lower_grounded and not upper_grounded and not flip and xf > 0.0
                             and self.touchdown_tangent == "closed_form"):
                         stiffness = touchdown_stiffness(f_hi, ex, xf, L, self._ea_inv, w, mu, stiffness)
                     return self._solution(u, nodes, f_hi, f_lo, stiffness, state, grounded, total, flip)
@@ -239,6 +261,11 @@ class CatenaryLine:
         return LineSolution._own(nodes=nodes, tensions=lam, fairlead_force=f_hi, anchor_force=f_lo,
                                  stiffness=stiffness, grounded_length=grounded, iterations=iterations,
                                  state=state)
+
+    @cached_property
+    def _load(self) -> np.ndarray:
+        """The kernel's distributed-load array (mooring/_kernel_current.py); empty without loads."""
+        return pack_load(self.current, self.distributed_load, self.line_type, float(self.water_density))
 
     @cached_property
     def _s0(self) -> np.ndarray:

@@ -133,12 +133,25 @@ class LineType:
         Volume-equivalent diameter for buoyancy, m (default 0: no buoyancy).
     submerged_weight : float, optional
         Submerged weight per unstretched length, N/m; overrides the mass and diameter.
+    cd_normal, cd_tangential : float
+        Drag coefficients of a current normal to and along the line (quasi-static current drag,
+        :mod:`mooring.current`), on the drag diameter D: drag per length rho Cd_n D |v_n| v_n / 2
+        and rho Cd_t pi D |v_t| v_t / 2 (MoorPy's and MoorDyn's convention: the tangential area is the
+        circumference). Defaults 1.2 and 0.008, wire-like. For the volume-equivalent diameter
+        MoorPy 1.3's library (DNV-OS-E301) gives studless chain 1.333 / 0.639, studlink chain
+        1.376 / 0.741, wire rope 1.021 / 0, polyester 2.021 / 0.
+    drag_diameter : float, optional
+        Diameter the drag coefficients refer to, m; default (None) the ``diameter``. A line type
+        with neither has no current drag.
     """
 
     ea: float
     mass_per_length: float | None = None
     diameter: float = 0.0
     submerged_weight: float | None = None
+    cd_normal: float = 1.2
+    cd_tangential: float = 0.008
+    drag_diameter: float | None = None
 
     def __post_init__(self):
         store_checked(self, "ea", positive=True, allow_inf=True)
@@ -151,6 +164,15 @@ class LineType:
         if self.submerged_weight is not None:
             store_checked(self, "submerged_weight", positive=True)
         store_checked(self, "diameter", nonnegative=True)
+        store_checked(self, "cd_normal", nonnegative=True)
+        store_checked(self, "cd_tangential", nonnegative=True)
+        if self.drag_diameter is not None:
+            store_checked(self, "drag_diameter", nonnegative=True)
+
+    @property
+    def drag_width(self) -> float:
+        """The diameter the drag coefficients refer to, m (``drag_diameter``, else ``diameter``)."""
+        return self.diameter if self.drag_diameter is None else self.drag_diameter
 
     def weight_in_water(self, water_density: float = 1025.0) -> float:
         """Submerged weight per unstretched length w = (m - rho pi d^2 / 4) g, N/m."""

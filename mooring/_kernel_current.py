@@ -1,0 +1,177 @@
+"""Compiled distributed loads on the Kim FEM line: a constant load per unstretched length and the
+Morison drag of a steady current on each element, with their consistent tangent.
+
+The loads are packed in one float array ``load`` (built by :func:`mooring.current.pack_load`); an
+empty array is the neutral value (no load: the kernel then runs exactly its old operations):
+
+    load[0:3]   q, constant load per unstretched length, N/m, global frame
+    load[3:6]   v, current velocity, m/s (multiplied by the profile factor at the element's depth)
+    load[6]     c_n = rho Cd_n D / 2, kg/m^2: normal drag per stretched length c_n |v_n| v_n
+    load[7]     c_t = rho Cd_t pi D / 2, kg/m^2: tangential drag per stretched length c_t |v_t| v_t
+    load[8]     z of the kernel's node 0 in the global frame, m (the kernel works relative to it)
+    load[9]     m, the number of profile points (0: uniform current)
+    load[10:10+m], load[10+m:10+2m]   the profile: heights z (increasing, m) and factors
+
+Each element's drag is evaluated with the current at its midpoint's height and its direction
+e = d / |d| (d = x_b - x_a): v_t = (v . e) e, v_n = v - v_t; half of it is lumped on each end node
+(the weight's rule). Drag acts per stretched length |d| (the exposed length), MoorPy's and MoorDyn's
+convention; the constant load per unstretched length, like the weight. Written for numba; runs as
+plain Python with NUMBA_DISABLE_JIT=1.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+KV = 12            # the band's diagonal column, as mooring._kernel.KV
+HEADER = 10        # load[HEADER:] is the profile table
+
+
+@njit(cache=True)
+def profile_factor(load, z):
+    """Factor of the current velocity at height ``z`` (m, global) and its derivative d/dz (1/m):
+    linear between the table's points, constant beyond its ends (1 without a table)."""
+    m = int(load[9])
+    if m == 0:
+        return 1.0, 0.0
+    zt = load[HEADER:HEADER + m]
+    ft = load[HEADER + m:HEADER + 2 * m]
+    if z <= zt[0]:
+        return ft[0], 0.0
+    if z >= zt[m - 1]:
+        return ft[m - 1], 0.0
+    lo = 0
+    hi = m - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if zt[mid] <= z:
+            lo = mid
+        else:
+            hi = mid
+    slope = (ft[hi] - ft[lo]) / (zt[hi] - zt[lo])
+    return ft[lo] + slope * (z - zt[lo]), slope
+
+
+@njit(cache=True)
+def element_drag(pa, pb, load, jd, pz):
+    """Drag force (3,) of the current on the element from node a at ``pa`` to node b at ``pb`` (m,
+    relative to node 0), N. Writes jd (3, 3) = dF/dd (d = pb - pa) and pz (3,) = dF/dz_a = dF/dz_b
+    through the profile (the midpoint height moves by half a node's rise).
+
+    F = c_n l |v_n| v_n + c_t l |a| a e, with l = |d|, e = d / l, a = v . e, v_n = v - a e:
+    dF/dd = c_n (|v_n| (v_n e^T - e v_n^T - a P) - a v_n v_n^T / |v_n|) + c_t |a| (a I + 2 e v_n^T),
+    dF/dv = c_n l (|v_n| P + v_n v_n^T / |v_n|) + 2 c_t l |a| e e^T, with P = I - e e^T.
+    """
+    force = np.zeros(3)
+    for k in range(3):
+        pz[k] = 0.0
+        for m in range(3):
+            jd[k, m] = 0.0
+    cn = load[6]
+    ct = load[7]
+    d0 = pb[0] - pa[0]
+    d1 = pb[1] - pa[1]
+    d2 = pb[2] - pa[2]
+    length = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+    if length < 1e-300 or (cn == 0.0 and ct == 0.0):
+        return force
+    f, df = profile_factor(load, 0.5 * (pa[2] + pb[2]) + load[8])
+    e = np.empty(3)
+    e[0] = d0 / length
+    e[1] = d1 / length
+    e[2] = d2 / length
+    v = np.empty(3)
+    for k in range(3):
+        v[k] = load[3 + k] * f
+    a = v[0] * e[0] + v[1] * e[1] + v[2] * e[2]
+    vn = np.empty(3)
+    for k in range(3):
+        vn[k] = v[k] - a * e[k]
+    nvn = math.sqrt(vn[0] * vn[0] + vn[1] * vn[1] + vn[2] * vn[2])
+    aa = abs(a)
+    for k in range(3):
+        force[k] = cn * length * nvn * vn[k] + ct * length * aa * a * e[k]
+    for k in range(3):
+        for m in range(3):
+            dkm = 1.0 if k == m else 0.0
+            pkm = dkm - e[k] * e[m]
+            outer = vn[k] * vn[m] / nvn if nvn > 0.0 else 0.0
+            jd[k, m] = cn * (nvn * (vn[k] * e[m] - e[k] * vn[m] - a * pkm) - a * outer) \
+                + ct * aa * (a * dkm + 2.0 * e[k] * vn[m])
+            if df != 0.0:
+                jv = cn * length * (nvn * pkm + outer) + 2.0 * ct * length * aa * e[k] * e[m]
+                pz[k] += 0.5 * jv * load[3 + m] * df
+    return force
+
+
+@njit(cache=True)
+def _add(ab, i, j, val):
+    ab[j, KV + i - j] += val
+
+
+@njit(cache=True)
+def add_loads(u, xa, xb, s0, load, r, ab, acol, bcol, jacobian):
+    """Add the distributed loads to the residual r (the force rows of the free nodes) and, if
+    ``jacobian``, their derivatives to the band ab and the end columns acol, bcol (see
+    mooring._kernel.assemble for the layout)."""
+    n = u.shape[0]
+    n_el = (n + 3) // 4
+    for i in range(1, n_el):
+        c = 4 * i - 3
+        share = (s0[i - 1] + s0[i]) / 2.0
+        for k in range(3):
+            r[c + k] += load[k] * share
+    if load[6] == 0.0 and load[7] == 0.0:
+        return
+    x = np.empty((n_el + 1, 3))
+    for k in range(3):
+        x[0, k] = xa[k]
+        x[n_el, k] = xb[k]
+    for i in range(1, n_el):
+        for k in range(3):
+            x[i, k] = u[4 * i - 3 + k]
+    jd = np.empty((3, 3))
+    pz = np.empty(3)
+    for e in range(n_el):
+        force = element_drag(x[e], x[e + 1], load, jd, pz)
+        for node in (e, e + 1):
+            if node < 1 or node > n_el - 1:
+                continue
+            c = 4 * node - 3
+            for k in range(3):
+                r[c + k] += 0.5 * force[k]
+            if not jacobian:
+                continue
+            for other in (e, e + 1):
+                sgn = 1.0 if other == e + 1 else -1.0          # d(d)/dx_b = I, d(d)/dx_a = -I
+                for k in range(3):
+                    for m in range(3):
+                        val = 0.5 * (sgn * jd[k, m] + (pz[k] if m == 2 else 0.0))
+                        if val == 0.0:
+                            continue
+                        if other == 0:
+                            acol[c + k, m] += val
+                        elif other == n_el:
+                            bcol[c + k, m] += val
+                        else:
+                            _add(ab, c + k, 4 * other - 3 + m, val)
+
+
+@njit(cache=True)
+def end_loads(x_end, x_next, s0e, load):
+    """The distributed load an end node carries (half its element's drag and constant load), N, and
+    its partials with respect to the end's and its neighbour's positions (3, 3) each."""
+    jd = np.empty((3, 3))
+    pz = np.empty(3)
+    force = element_drag(x_end, x_next, load, jd, pz)       # d = x_next - x_end
+    d_end = np.empty((3, 3))
+    d_next = np.empty((3, 3))
+    for k in range(3):
+        force[k] = 0.5 * force[k] + load[k] * s0e / 2.0
+        for m in range(3):
+            zpart = pz[k] if m == 2 else 0.0
+            d_end[k, m] = 0.5 * (-jd[k, m] + zpart)
+            d_next[k, m] = 0.5 * (jd[k, m] + zpart)
+    return force, d_end, d_next

@@ -1,0 +1,268 @@
+"""Current drag and constant distributed loads on the Kim FEM line (mooring.current, issue 10).
+
+References we did not write: the closed-form elastic catenary (mooring.catenary, Irvine 1981) in the
+rotated frame of weight plus a uniform load; MoorPy 1.3's current model (its Line.staticSolve);
+central finite differences of the FEM's own forces and residual.
+"""
+import math
+
+import numpy as np
+import pytest
+
+import mooring
+from mooring import _kernel, _kernel_current
+from mooring.current import Current, drag_per_length, uniform_load_catenary, with_current
+
+LT = mooring.LineType(ea=5.0e8, mass_per_length=80.0, diameter=0.09)
+ANCHOR = np.array((0.0, 0.0, -200.0))
+FAIRLEAD = np.array((380.0, 40.0, 0.0))
+LENGTH = 500.0
+
+
+def _fd_stiffness(line, a, b, h=1e-3):
+    cols = [(line.solve(a, b + h * e).fairlead_force - line.solve(a, b - h * e).fairlead_force) / (2 * h)
+            for e in np.eye(3)]
+    return np.column_stack(cols)
+
+
+# ------------------------------------------------------------------ (1) exact: a uniform load per length
+
+@pytest.mark.parametrize("lt, load", [
+    (LT, (150.0, -300.0, 100.0)),
+    # a soft line (strain ~1 %): the load is per unstretched length, like the weight
+    (mooring.LineType(ea=3.0e7, mass_per_length=80.0, diameter=0.09), (400.0, 250.0, -50.0)),
+])
+def test_uniform_load_is_the_catenary_of_the_rotated_frame_converging_as_n_minus_2(lt, load):
+    w = lt.weight_in_water(1025.0)
+    exact_f, exact_a = uniform_load_catenary(ANCHOR, FAIRLEAD, LENGTH, lt.ea, w, load)
+    # the exact solution's own balance: the ends carry the whole load
+    total = (np.array(load) + (0.0, 0.0, -w)) * LENGTH
+    np.testing.assert_allclose(exact_f + exact_a, total, rtol=1e-10, atol=1e-9 * np.abs(total).max())
+    errors = []
+    for n in (10, 20, 40, 80):
+        sol = mooring.CatenaryLine(lt, LENGTH, n, distributed_load=load).solve(ANCHOR, FAIRLEAD)
+        scale = np.linalg.norm(exact_f)
+        errors.append(max(np.abs(sol.fairlead_force - exact_f).max(), np.abs(sol.anchor_force - exact_a).max()) / scale)
+    rates = [math.log2(errors[i] / errors[i + 1]) for i in range(3)]
+    assert all(1.9 < r < 2.1 for r in rates), (errors, rates)
+    assert errors[-1] < 5e-5, errors
+
+
+def test_exact_solution_without_load_is_the_plain_catenary():
+    w = LT.weight_in_water(1025.0)
+    f, _ = uniform_load_catenary(ANCHOR, FAIRLEAD, LENGTH, LT.ea, w)
+    cat = mooring.catenary.solve(math.hypot(380.0, 40.0), 200.0, LENGTH, LT.ea, w, seabed=False)
+    assert math.isclose(math.hypot(f[0], f[1]), cat.horizontal_force, rel_tol=1e-12)
+    assert math.isclose(-f[2], cat.vertical_force, rel_tol=1e-12)
+
+
+# ------------------------------------------------------------------ (2) MoorPy's current model
+
+def _moorpy_line(current, n_nodes=101):
+    mp = pytest.importorskip("moorpy")
+    rho, g = 1025.0, mooring.GRAVITY
+    ms = mp.System(depth=1000.0, rho=rho, g=g, current=np.array(current))
+    d, m = LT.diameter, LT.mass_per_length
+    ms.lineTypes["t"] = dict(name="t", d_vol=d, m=m, EA=LT.ea, w=(m - np.pi / 4 * d * d * rho) * g,
+                             Cd=LT.cd_normal, CdAx=LT.cd_tangential, MBL=1e9)
+    ms.addPoint(1, ANCHOR)
+    ms.addPoint(1, FAIRLEAD)
+    ms.addLine(LENGTH, "t", nSegs=n_nodes - 1)
+    ms.pointList[0].attachLine(1, 0)
+    ms.pointList[1].attachLine(1, 1)
+    ms.initialize()
+    line = ms.lineList[0]
+    # MoorPy lags the drag by one solve (it evaluates it on the last shape): iterate to its fixed point
+    previous = None
+    for _ in range(50):
+        line.staticSolve(tol=1e-10)
+        if previous is not None and np.abs(line.fCurrent - previous).max() < 1e-9 * np.abs(previous).max():
+            break
+        previous = line.fCurrent.copy()
+    return line
+
+
+@pytest.mark.parametrize("current", [(1.0, 0.0, 0.0), (0.0, 1.5, 0.0), (1.0, 1.0, 0.0)])
+def test_against_moorpy_current_model(current):
+    ref = _moorpy_line(current)
+    # the drag formula (ours and the kernel's) on MoorPy's own converged nodes gives MoorPy's total drag
+    nodes = np.column_stack([ref.Xs, ref.Ys, ref.Zs])
+    d = np.diff(nodes, axis=0)
+    ours = sum(drag_per_length(di, current, LT) * np.linalg.norm(di) for di in d)
+    load = mooring.CatenaryLine(LT, LENGTH, 10, current=Current(current))._load.copy()
+    kernel = sum(_kernel_current.element_drag(nodes[i], nodes[i + 1], load, np.empty((3, 3)), np.empty(3))
+                 for i in range(len(d)))
+    for total in (ours, kernel):
+        assert np.abs(total - ref.fCurrent).max() < 1e-12 * np.abs(ref.fCurrent).max()
+    # MoorPy spreads the total drag uniformly along the line (fCurrent / L in its rotated catenary):
+    # the FEM under that same uniform load matches MoorPy's end forces to discretisation error
+    avg = mooring.CatenaryLine(LT, LENGTH, 100, distributed_load=ref.fCurrent / LENGTH).solve(ANCHOR, FAIRLEAD)
+    assert np.abs(avg.fairlead_force - ref.fB).max() < 5e-5 * np.linalg.norm(ref.fB)
+    assert np.abs(avg.anchor_force - ref.fA).max() < 5e-5 * np.linalg.norm(ref.fA)
+    # the FEM's local drag (per element, by its direction) differs from MoorPy's average by what the
+    # averaging moves: 0.3-1.3 % of the fairlead force, 0.5-2.4 % of the anchor force here; the total
+    # drag on the two shapes agrees within 0.7 %
+    sol = mooring.CatenaryLine(LT, LENGTH, 100, current=Current(current)).solve(ANCHOR, FAIRLEAD)
+    assert np.abs(sol.fairlead_force - ref.fB).max() < 0.02 * np.linalg.norm(ref.fB)
+    assert np.abs(sol.anchor_force - ref.fA).max() < 0.03 * np.linalg.norm(ref.fA)
+    fem_total = sum(drag_per_length(di, current, LT) * np.linalg.norm(di) for di in np.diff(sol.nodes, axis=0))
+    assert np.abs(fem_total - ref.fCurrent).max() < 0.01 * np.abs(ref.fCurrent).max()
+
+
+def test_end_forces_carry_weight_and_every_elements_drag():
+    cur = Current((2.0, 1.0, 0.0), profile=((-200.0, 0.3), (0.0, 1.0)))
+    line = mooring.CatenaryLine(LT, LENGTH, 30, current=cur, distributed_load=(0.0, 50.0, 0.0))
+    sol = line.solve(ANCHOR, FAIRLEAD)
+    d = np.diff(sol.nodes, axis=0)
+    mid = 0.5 * (sol.nodes[1:] + sol.nodes[:-1])
+    drag = sum(drag_per_length(di, cur.velocity_at(zi), LT) * np.linalg.norm(di) for di, zi in zip(d, mid[:, 2]))
+    total = drag + np.array((0.0, 50.0, -line.weight)) * LENGTH
+    np.testing.assert_allclose(sol.fairlead_force + sol.anchor_force, total, atol=1e-8 * np.abs(total).max())
+
+
+# ------------------------------------------------------------------ (3) no load: the unloaded path
+
+@pytest.mark.parametrize("extra", [dict(current=Current((0.0, 0.0, 0.0))), dict(current=None),
+                                   dict(distributed_load=(0.0, 0.0, 0.0)),
+                                   dict(current=Current((1.0, 0.0, 0.0), profile=((-300.0, 0.0), (0.0, 0.0))))])
+def test_zero_current_is_bit_for_bit_the_plain_line(extra):
+    seabed = mooring.Seabed(320, friction=0.6)
+    plain = mooring.CatenaryLine(LT, 900.0, 40, seabed)
+    other = mooring.CatenaryLine(LT, 900.0, 40, seabed, **extra)
+    for a, b in (((0, 0, -320.0), (800, 30, -10.0)), ((800, 30, -10.0), (0, 0, -320.0))):
+        p, o = plain.solve(a, b), other.solve(a, b)
+        for name in ("nodes", "tensions", "fairlead_force", "anchor_force", "stiffness", "state"):
+            assert np.array_equal(getattr(p, name), getattr(o, name)), name
+
+
+def test_no_drag_without_a_drag_diameter():
+    lt = mooring.LineType(ea=5.0e8, submerged_weight=700.0)      # no diameter given
+    a = mooring.CatenaryLine(lt, LENGTH, 20).solve(ANCHOR, FAIRLEAD)
+    b = mooring.CatenaryLine(lt, LENGTH, 20, current=Current((2.0, 0.0, 0.0))).solve(ANCHOR, FAIRLEAD)
+    assert np.array_equal(a.fairlead_force, b.fairlead_force)
+    lt_d = mooring.LineType(ea=5.0e8, submerged_weight=700.0, drag_diameter=0.1)
+    c = mooring.CatenaryLine(lt_d, LENGTH, 20, current=Current((2.0, 0.0, 0.0))).solve(ANCHOR, FAIRLEAD)
+    assert c.fairlead_force[0] > a.fairlead_force[0] + 1e3          # pushed downstream (+x), less pull to -x
+
+
+# ------------------------------------------------------------------ (4) consistent tangent
+
+CASES = {
+    "suspended": (mooring.CatenaryLine(LT, LENGTH, 30, current=Current((4.0, 2.0, 0.0))), ANCHOR, FAIRLEAD),
+    "profile": (mooring.CatenaryLine(LT, LENGTH, 30, current=Current((2.0, 1.0, 0.5),
+                                                                      profile=((-200, 0.2), (-100, 0.7), (0, 1.0)))),
+                ANCHOR, FAIRLEAD),
+    "seabed_friction": (mooring.CatenaryLine(LT, 900.0, 40, mooring.Seabed(320, friction=0.6),
+                                             current=Current((0.0, 1.5, 0.0))), (0, 0, -320.0), (800, 30, -10.0)),
+    "seabed_flipped": (mooring.CatenaryLine(LT, 900.0, 40, mooring.Seabed(320, friction=0.6),
+                                            current=Current((1.0, 1.0, 0.0))), (800, 30, -10.0), (0, 0, -320.0)),
+}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_fairlead_stiffness_with_current_matches_finite_differences(name):
+    line, a, b = CASES[name]
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    sol = line.solve(a, b)
+    fd = _fd_stiffness(line, a, b)
+    assert np.abs(sol.stiffness - fd).max() < 1e-6 * np.abs(fd).max()
+    # the current changes the tangent (the check is not of the unloaded line's)
+    plain = mooring.CatenaryLine(line.line_type, line.length, line.n_elements, line.seabed).solve(a, b)
+    assert np.abs(plain.stiffness - sol.stiffness).max() > 1e-3 * np.abs(fd).max()
+
+
+def _residual(line, u, lo, hi):
+    n = u.shape[0]
+    zc, kc, onset, mu, ks, _ = line._contact_parameters
+    rel = hi - lo
+    ex = np.array((rel[0], rel[1], 0.0)) / math.hypot(rel[0], rel[1])
+    load = line._load.copy()
+    load[8] = lo[2]
+    r, ab, acol, bcol = np.empty(n), np.empty((n, _kernel.LDAB)), np.empty((n, 3)), np.empty((n, 3))
+    args = (u, np.zeros(3), rel, line._s0)
+    _kernel.assemble(*args, line.weight, line._ea_inv, zc - lo[2], kc, onset, mu, ex, math.hypot(rel[0], rel[1]),
+                     ks, r, ab, acol, bcol, True)
+    _kernel_current.add_loads(*args, load, r, ab, acol, bcol, True)
+    dense = np.zeros((n, n))
+    for j in range(n):
+        for i in range(max(0, j - _kernel.KL), min(n, j + _kernel.KU + 1)):
+            dense[i, j] = ab[j, _kernel.KV + i - j]
+    return r, dense
+
+
+def test_newton_tangent_is_consistent_and_convergence_quadratic():
+    line, a, b = CASES["profile"]
+    line = mooring.CatenaryLine(LT, LENGTH, 12, current=line.current)
+    sol = line.solve(a, b)
+    n = line._n_unknowns
+    u = sol.state[7:7 + n].copy()
+    free = np.arange(n) % 4 != 0
+    u[free] += np.random.default_rng(1).normal(0.0, 2.0, free.sum())     # 2 m off the solution
+    _, jac = _residual(line, u, a, b)
+    fd = np.empty((n, n))
+    for j in range(n):
+        h = 1e-6 * max(1.0, abs(u[j]))
+        e = np.zeros(n)
+        e[j] = h
+        fd[:, j] = (_residual(line, u + e, a, b)[0] - _residual(line, u - e, a, b)[0]) / (2 * h)
+    assert np.abs(jac - fd).max() < 1e-7 * np.abs(fd).max()
+    norms = []
+    for _ in range(5):
+        r, jac = _residual(line, u, a, b)
+        norms.append(np.abs(r).max())
+        u = u - np.linalg.solve(jac, r)
+    # plain Newton from 2 m off: 5.6e4, 4.1e3, 1.4e2, 9.8e-2, 4.9e-8 N; the last two steps square the error
+    ratios = [norms[k + 1] / norms[k] ** 2 for k in (2, 3)]
+    assert norms[-1] < 1e-6 * norms[0] and max(ratios) < 1e-4 and max(ratios) / min(ratios) < 10, norms
+
+
+def test_profile_factor_matches_the_current_table():
+    cur = Current((1.0, 2.0, 0.0), profile=((-100.0, 0.2), (-40.0, 0.5), (0.0, 1.0)))
+    load = mooring.CatenaryLine(LT, LENGTH, 10, current=cur)._load
+    for z in (-150.0, -100.0, -70.0, -40.0, -10.0, 0.0, 5.0):
+        f, _ = _kernel_current.profile_factor(load, z)
+        np.testing.assert_allclose(cur.velocity_at(z), np.array(cur.velocity) * f, rtol=1e-15)
+    assert np.allclose(cur.velocity_at(-70.0), (0.35, 0.7, 0.0))
+    fast = Current.from_heading(1.0, math.pi / 2, profile=((-50.0, 0.4), (0.0, 1.2)))
+    np.testing.assert_allclose(fast.velocity_at(-25.0), (0.0, 0.8, 0.0), atol=1e-15)
+
+
+def test_system_passes_the_current_through():
+    line = mooring.CatenaryLine(LT, 300.0, 20)
+    points = {"a": mooring.FixedPoint((-250.0, 0.0, -200.0)), "b": mooring.FixedPoint((250.0, 0.0, -200.0)),
+              "buoy": mooring.FreePoint((0.0, 0.0, -60.0), mass=1e3, volume=40.0)}
+    system = mooring.System(points=points, lines={"1": mooring.SystemLine(line, "a", "buoy"),
+                                                  "2": mooring.SystemLine(line, "b", "buoy")})
+    cur = Current((0.0, 1.0, 0.0))
+    wet = with_current(system, cur)
+    assert all(ln.model.current == cur and ln.newton_model.current == cur for ln in wet.lines.values())
+    calm, sol = system.solve(), wet.solve()
+    buoy = sol.position("buoy")
+    assert buoy[1] > calm.position("buoy")[1] + 1.0                   # the current pushes the buoy along +y
+    # each line, solved on its own with the current between the solved points, gives the system's forces
+    for k, (name, end) in enumerate((("1", "a"), ("2", "b"))):
+        direct = mooring.CatenaryLine(LT, 300.0, 20, current=cur).solve(sol.position(end), buoy)
+        np.testing.assert_allclose(sol.end_b_forces[k], direct.fairlead_force, rtol=1e-9,
+                                   atol=1e-9 * np.abs(direct.fairlead_force).max())
+    assert sol.residual < 1e-6
+
+
+# ------------------------------------------------------------------ (5) bad input
+
+@pytest.mark.parametrize("make, words", [
+    (lambda: Current((math.nan, 0.0, 0.0)), "velocity"),
+    (lambda: Current((1.0, 0.0)), "velocity"),
+    (lambda: Current((1.0, 0.0, 0.0), profile=((0.0, 1.0), (-10.0, 0.5))), "profile heights must increase"),
+    (lambda: Current((1.0, 0.0, 0.0), profile=((0.0, math.inf),)), "profile[0] factor"),
+    (lambda: Current((1.0, 0.0, 0.0), profile=((0.0, 1.0, 2.0),)), "profile"),
+    (lambda: Current.from_heading(math.nan, 0.0), "speed"),
+    (lambda: mooring.LineType(ea=1e8, submerged_weight=100.0, cd_normal=-1.2), "cd_normal"),
+    (lambda: mooring.LineType(ea=1e8, submerged_weight=100.0, cd_tangential=math.nan), "cd_tangential"),
+    (lambda: mooring.LineType(ea=1e8, submerged_weight=100.0, drag_diameter=-0.1), "drag_diameter"),
+    (lambda: mooring.CatenaryLine(LT, 100.0, current=(1.0, 0.0, 0.0)), "current"),
+    (lambda: mooring.CatenaryLine(LT, 100.0, distributed_load=(1.0, math.nan, 0.0)), "distributed_load"),
+    (lambda: drag_per_length((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), LT), "tangent"),
+])
+def test_bad_input_names_the_parameter(make, words):
+    with pytest.raises(mooring.MooringInputError, match=words.replace("[", r"\[").replace("]", r"\]")):
+        make()
