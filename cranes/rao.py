@@ -1,0 +1,182 @@
+"""Frequency-domain response (RAO) of a moored barge: pure numpy.
+
+With Capytaine's convention Re(. e^{-i omega t}) the six motions xi (about the reference point O, the
+waterplane centre on the free surface above the keel origin; hull axes) per metre of wave amplitude solve
+
+    [-omega^2 (M + A(omega)) - i omega (B(omega) + B_v) + C + K_m] xi = X(omega, beta)
+
+M: the vessel's rigid-body mass matrix about O (crane members at their initial angles, held rigid by
+their driven joints), A, B: added mass and radiation damping, B_v: linear viscous damping, C: the
+hydrostatic restoring, K_m: the linearised mooring stiffness (:meth:`cranes.Model.mooring_stiffness`,
+turned into hull axes), X: the excitation. :func:`model_rao` assembles these from a built model and a
+database, for the model's own hydrodynamics: ``"simple"`` (constant added mass, the translational part
+at the barge body's centre of mass and the rotational part in its inertia, as
+:mod:`cranes.hydrostatic_load` builds it; linear damping from its damping ratios) or ``"bem"`` (A, B
+from the database, its A_inf being what the time domain holds in its mass).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import CraneInputError
+
+__all__ = ["Rao", "skew", "rigid_mass_matrix", "point_mass_matrix", "vessel_mass_matrix", "response",
+           "at_point", "model_rao", "heading_rotation"]
+
+
+def skew(r) -> np.ndarray:
+    """S(r) with S(r) v = r x v."""
+    x, y, z = (float(c) for c in r)
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
+def point_mass_matrix(m3, r) -> np.ndarray:
+    """6x6 generalised mass about O of a translational mass matrix ``m3`` (3x3) attached at ``r`` (from O):
+    J^T m3 J with J = [I, -S(r)] (the point's velocity is v_O + omega x r)."""
+    J = np.hstack([np.eye(3), -skew(r)])
+    return J.T @ np.asarray(m3, dtype=float) @ J
+
+
+def rigid_mass_matrix(mass, cog, inertia) -> np.ndarray:
+    """6x6 mass matrix about O of a rigid body of ``mass`` with centre of gravity ``cog`` (from O) and
+    inertia tensor ``inertia`` (3x3) about its centre of gravity."""
+    M = point_mass_matrix(mass * np.eye(3), cog)
+    M[3:, 3:] += np.asarray(inertia, dtype=float)
+    return M
+
+
+def _rot_y(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def vessel_mass_matrix(barge, water_density, *, added_mass=None) -> np.ndarray:
+    """6x6 rigid-body mass of ``barge`` (hull body and crane members at their initial angles) about O,
+    hull axes; the composition of :mod:`cranes.assembly` (the body's mass and centre of mass make the
+    vessel's rho V and KG; radii of gyration of the body about its own centre of mass). ``added_mass``
+    (6,) as the simple hydrodynamics applies it: translations at the body's centre of mass, rotations
+    added to its inertia."""
+    hull = barge.hull
+    m_total = water_density * hull.displacement
+    m_members = sum(m.mass for m in barge.members)
+    m_body = m_total - m_members
+    moment = np.zeros(3)
+    for m in barge.members:
+        th = m.angle(0.0)
+        moment += m.mass * (np.array(m.foot) + 0.5 * m.length * np.array([math.cos(th), 0.0, math.sin(th)]))
+    com = (np.array([0.0, 0.0, m_total * hull.kg]) - moment) / m_body
+    o = np.array([0.0, 0.0, hull.draft])
+    inertia = np.diag(m_body * np.asarray(hull.radii_of_gyration, dtype=float) ** 2)
+    if added_mass is not None:
+        inertia = inertia + np.diag(np.asarray(added_mass, dtype=float)[3:])
+    M = rigid_mass_matrix(m_body, com - o, inertia)
+    if added_mass is not None:
+        M += point_mass_matrix(np.diag(np.asarray(added_mass, dtype=float)[:3]), com - o)
+    for m in barge.members:
+        th = m.angle(0.0)
+        R = _rot_y(-th)
+        c = np.array(m.foot) + 0.5 * m.length * np.array([math.cos(th), 0.0, math.sin(th)])
+        i_axial = 0.5 * m.mass * m.radius ** 2
+        i_tr = m.mass * (m.length ** 2 / 12.0 + m.radius ** 2 / 4.0)
+        M += rigid_mass_matrix(m.mass, c - o, R @ np.diag([i_axial, i_tr, i_tr]) @ R.T)
+    return M
+
+
+def heading_rotation(psi) -> np.ndarray:
+    """6x6 blockdiag(Rz(psi), Rz(psi)): hull axes -> global axes."""
+    c, s = math.cos(psi), math.sin(psi)
+    R = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    T = np.zeros((6, 6))
+    T[:3, :3] = T[3:, 3:] = R
+    return T
+
+
+def response(omega, mass, added_mass, damping, restoring, excitation) -> np.ndarray:
+    """xi (n, 6) complex: the solution of the module docstring's equation at each frequency.
+
+    ``omega`` (n,) rad/s; ``mass`` (6, 6); ``added_mass``, ``damping`` (n, 6, 6) or (6, 6) (constant);
+    ``restoring`` (6, 6) (hydrostatics plus mooring); ``excitation`` (n, 6) complex per metre of amplitude.
+    """
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    n = w.size
+    A = np.broadcast_to(np.asarray(added_mass, dtype=float), (n, 6, 6))
+    B = np.broadcast_to(np.asarray(damping, dtype=float), (n, 6, 6))
+    X = np.asarray(excitation, dtype=complex).reshape(n, 6)
+    Z = (-w[:, None, None] ** 2 * (np.asarray(mass, dtype=float) + A) - 1j * w[:, None, None] * B
+         + np.asarray(restoring, dtype=float))
+    return np.linalg.solve(Z, X[..., None])[..., 0]
+
+
+def at_point(xi, r) -> np.ndarray:
+    """The translations (n, 3) of the point at ``r`` (from O) from the motions xi (n, 6) about O."""
+    xi = np.asarray(xi)
+    return xi[:, :3] + np.cross(xi[:, 3:], np.asarray(r, dtype=float))
+
+
+@dataclass(frozen=True)
+class Rao:
+    """The response of one barge: ``omega`` (n,), ``heading`` (rad, global direction of travel), ``xi``
+    (n, 6) complex motions about O in the barge's heading frame per metre of amplitude (phase relative
+    to the incident wave's crest at the global origin), ``com`` (n, 3) complex translations of the barge
+    body's centre of mass (what :attr:`cranes.Results.motion` records), the matrices used."""
+
+    omega: np.ndarray
+    heading: float
+    xi: np.ndarray
+    com: np.ndarray
+    mass: np.ndarray
+    restoring: np.ndarray
+    mooring: np.ndarray
+
+    def amplitude(self) -> np.ndarray:
+        """|RAO| (n, 6) of the body's centre of mass (translations, m/m) and the rotations (rad/m)."""
+        return np.abs(np.concatenate([self.com, self.xi[:, 3:]], axis=1))
+
+
+def model_rao(model, barge: str, heading: float, omega, *, database=None, hydrodynamics="simple") -> Rao:
+    """The RAO of ``barge`` of a built (equilibrium found) ``model`` in waves travelling towards ``heading``.
+
+    ``database``: its BEM database (path or Dataset; default as :mod:`cranes.wave_load` chooses it) for
+    X and, with ``hydrodynamics="bem"``, A and B. ``"simple"``: the model's constant added mass and
+    linear damping (module docstring).
+    """
+    from . import bem, waves as wv
+    from .wave_load import barge_database, excitation_amplitudes
+
+    if hydrodynamics not in ("simple", "bem"):
+        raise CraneInputError(f"hydrodynamics must be 'simple' or 'bem', got {hydrodynamics!r}")
+    sc = model.scenario
+    b = sc.barge(barge)
+    asm = model._asm
+    bi = asm.barge_index(barge)
+    info = asm.barges[bi]
+    hs = model.hydrostatics(barge)
+    coefs = bem.coefficients(barge_database(b, database))
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    T = heading_rotation(b.heading)
+    K_m = T.T @ model.mooring_stiffness(barge) @ T
+    C = np.diag([0.0, 0.0, *hs.restoring, 0.0])
+    if hydrodynamics == "simple":
+        M = vessel_mass_matrix(b, sc.water_density, added_mass=info.added_mass)
+        A, B = np.zeros((6, 6)), np.diag(hs.damping)
+    else:
+        M = vessel_mass_matrix(b, sc.water_density)
+        sel = lambda arr: np.stack([np.interp(w, coefs.omega, arr[:, i, j]) for i in range(6) for j in range(6)],
+                                   axis=-1).reshape(w.size, 6, 6)
+        A, B = sel(coefs.added_mass), sel(coefs.damping)
+        A, B = 0.5 * (A + np.swapaxes(A, 1, 2)), 0.5 * (B + np.swapaxes(B, 1, 2))
+        visc = getattr(getattr(b, "hydrodynamics", None), "viscous_linear", None)
+        if visc is not None:
+            B = B + np.diag(visc)
+    depth = sc.waves.depth if sc.waves is not None else coefs.water_depth
+    comp = wv.WaveComponents(omega=w, amplitude=np.ones(w.size), phase=np.zeros(w.size),
+                             heading=np.full(w.size, float(heading)), k=wv.wavenumber(w, depth, sc.gravity),
+                             depth=depth, gravity=sc.gravity)
+    o_global = info.origin + info.Rh @ np.array([0.0, 0.0, b.hull.draft])
+    X = excitation_amplitudes(coefs, comp, position=o_global[:2], heading=b.heading) @ T   # global -> hull axes
+    xi = response(w, M, A, B, C + K_m, X)
+    com_rel = info.com - np.array([0.0, 0.0, b.hull.draft])
+    return Rao(omega=w, heading=float(heading), xi=xi, com=at_point(xi, com_rel), mass=M, restoring=C, mooring=K_m)
