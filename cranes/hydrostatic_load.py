@@ -16,6 +16,8 @@ zero moved to the current pose at every outer iteration, so that it carries no f
 """
 from __future__ import annotations
 
+import math
+import warnings
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -24,9 +26,10 @@ import exudyn.itemInterface as eii
 from exudyn.rigidBodyUtilities import HomogeneousTransformation
 
 from . import hydro
+from .errors import CraneWarning
 from .loads import Load
 
-__all__ = ["BargeHydrostatics", "HydrostaticLoad", "STATIC_REGULARISATION"]
+__all__ = ["BargeHydrostatics", "HydrostaticLoad", "Restoring", "restoring_of", "hull_shape", "STATIC_REGULARISATION"]
 
 STATIC_REGULARISATION = 0.05
 """Surge/sway (N/m) and yaw (N m/rad) stiffness added during the static solve only, with its zero
@@ -57,6 +60,13 @@ class BargeHydrostatics:
         added mass excluded), kg m^2.
     damping : ndarray (6,)
         Linear damping coefficients used (N s/m, N m s/rad).
+    source : str
+        "geometry" or "stated" (``Hull.hydrostatics``).
+    restoring_matrix : ndarray (6, 6)
+        The hydrostatic restoring matrix in the hull frame about the waterplane reference O (with the
+        heave-roll-pitch couplings of an asymmetric waterplane).
+    comparison : cranes.hydrostatics.GmComparison or None
+        The stated GM_T against the geometry's, where both exist.
     """
 
     mass: float
@@ -70,6 +80,9 @@ class BargeHydrostatics:
     added_mass: np.ndarray
     vessel_inertia: np.ndarray
     damping: np.ndarray
+    source: str = "stated"
+    restoring_matrix: np.ndarray | None = None
+    comparison: object = None
 
     def natural_periods(self) -> np.ndarray:
         """Uncoupled heave, roll, pitch periods 2 pi sqrt((m + a) / c), s."""
@@ -78,11 +91,124 @@ class BargeHydrostatics:
         return np.array([hydro.natural_period(mi, ci) for mi, ci in zip(m, self.restoring)])
 
 
-class _Item:
-    __slots__ = ("obj", "stiffness", "f_buoy", "c33", "data")
+@dataclass(frozen=True)
+class Restoring:
+    """The hydrostatic restoring of one barge about its waterplane reference O (hull frame, on the
+    free surface above the keel origin).
 
-    def __init__(self, obj, stiffness, f_buoy, c33, data):
-        self.obj, self.stiffness, self.f_buoy, self.c33, self.data = obj, stiffness, f_buoy, c33, data
+    ``matrix`` (6, 6): the restoring matrix C (heave, roll, pitch and their couplings; N/m, N, N m/rad);
+    ``spring`` (6, 6): the connector's stiffness: C plus m g (KG - KO) on roll and pitch, because the
+    model applies the weight at each body's centre of mass and the buoyancy at O (see
+    :func:`cranes.hydro.buoyancy_spring_stiffness`); ``kb``, ``gm_t``, ``gm_l`` (m); ``source``
+    ("geometry" or "stated"); ``comparison``: the stated GM_T against the geometry's
+    (:class:`cranes.hydrostatics.GmComparison`), None where there is nothing to compare.
+    """
+
+    matrix: np.ndarray
+    spring: np.ndarray
+    kb: float
+    gm_t: float
+    gm_l: float
+    source: str
+    comparison: object = None
+    centre_of_buoyancy: tuple = (0.0, 0.0)
+
+    @property
+    def c33(self) -> float:
+        return float(self.matrix[2, 2])
+
+    @property
+    def c44(self) -> float:
+        return float(self.matrix[3, 3])
+
+    @property
+    def c55(self) -> float:
+        return float(self.matrix[4, 4])
+
+
+VOLUME_TOLERANCE = 0.01
+"""Relative difference between the hull shape's displacement (or waterplane area) at the draft and
+the stated one above which the geometric hydrostatics warn."""
+
+
+def hull_shape(hull):
+    """The hull's shape (:mod:`cranes.hull`): ``hull.shape``, or a box of its main dimensions."""
+    from .hull import BoxHull
+
+    return hull.shape if hull.shape is not None else BoxHull(hull.length, hull.breadth, hull.depth)
+
+
+def restoring_of(barge, water_density: float, gravity: float, mass: float) -> Restoring:
+    """The restoring of ``barge`` (its hull's ``hydrostatics`` option decides where it comes from).
+
+    "geometry": KB, BM and the waterplane integrals of the hull shape at the draft with the stated KG
+    (:func:`cranes.hydrostatics.hydrostatics`); the buoyancy at the nominal draft still equals the
+    weight rho V (a shape whose volume or waterplane area differs from the stated ones by more
+    than :data:`VOLUME_TOLERANCE` warns). A stated GM_T is compared (above 5 % a warning quotes both
+    GMs and the KG each implies). "stated": GM_T as given, KB and I_L as stated (or estimated).
+    """
+    from . import hydrostatics as hs_mod
+
+    hull = barge.hull
+    rho, g = water_density, gravity
+    lever = mass * g * (hull.kg - hull.draft)        # what the weight at G adds about O
+    comparison = None
+    if hull.hydrostatics == "geometry" or hull.shape is not None:
+        geom = hull_shape(hull).immersed(hull.draft)
+        hs = hs_mod.hydrostatics(geom, hull.kg, water_density=rho, gravity=g)
+        if hull.gm_transverse is not None:
+            comparison = hs_mod.compare_gm(hs, hull.gm_transverse, label=f"barge {barge.name!r}")
+    if hull.hydrostatics == "geometry":
+        for what, got, stated in (("displacement", geom.volume, hull.displacement),
+                                  ("waterplane area", geom.waterplane_area, hull.waterplane_area)):
+            if abs(got - stated) > VOLUME_TOLERANCE * stated:
+                warnings.warn(f"barge {barge.name!r}: the hull shape's {what} at the draft {hull.draft!r} m is "
+                              f"{got:.5g}, the scenario states {stated!r} ({100 * (got / stated - 1):+.1f} %); the "
+                              "restoring uses the shape's (give hull.shape, or hydrostatics = 'stated')",
+                              CraneWarning, stacklevel=4)
+        matrix = hs_mod.restoring_matrix(hs)
+        kb, gm_t, gm_l = hs.kb, hs.gm_t, hs.gm_l
+        cob = tuple(float(c) for c in geom.centre_of_buoyancy[:2])
+    else:
+        kb = hull.kb if hull.kb is not None else hydro.morrish_kb(hull.draft, hull.displacement, hull.waterplane_area)
+        i_long = hull.waterplane_inertia_longitudinal
+        if i_long is None:
+            i_long = hull.breadth * (hull.waterplane_area / hull.breadth) ** 3 / 12.0
+        gm_t = hull.gm_transverse
+        gm_l = kb + i_long / hull.displacement - hull.kg
+        c33, c44, c55 = hydro.restoring_coefficients(
+            water_density=rho, gravity=g, displacement=hull.displacement,
+            waterplane_area=hull.waterplane_area, gm_transverse=gm_t, gm_longitudinal=gm_l)
+        matrix = np.diag([0.0, 0.0, c33, c44, c55, 0.0])
+        cob = (0.0, 0.0)
+    spring = matrix.copy()
+    spring[3, 3] += lever
+    spring[4, 4] += lever
+    return Restoring(matrix=matrix, spring=spring, kb=float(kb), gm_t=float(gm_t), gm_l=float(gm_l),
+                     source=hull.hydrostatics, comparison=comparison, centre_of_buoyancy=cob)
+
+
+def buoyancy_offset(r: Restoring, f_buoy: float, centre_of_buoyancy=(0.0, 0.0)) -> np.ndarray:
+    """The connector offset u0 whose spring force -spring (0 - u0) is the buoyancy ``f_buoy`` acting
+    at the centre of buoyancy (x_B, y_B in the hull frame, about O): heave, roll and pitch from the
+    3 x 3 block (for a symmetric hull just f / c33 in heave)."""
+    xb, yb = centre_of_buoyancy
+    rhs = np.array([f_buoy, f_buoy * yb, -f_buoy * xb])
+    u0 = np.zeros(6)
+    u0[2:5] = np.linalg.solve(r.spring[2:5, 2:5], rhs)
+    return u0
+
+
+STATED_FOLLOWS_YAW = False
+"""Whether the "stated" restoring also turns with the hull's yaw (the geometric one always does)."""
+
+
+class _Item:
+    __slots__ = ("obj", "stiffness", "offset", "data", "marker", "Rh", "o_nominal", "follow", "yaw")
+
+    def __init__(self, obj, stiffness, offset, data, marker, Rh, o_nominal, follow):
+        self.obj, self.stiffness, self.offset, self.data = obj, stiffness, offset, data
+        self.marker, self.Rh, self.o_nominal, self.follow, self.yaw = marker, Rh, o_nominal, follow, 0.0
 
 
 class HydrostaticLoad(Load):
@@ -99,49 +225,40 @@ class HydrostaticLoad(Load):
         rho, g = s.water_density, s.gravity
         for barge, info in zip(s.barges, asm.barges):
             hull = barge.hull
-            Rh, com = info.Rh, info.com
-            kb = hull.kb if hull.kb is not None else hydro.morrish_kb(hull.draft, hull.displacement,
-                                                                      hull.waterplane_area)
-            i_long = hull.waterplane_inertia_longitudinal
-            if i_long is None:
-                i_long = hull.breadth * (hull.waterplane_area / hull.breadth) ** 3 / 12.0
-            km_t = hull.kg + hull.gm_transverse
-            km_l = kb + i_long / hull.displacement
-            gm_l = km_l - hull.kg
-            c33, c44, c55 = hydro.restoring_coefficients(
-                water_density=rho, gravity=g, displacement=hull.displacement,
-                waterplane_area=hull.waterplane_area, gm_transverse=hull.gm_transverse, gm_longitudinal=gm_l)
-            k44 = hydro.buoyancy_spring_stiffness(water_density=rho, gravity=g, displacement=hull.displacement,
-                                                  km=km_t, reference_height=hull.draft)
-            k55 = hydro.buoyancy_spring_stiffness(water_density=rho, gravity=g, displacement=hull.displacement,
-                                                  km=km_l, reference_height=hull.draft)
+            Rh = info.Rh
+            r = restoring_of(barge, rho, g, info.mass)
             body = asm.bodies[info.body]
             m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.ground,
                                                    localHT=HomogeneousTransformation(Rh, info.o_nominal.tolist())))
             m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=body.obj, localPosition=info.o_local.tolist()))
-            stiff = np.diag([0.0, 0.0, c33, k44, k55, 0.0])
+            stiff = r.spring
             f_buoy = rho * g * hull.displacement
+            offset = buoyancy_offset(r, f_buoy, r.centre_of_buoyancy)
             obj = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(
-                markerNumbers=[m0, m1], stiffness=stiff, damping=np.zeros((6, 6)),
-                offset=[0.0, 0.0, f_buoy / c33, 0.0, 0.0, 0.0]))
-            # translational added mass in the heading frame
+                markerNumbers=[m0, m1], stiffness=stiff, damping=np.zeros((6, 6)), offset=offset.tolist()))
             added = info.added_mass
-            n_coords = len(mbs.GetNodeParameter(body.node, "referenceCoordinates"))
-            Ma = np.zeros((n_coords, n_coords))
-            Ma[:3, :3] = Rh @ np.diag(added[:3]) @ Rh.T
-            zeros = np.zeros((n_coords, n_coords))
-            mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=[body.node], massMatrix=Ma, stiffnessMatrix=zeros,
-                                                dampingMatrix=zeros, forceVector=np.zeros(n_coords)))
-            data = BargeHydrostatics(mass=info.mass, body_mass=info.body_mass, body_com=com, kb=kb, kg=hull.kg,
-                                     gm_transverse=hull.gm_transverse, gm_longitudinal=gm_l,
-                                     restoring=np.array([c33, c44, c55]), added_mass=added,
-                                     vessel_inertia=info.vessel_inertia, damping=np.zeros(6))
-            self.items.append(_Item(obj, stiff, f_buoy, c33, data))
+            if barge.hydrodynamics.model == "simple":
+                # translational added mass in the heading frame
+                n_coords = len(mbs.GetNodeParameter(body.node, "referenceCoordinates"))
+                Ma = np.zeros((n_coords, n_coords))
+                Ma[:3, :3] = Rh @ np.diag(added[:3]) @ Rh.T
+                zeros = np.zeros((n_coords, n_coords))
+                mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=[body.node], massMatrix=Ma, stiffnessMatrix=zeros,
+                                                    dampingMatrix=zeros, forceVector=np.zeros(n_coords)))
+            data = BargeHydrostatics(mass=info.mass, body_mass=info.body_mass, body_com=info.com, kb=r.kb, kg=hull.kg,
+                                     gm_transverse=r.gm_t, gm_longitudinal=r.gm_l,
+                                     restoring=np.array([r.c33, r.c44, r.c55]), added_mass=added,
+                                     vessel_inertia=info.vessel_inertia, damping=np.zeros(6),
+                                     source=hull.hydrostatics, restoring_matrix=r.matrix, comparison=r.comparison)
+            follow = hull.hydrostatics == "geometry" or STATED_FOLLOWS_YAW
+            self.items.append(_Item(obj, stiff, offset, data, m0, Rh, info.o_nominal, follow))
 
     def setup(self, asm, loads):
         """Linear damping from the damping ratios: this load's restoring for heave, roll and pitch, the
         other loads' nominal stiffness (the mooring's) for surge, sway and yaw."""
         for i, (barge, item) in enumerate(zip(asm.scenario.barges, self.items)):
+            if barge.hydrodynamics.model != "simple":
+                continue          # its damping is the radiation and viscous loads' (cranes.radiation_load)
             others = sum((p.nominal_stiffness(asm, i) for p in loads if p is not self), np.zeros(6))
             d = item.data
             mass = [d.mass + d.added_mass[0], d.mass + d.added_mass[1], d.mass + d.added_mass[2],
@@ -156,6 +273,28 @@ class HydrostaticLoad(Load):
         return {f"barge {b.name!r} {dof}": T for b, item in zip(asm.scenario.barges, self.items)
                 for dof, T in zip(("heave", "roll", "pitch"), item.data.natural_periods())}
 
+    def _follow_yaw(self, asm):
+        """Turn each following item's ground frame to the hull's current yaw (the restoring acts about
+        the hull's own roll and pitch axes; yaw has no restoring)."""
+        from .hydrostatics import yaw_and_tilt
+
+        for b, item in enumerate(self.items):
+            if not item.follow:
+                continue
+            _, R = asm.hull_pose(b)
+            yaw = yaw_and_tilt(R)[0]
+            if yaw != item.yaw:
+                c, s_ = math.cos(yaw), math.sin(yaw)
+                Rz = np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]])
+                asm.mbs.SetMarkerParameter(item.marker, "localHT", HomogeneousTransformation(Rz, item.o_nominal.tolist()))
+                item.yaw = yaw
+
+    def start(self, asm):
+        self._follow_yaw(asm)
+
+    def update(self, asm, t=0.0):
+        self._follow_yaw(asm)
+
     def statics_begin(self, asm):
         for item in self.items:
             stiff = item.stiffness.copy()
@@ -163,14 +302,18 @@ class HydrostaticLoad(Load):
             asm.mbs.SetObjectParameter(item.obj, "stiffness", stiff)
 
     def statics_iteration(self, asm):
-        """Move the regularisation's zero to the current pose (the buoyancy offset stays)."""
+        """Turn the frame with the yaw, then move the regularisation's zero to the current pose (the
+        buoyancy offset stays)."""
+        self._follow_yaw(asm)
         mbs = asm.mbs
         for item in self.items:
             disp = np.asarray(mbs.GetObjectOutput(item.obj, exu.OutputVariableType.DisplacementLocal))
             rot = np.asarray(mbs.GetObjectOutput(item.obj, exu.OutputVariableType.Rotation))
-            mbs.SetObjectParameter(item.obj, "offset", [disp[0], disp[1], item.f_buoy / item.c33, 0.0, 0.0, rot[2]])
+            off = item.offset.copy()
+            off[0], off[1], off[5] = disp[0], disp[1], rot[2]
+            mbs.SetObjectParameter(item.obj, "offset", off.tolist())
 
     def statics_end(self, asm):
         for item in self.items:
             asm.mbs.SetObjectParameter(item.obj, "stiffness", item.stiffness)
-            asm.mbs.SetObjectParameter(item.obj, "offset", [0.0, 0.0, item.f_buoy / item.c33, 0, 0, 0])
+            asm.mbs.SetObjectParameter(item.obj, "offset", item.offset.tolist())

@@ -132,3 +132,20 @@ def test_bad_input():
     with pytest.raises(decay.DecayError, match="up-crossings"):      # half a cycle only
         t = np.linspace(0, 1, 50)
         decay.zero_crossing_period(t, np.cos(math.pi * t), period_guess=2.0, mean=0.0)
+
+
+def test_dominant_pole_separates_two_damped_modes():
+    """Two damped oscillations of similar weight (closed form): the matrix pencil returns the larger
+    one's frequency and damping to 1e-6, where the zero-crossing period is biased by the other."""
+    from validation.decay import dominant_pole
+
+    t = np.arange(0.0, 12.0, 0.01)
+    poles = [(-0.22 * 5.4, 5.4 * math.sqrt(1 - 0.22 ** 2)), (-0.1 * 6.6, 6.6 * math.sqrt(1 - 0.01))]
+    x = 1.0 * np.exp(poles[0][0] * t) * np.cos(poles[0][1] * t + 0.3) + 0.6 * np.exp(poles[1][0] * t) * np.cos(
+        poles[1][1] * t)
+    got = dominant_pole(t, x, order=4)
+    assert got.omega == pytest.approx(poles[0][1], rel=1e-6)
+    assert got.damping_ratio == pytest.approx(0.22, rel=1e-6)
+    assert got.amplitude == pytest.approx(1.0, rel=1e-6)
+    with pytest.raises(ValueError, match="order"):
+        dominant_pole(t[:10], x[:10], order=12)

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["DecayEstimate", "DecayError", "moving_mean", "upcrossings", "crossings", "zero_crossing_period",
+__all__ = ["DecayEstimate", "DecayError", "Pole", "dominant_pole", "moving_mean", "upcrossings", "crossings", "zero_crossing_period",
            "spectral_peak_period", "peak_amplitudes", "log_decrement_damping", "undamped_period", "analyse"]
 
 
@@ -325,3 +325,47 @@ def analyse(t, x, *, period_guess: float | None = None, max_period: float | None
     return DecayEstimate(zero_crossing_period=period, spectral_period=spec, damping_ratio=zeta,
                          undamped_period=undamped_period(period, zeta) if not (zeta >= 1.0) else period,
                          n_cycles=int(n), n_peaks=int(amps.size))
+
+
+@dataclass(frozen=True)
+class Pole:
+    """A pole s = -zeta omega_n + i omega of a decay record: ``omega`` (damped, rad/s), ``period``
+    (2 pi / omega, s), ``damping_ratio`` (-Re s / |s|), ``amplitude`` (of its term in the record)."""
+
+    omega: float
+    period: float
+    damping_ratio: float
+    amplitude: float
+
+
+def dominant_pole(t, x, *, order: int = 12, step: int = 1) -> Pole:
+    """The oscillating pole with the largest term in ``x(t)``, by the matrix-pencil method.
+
+    The record (uniform sampling; every ``step``-th sample used) is modelled as a sum of ``order``
+    damped complex exponentials x_n = sum_k r_k z_k^n (Hua & Sarkar, IEEE Trans. ASSP 38, 1990): the
+    poles z_k are the eigenvalues of the pencil of the shifted, rank-``order`` truncated Hankel
+    matrices, s_k = ln(z_k) / dt, and the residues r_k follow by least squares. Unlike a zero-crossing
+    period or a logarithmic decrement, it separates a record's poles: a heavily damped decay holding
+    two modes still gives the dominant one.
+    """
+    t, x = _check(t, x)
+    t, x = t[::step], x[::step]
+    dt = float(t[1] - t[0])
+    n = x.size
+    if not 2 * order + 2 <= n:
+        raise DecayError(f"order={order} needs at least {2 * order + 2} samples, got {n}")
+    L = n // 3
+    Y = np.lib.stride_tricks.sliding_window_view(x, L + 1)            # (n - L, L + 1) Hankel
+    _, _, vh = np.linalg.svd(Y, full_matrices=False)
+    V = vh[:order].T
+    z = np.linalg.eigvals(np.linalg.pinv(V[:-1]) @ V[1:])
+    lam = np.log(z.astype(complex)) / dt
+    basis = np.exp(np.outer(t - t[0], lam))
+    r = np.linalg.lstsq(basis, x.astype(complex), rcond=None)[0]
+    osc = np.flatnonzero(lam.imag > 1e-6)
+    if osc.size == 0:
+        raise DecayError("no oscillating pole in the record")
+    k = osc[int(np.argmax(np.abs(r[osc])))]
+    s = lam[k]
+    return Pole(omega=float(s.imag), period=2 * math.pi / float(s.imag), damping_ratio=float(-s.real / abs(s)),
+                amplitude=float(2 * abs(r[k])))

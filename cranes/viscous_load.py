@@ -1,0 +1,134 @@
+"""Viscous damping of barges with ``hydrodynamics.model = "bem"``: a linear and a quadratic term per mode.
+
+    F_i = -b1_i u_i - b2_i |u_i| u_i        (i = surge..yaw at the database's reference point, heading frame)
+
+Potential flow leaves out the viscous part of the damping (flow separation at the bilges and ends,
+skin friction); the scenario states it (``hydrodynamics.viscous_linear``, ``viscous_quadratic``, or the
+linear term as ``viscous_damping_ratio``: fractions of 2 sqrt(k (m + a_inf)) of each mode, with the
+hydrostatic restoring for heave, roll, pitch and the other loads' nominal stiffness, e.g. the
+mooring's, for surge, sway and yaw).
+
+In the implicit step the quadratic term is linearised about the velocity u_n of the last accepted
+step, -b2 |u_n| u_n - 2 b2 |u_n| (u - u_n): a damping matrix 2 b2 |u_n| plus the known force
+b2 |u_n| u_n, both on one ``ObjectGenericODE2`` per barge (mapped onto the barge node by
+:mod:`cranes.body_map`). The tangent is the quadratic term's own (not a lagged force).
+"""
+from __future__ import annotations
+
+import numpy as np
+import exudyn.itemInterface as eii
+
+from . import hydro
+from .body_map import mode_map
+from .loads import Load
+
+__all__ = ["ViscousLoad", "linear_coefficients"]
+
+
+def linear_coefficients(hd, mass6, stiffness6) -> np.ndarray:
+    """The linear viscous coefficients (6,) of a barge: ``viscous_linear`` plus ``viscous_damping_ratio``
+    times the critical damping 2 sqrt(k m) of each mode with the diagonal mass ``mass6`` (rigid plus
+    A_inf) and stiffness ``stiffness6``."""
+    b1 = np.array(hd.viscous_linear, dtype=float)
+    if hd.viscous_damping_ratio is not None:
+        b1 = b1 + np.array([z * hydro.critical_damping(m, k)
+                            for z, m, k in zip(hd.viscous_damping_ratio, mass6, stiffness6)])
+    return b1
+
+
+class _Item:
+    __slots__ = ("barge", "obj", "theta", "idx", "b1", "b2", "u", "quadratic")
+
+    def __init__(self, barge, obj, theta, b2):
+        self.barge, self.obj, self.theta, self.b2 = barge, obj, theta, b2
+        self.idx, self.b1, self.u = None, np.zeros(6), np.zeros(6)
+        self.quadratic = bool(np.any(b2 > 0.0))
+
+
+class ViscousLoad(Load):
+    """Linear and quadratic viscous damping of every "bem" barge (module docstring)."""
+
+    def __init__(self):
+        self.items: list[_Item] = []
+
+    def add(self, asm):
+        s, mbs = asm.scenario, asm.mbs
+        for b, (barge, info) in enumerate(zip(s.barges, asm.barges)):
+            if barge.hydrodynamics.model != "bem":
+                continue
+            body = asm.bodies[info.body]
+            ep0 = np.asarray(mbs.GetNodeParameter(body.node, "referenceCoordinates"), dtype=float)[3:7]
+            theta = mode_map(ep0, info.Rh, info.Rh @ info.o_local)
+            zeros = np.zeros((7, 7))
+            obj = mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=[body.node], massMatrix=zeros, stiffnessMatrix=zeros,
+                                                      dampingMatrix=zeros, forceVector=np.zeros(7)))
+            self.items.append(_Item(b, obj, theta, np.array(barge.hydrodynamics.viscous_quadratic, dtype=float)))
+
+    def setup(self, asm, loads):
+        """The linear coefficients (damping ratios need the mass with A_inf and the others' stiffness)."""
+        from .hydrostatic_load import HydrostaticLoad
+        from .radiation_load import RadiationLoad
+
+        hydro_load = next((p for p in loads if isinstance(p, HydrostaticLoad)), None)
+        radiation = next((p for p in loads if isinstance(p, RadiationLoad)), None)
+        for item in self.items:
+            info = asm.barges[item.barge]
+            barge = asm.scenario.barges[item.barge]
+            start = asm.mbs.GetNodeODE2Index(asm.bodies[info.body].node)
+            item.idx = np.arange(start, start + 7)
+            mass6 = rigid_mass_diagonal(info, barge.hull)
+            if radiation is not None and radiation.added_mass_infinite(item.barge) is not None:
+                mass6 = mass6 + np.diag(radiation.added_mass_infinite(item.barge))
+            others = sum((p.nominal_stiffness(asm, item.barge) for p in loads
+                          if p is not self and not isinstance(p, HydrostaticLoad)), np.zeros(6))
+            if hydro_load is not None:
+                c = hydro_load.hydrostatics(item.barge).restoring
+                others[2:5] += c
+            item.b1 = linear_coefficients(barge.hydrodynamics, mass6, others)
+            self._set(asm, item, np.zeros(6))
+
+    def coefficients(self, barge: int) -> tuple:
+        """(linear (6,), quadratic (6,)) viscous coefficients of barge number ``barge``."""
+        for item in self.items:
+            if item.barge == barge:
+                return item.b1.copy(), item.b2.copy()
+        return np.zeros(6), np.zeros(6)
+
+    def _set(self, asm, item, u):
+        au = np.abs(u)
+        d = np.diag(item.b1 + 2.0 * item.b2 * au)
+        asm.mbs.SetObjectParameter(item.obj, "dampingMatrix", item.theta.T @ d @ item.theta)
+        asm.mbs.SetObjectParameter(item.obj, "forceVector", item.theta.T @ (item.b2 * au * u))
+
+    def _velocity(self, asm, item):
+        return item.theta @ asm.mbs.systemData.GetODE2Coordinates_t()[item.idx]
+
+    def start(self, asm):
+        for item in self.items:
+            item.u = self._velocity(asm, item)
+            self._set(asm, item, item.u if item.quadratic else np.zeros(6))
+
+    def update(self, asm, t=0.0):
+        if asm.static:
+            return
+        for item in self.items:
+            if item.quadratic:
+                item.u = self._velocity(asm, item)
+                self._set(asm, item, item.u)
+
+    def statics_begin(self, asm):
+        for item in self.items:
+            self._set(asm, item, np.zeros(6))
+
+    def statics_iteration(self, asm):
+        """The statics see no velocity."""
+
+
+def rigid_mass_diagonal(info, hull) -> np.ndarray:
+    """The diagonal (6,) of the vessel's rigid-body mass matrix about the database's reference point O
+    (on the free surface above the keel origin): the mass, and the inertia about the centre of gravity
+    plus the mass times the squared distance from G to the axis through O."""
+    m = info.mass
+    dz = hull.kg - hull.draft
+    i = info.vessel_inertia
+    return np.array([m, m, m, i[0] + m * dz * dz, i[1] + m * dz * dz, i[2]])
