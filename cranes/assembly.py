@@ -158,8 +158,12 @@ class Assembly:
             origin = np.array([barge.position[0], barge.position[1], -hull.draft])
             m_total, m_body, com = vessel_mass_properties(barge, rho)
             sanity.warn(sanity.body_cg_problems(barge.name, hull, com, m_total - m_body, m_total), stacklevel=6)
-            added = np.array(hull.added_mass) if hull.added_mass is not None else hydro.barge_added_mass(
-                hull.length, hull.breadth, hull.draft, rho)
+            if barge.hydrodynamics.model != "simple":
+                added = np.zeros(6)     # the BEM's A_inf is the radiation load's (cranes.radiation_load)
+            elif hull.added_mass is not None:
+                added = np.array(hull.added_mass)
+            else:
+                added = hydro.barge_added_mass(hull.length, hull.breadth, hull.draft, rho)
             kr = np.array(hull.radii_of_gyration)
             body_inertia = RigidBodyInertia(mass=m_body, inertiaTensor=np.diag(m_body * kr ** 2))
             # the rotational added mass (about the body axes) need not satisfy the triangle inequality
