@@ -10,6 +10,8 @@ done by small modules that share one explicit value, the :class:`cranes.assembly
   :mod:`cranes.hydrostatic_load` (buoyancy, restoring, damping, added mass),
   :mod:`cranes.mooring_coupling` (the lines, linearised once per accepted step, paper Fig. 2) and
   :mod:`cranes.wires` (the hoisting wires on their schedules);
+  :mod:`cranes.radiation_load` (BEM barges: A_inf and the radiation memory of the Cummins equation),
+  :mod:`cranes.viscous_load` (BEM barges: linear and quadratic viscous damping);
 - :mod:`cranes.statics`: the moored equilibrium and the linearisation;
 - :mod:`cranes.timeloop`: stepping, recording, checkpoints, progress and signals.
 
@@ -26,6 +28,9 @@ from .hydrostatic_load import BargeHydrostatics, HydrostaticLoad
 from .dynamic_lines import DynamicLines
 from .mooring_coupling import MooringCoupling, _solve3  # noqa: F401 (tests)
 from .wave_load import sea_loads
+from .current_load import lines_in_current
+from .radiation_load import RadiationLoad
+from .viscous_load import ViscousLoad
 from .results import Results
 from .scenario import Scenario
 from .statics import Equilibrium, Mode
@@ -37,7 +42,7 @@ __all__ = ["Model", "build", "Equilibrium", "BargeHydrostatics", "Mode", "load_p
 def load_providers(scenario=None) -> list:
     """The load providers of a model, in the order their items are added and their hooks called (the sea's
     loads, :func:`cranes.wave_load.sea_loads`, only when ``scenario`` has waves or a current)."""
-    return [Wires(), HydrostaticLoad(), MooringCoupling(), DynamicLines()] + sea_loads(scenario)
+    return [Wires(), HydrostaticLoad(), MooringCoupling(), DynamicLines(), RadiationLoad(), ViscousLoad()] + sea_loads(scenario)
 
 
 class Model:
@@ -48,6 +53,7 @@ class Model:
 
     def __init__(self, scenario: Scenario, *, extra_loads=()):
         """``extra_loads``: further :class:`cranes.loads.Load` providers, after :func:`load_providers`'s."""
+        scenario = lines_in_current(scenario)     # the current's drag on the catenary lines (issue 10)
         self._asm = Assembly(scenario)
         self.scenario = scenario
         self._loads = load_providers(scenario) + list(extra_loads)
