@@ -27,7 +27,7 @@ from exudyn.rigidBodyUtilities import HomogeneousTransformation
 
 from .loads import Load
 
-__all__ = ["CurrentLoad", "hull_drag"]
+__all__ = ["CurrentLoad", "hull_drag", "mooring_current", "lines_in_current"]
 
 
 def hull_drag(u_rel, rho, cd, areas):
@@ -94,3 +94,31 @@ class CurrentLoad(Load):
     def steady_drag(self) -> list:
         """The drag (2,) on each barge at rest, heading frame, N."""
         return [hull_drag(it["U"], self._rho, it["cd"], it["areas"])[0] for it in self.items]
+
+
+def mooring_current(current):
+    """The :class:`mooring.current.Current` of a :class:`cranes.waves.Current` (its depth profile as (z, factor)
+    pairs, z up), or None for no current."""
+    import mooring.current as mc
+
+    if current is None or current.speed == 0.0:
+        return None
+    profile = None
+    if current.profile_depths:
+        profile = tuple((-d, f) for d, f in zip(reversed(current.profile_depths), reversed(current.profile_factors)))
+    return mc.Current.from_heading(current.speed, current.heading, profile)
+
+
+def lines_in_current(scenario):
+    """``scenario`` with its quasi-static catenary lines carrying the scenario's current (Morison drag per
+    element, :mod:`mooring.current`); unchanged without a current. Spring lines have no drag."""
+    import dataclasses
+
+    import mooring
+
+    cur = mooring_current(getattr(scenario, "current", None))
+    if cur is None:
+        return scenario
+    lines = tuple(dataclasses.replace(ln, line=dataclasses.replace(ln.line, current=cur))
+                  if isinstance(ln.line, mooring.CatenaryLine) else ln for ln in scenario.lines)
+    return dataclasses.replace(scenario, lines=lines)

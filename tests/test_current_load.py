@@ -60,3 +60,18 @@ def test_equilibrium_in_current_is_a_dynamic_rest_state():
         r = m.simulate(10.0, 0.02)
     drift = np.abs(r.motion[0, :, :3] - e.motion[0, :3]).max()
     assert drift < 1e-5 and abs(e.motion[0, 0]) > 1e-3
+
+
+def test_catenary_lines_carry_the_current_with_its_profile():
+    import mooring
+
+    from cranes.current_load import lines_in_current
+
+    sc = cranes.load_scenario_file(cranes.example_path("uprighting"))
+    cur = waves.Current(0.1, math.pi / 2, profile_depths=(0.0, 3.2), profile_factors=(1.0, 0.5))
+    out = lines_in_current(replace(sc, current=cur))
+    cats = [ln for ln in out.lines if isinstance(ln.line, mooring.CatenaryLine)]
+    assert cats and all(ln.line.current is not None for ln in cats)
+    for z in (0.0, -1.6, -3.2):
+        assert np.allclose(cats[0].line.current.velocity_at(z), cur.velocity(z), atol=1e-15)
+    assert lines_in_current(sc) is sc
