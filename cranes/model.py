@@ -29,7 +29,6 @@ from .dynamic_lines import DynamicLines
 from .mooring_coupling import MooringCoupling, _solve3  # noqa: F401 (tests)
 from .wave_load import sea_loads
 from .current_load import lines_in_current
-from .current_load import lines_in_current
 from .radiation_load import RadiationLoad
 from .viscous_load import ViscousLoad
 from .results import Results
@@ -54,7 +53,6 @@ class Model:
 
     def __init__(self, scenario: Scenario, *, extra_loads=()):
         """``extra_loads``: further :class:`cranes.loads.Load` providers, after :func:`load_providers`'s."""
-        scenario = lines_in_current(scenario)     # the current's drag on the catenary lines (issue 10)
         scenario = lines_in_current(scenario)     # the current's drag on the catenary lines (issue 10)
         self._asm = Assembly(scenario)
         self.scenario = scenario
