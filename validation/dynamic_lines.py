@@ -1,0 +1,396 @@
+"""Dynamic mooring lines (MoorDyn v2) against the Kim FEM's quasi-static lines (issue 11).
+
+Four comparisons, each with MoorDyn (:mod:`mooring.moordyn_engine`) as the dynamic model and the
+Kim FEM (:class:`mooring.CatenaryLine`) at the same fairlead positions as the quasi-static one:
+
+1. **Initial conditions.** MoorDyn's initial-condition solve at the fairleads' static positions
+   gives the FEM's fairlead tension within 0.5 % (:data:`IC_TOLERANCE`).
+2. **Slow limit.** The fairlead is moved sinusoidally along the line's horizontal direction with a
+   period ``slow_factor`` (10) times the line's first transverse natural period; after the first
+   period (the start transient) the dynamic fairlead tension equals the quasi-static one within 1 %
+   at every instant (:data:`SLOW_TOLERANCE`). The natural period is the taut-string estimate
+   T1 = 2 sum(l_e / c_e), c_e = sqrt(T_e / (m + rho A Ca)) over the suspended elements of the
+   FEM's static shape (the wave travel time there and back at the elements' tensions).
+3. **Dynamic amplification** against period: the tension range (max - min over the last period) of
+   the dynamic line over the quasi-static one's, for the paper's model-scale line (type_1 of the
+   2000-ton crane: EA 4040 N, 0.304 kg/m, 9.55 m in 3.2 m of fresh water) and a full-scale chain
+   (the pulling test's Case 1 line: 690 m in 300 m, anchor 600 m away, EA 500 MN, 1000 N/m submerged
+   (the pulling test's assumed weight) with a studless chain's diameter and coefficients).
+   Reported, not checked: it is what the dynamic model adds.
+4. **Coupled free decay** of the 2000-ton crane on its four catenary lines, quasi-static and
+   dynamic (:mod:`cranes.dynamic_lines`), released in surge (and sway and yaw in the full form):
+   periods (:mod:`validation.decay`) within 2 % (:data:`PERIOD_TOLERANCE`), and the damping the
+   lines add (zeta_dynamic - zeta_quasi-static) reported; and the coupling's convergence: halving
+   the step changes the fairlead tension history by less than 1 % of its peak, RMS
+   (:data:`COUPLING_TOLERANCE`). The 1200-ton crane is moored on linear springs (massless: there is
+   no line dynamics to model), so it has no dynamic form.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+import mooring
+from mooring.moordyn_writer import CHAIN, DeckLine, LineHydro, write_deck
+
+from . import decay
+from .common import (Status, StudyConfigError, Table, check_positive, count, floats, prepare_out_dir,
+                     write_json)
+
+NAME = "dynamic_lines"
+TITLE = "Dynamic lines (MoorDyn v2) vs the Kim FEM: slow limit, dynamic amplification, coupled free decay"
+
+IC_TOLERANCE = 0.005
+SLOW_TOLERANCE = 0.01
+PERIOD_TOLERANCE = 0.02
+COUPLING_TOLERANCE = 0.01
+
+
+@dataclass(frozen=True)
+class LineCase:
+    """A single line for the forced-motion runs: the FEM line, its anchor and mean fairlead (m), MoorDyn
+    coefficients, the fairlead amplitude (m) and the periods of the amplification sweep (s)."""
+
+    name: str
+    line: mooring.CatenaryLine
+    anchor: tuple
+    fairlead: tuple
+    amplitude: float
+    periods: tuple
+    hydro: LineHydro = CHAIN
+
+
+def model_line(periods=(0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0)) -> LineCase:
+    """The 2000-ton crane's line DF01 at the scenario's nominal fairlead (moored_2000)."""
+    import cranes
+
+    sc = cranes.load_scenario("moored_2000")
+    ln = sc.lines[0]
+    barge = next(b for b in sc.barges if b.name == ln.barge)
+    c, s = math.cos(barge.heading), math.sin(barge.heading)
+    x, y, z = ln.fairlead
+    fl = (barge.position[0] + c * x - s * y, barge.position[1] + s * x + c * y, z - barge.hull.draft)
+    return LineCase("model-scale line (2000-ton crane, DF01)", ln.line, tuple(ln.anchor), fl, 0.02, tuple(periods))
+
+
+def full_scale_chain(periods=(4.0, 6.0, 8.0, 10.0, 14.0, 20.0, 30.0)) -> LineCase:
+    """The pulling test's Case 1 line as a studless chain (module docstring)."""
+    w, rho, steel = 1000.0, 1025.0, 7850.0
+    d = math.sqrt(4.0 * w / (math.pi * mooring.GRAVITY * (steel - rho)))
+    lt = mooring.LineType(ea=500e6, mass_per_length=steel * math.pi * d * d / 4.0, diameter=d)
+    line = mooring.CatenaryLine(lt, 690.0, 50, seabed=mooring.Seabed(depth=300.0), water_density=rho)
+    return LineCase("full-scale chain (pulling test Case 1)", line, (-600.0, 0.0, -300.0), (0.0, 0.0, 0.0), 2.0,
+                    tuple(periods))
+
+
+@dataclass(frozen=True)
+class Config:
+    """``steps_per_period``: coupling steps per forcing period (MoorDyn sub-steps at its dtM inside);
+    ``n_periods``: forcing periods per run (the first is the transient); ``slow_factor``: slow-limit
+    period / the line's transverse period; ``decay_dofs``, ``decay_time`` (s), ``decay_dt`` (s),
+    ``convergence_time`` (s): the coupled runs."""
+
+    model_periods: tuple = (0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0)
+    chain_periods: tuple = (4.0, 6.0, 8.0, 10.0, 14.0, 20.0, 30.0)
+    steps_per_period: int = 200
+    n_periods: int = 3
+    slow_factor: float = 10.0
+    decay_dofs: tuple = ("surge", "sway", "yaw")
+    decay_time: float = 60.0
+    decay_dt: float = 0.01
+    convergence_time: float = 20.0
+
+    def __post_init__(self):
+        for name in ("slow_factor", "decay_time", "decay_dt", "convergence_time"):
+            check_positive(name, getattr(self, name))
+        if self.steps_per_period < 20 or self.n_periods < 2:
+            raise StudyConfigError(f"steps_per_period >= 20 and n_periods >= 2 needed, got "
+                                   f"{self.steps_per_period!r}, {self.n_periods!r}")
+        bad = set(self.decay_dofs) - {"surge", "sway", "yaw"}
+        if bad or not self.decay_dofs:
+            raise StudyConfigError(f"decay_dofs must be some of surge, sway, yaw, got {self.decay_dofs!r}")
+
+
+def quick_config() -> Config:
+    """Short form (about 8 s): one wave period per line, 40 steps per period over two periods, a 25 s
+    surge decay, a 2 s coupling-step check."""
+    return Config(model_periods=(0.7,), chain_periods=(8.0,), steps_per_period=40, n_periods=2,
+                  decay_dofs=("surge",), decay_time=25.0, convergence_time=2.0)
+
+
+# ------------------------------------------------------------------------------------ single line
+def transverse_period(case: LineCase) -> float:
+    """Taut-string estimate of the line's first transverse period at its mean fairlead, s (docstring)."""
+    line = case.line
+    sol = line.solve(np.array(case.anchor), np.array(case.fairlead))
+    lt, rho = line.line_type, line.water_density
+    m_eff = lt.mass_in_air(rho) + rho * math.pi * lt.diameter ** 2 / 4.0 * case.hydro.ca
+    nodes = np.asarray(sol.nodes)
+    z_bed = -line.seabed.depth if line.seabed is not None else -math.inf
+    travel = 0.0
+    for e, tension in enumerate(np.asarray(sol.tensions)):
+        if min(nodes[e, 2], nodes[e + 1, 2]) <= z_bed + 1e-6 * line.length or tension <= 0.0:
+            continue
+        travel += np.linalg.norm(nodes[e + 1] - nodes[e]) / math.sqrt(tension / m_eff)
+    return 2.0 * travel
+
+
+@dataclass(frozen=True)
+class ForcedRun:
+    """Fairlead tensions (N) of one forced run: dynamic (MoorDyn) and quasi-static (FEM), at times t (s)."""
+
+    period: float
+    t: np.ndarray
+    dynamic: np.ndarray
+    quasi_static: np.ndarray
+    ic_difference: float
+    seconds: float
+
+    def last_period(self):
+        return self.t >= self.t[-1] - self.period * (1.0 - 1e-9)
+
+    @property
+    def amplification(self) -> float:
+        """Tension range over the last period, dynamic / quasi-static."""
+        k = self.last_period()
+        return float(np.ptp(self.dynamic[k]) / np.ptp(self.quasi_static[k]))
+
+    @property
+    def peak_ratio(self) -> float:
+        k = self.last_period()
+        return float(np.max(self.dynamic[k]) / np.max(self.quasi_static[k]))
+
+    @property
+    def worst_after_transient(self) -> float:
+        """max |T_dyn / T_qs - 1| after the first period."""
+        k = self.t >= self.period
+        return float(np.max(np.abs(self.dynamic[k] / self.quasi_static[k] - 1.0)))
+
+
+def forced(case: LineCase, period: float, *, amplitude=None, steps_per_period=200, n_periods=3,
+           folder=None) -> ForcedRun:
+    """MoorDyn and the FEM with the fairlead at x0 + a sin(2 pi t / T) e (e: horizontal, away from the
+    anchor), started from MoorDyn's static solution at x0."""
+    from mooring.moordyn_engine import MoorDynEngine
+
+    a = case.amplitude if amplitude is None else amplitude
+    x0 = np.array(case.fairlead, dtype=float)
+    anchor = np.array(case.anchor, dtype=float)
+    e = x0 - anchor
+    e[2] = 0.0
+    e /= np.linalg.norm(e)
+    line = case.line
+    bed = line.seabed
+    text = write_deck([DeckLine(line.line_type, line.length, line.n_elements, tuple(anchor), tuple(x0), case.hydro)],
+                      water_density=line.water_density, depth=None if bed is None else bed.depth,
+                      friction=0.0 if bed is None else bed.friction, title=case.name)
+    dt = period / steps_per_period
+    n = steps_per_period * n_periods
+    t = np.arange(n + 1) * dt
+    xs = x0 + a * np.sin(2.0 * math.pi * t / period)[:, None] * e
+    dyn, qs = np.zeros(n + 1), np.zeros(n + 1)
+    t0 = time.perf_counter()
+    with MoorDynEngine(text, folder) as eng:
+        f = eng.initialise(xs[:1])[0]
+        sol = line.solve(anchor, xs[0])
+        dyn[0], qs[0] = np.linalg.norm(f), sol.fairlead_tension
+        ic = abs(dyn[0] / qs[0] - 1.0)
+        for k in range(n):
+            f = eng.advance(xs[k:k + 1], xs[k + 1:k + 2], dt)[0]
+            sol = line.solve(anchor, xs[k + 1], initial=sol)
+            dyn[k + 1], qs[k + 1] = np.linalg.norm(f), sol.fairlead_tension
+    return ForcedRun(period, t, dyn, qs, ic, time.perf_counter() - t0)
+
+
+# ------------------------------------------------------------------------------------ coupled decay
+def decay_runs(dof: str, t_end: float, dt: float):
+    """(quasi-static, dynamic) Results of the 2000-ton crane released from a small offset in ``dof``."""
+    import cranes
+    from cranes.dynamic_lines import with_dynamic_lines
+
+    sc = cranes.load_scenario("moored_2000")
+    offset = {"surge": 0.05, "sway": 0.05, "yaw": math.radians(2.0)}[dof]
+    out = []
+    for s in (sc, with_dynamic_lines(sc)):
+        m = cranes.build(s)
+        m.equilibrium()
+        m.displace("crane_2000", **{dof: offset})
+        t0 = time.perf_counter()
+        r = m.simulate(t_end, dt, record_interval=dt)
+        out.append((r, time.perf_counter() - t0))
+    return out
+
+
+@dataclass(frozen=True)
+class DecayComparison:
+    dof: str
+    period_quasi_static: float
+    period_dynamic: float
+    damping_quasi_static: float
+    damping_dynamic: float
+    seconds_quasi_static: float
+    seconds_dynamic: float
+
+    @property
+    def period_difference(self) -> float:
+        return self.period_dynamic / self.period_quasi_static - 1.0
+
+    @property
+    def added_damping(self) -> float:
+        return self.damping_dynamic - self.damping_quasi_static
+
+
+def compare_decay(dof: str, t_end: float, dt: float):
+    """(DecayComparison, (t, surge qs, surge dyn)) for one DOF."""
+    (rq, sq), (rd, sd) = decay_runs(dof, t_end, dt)
+    j = {"surge": 0, "sway": 1, "yaw": 5}[dof]
+    eq = [decay.analyse(r.time, r.motion[0, :, j], mean=0.0) for r in (rq, rd)]
+    cmp = DecayComparison(dof, eq[0].undamped_period, eq[1].undamped_period, eq[0].damping_ratio, eq[1].damping_ratio,
+                          sq, sd)
+    return cmp, (rq.time, rq.motion[0, :, j], rd.motion[0, :, j])
+
+
+def coupling_convergence(t_end: float, dt: float) -> float:
+    """RMS of the difference of the dynamic fairlead tension histories at dt and dt / 2, over their peak."""
+    import cranes
+    from cranes.dynamic_lines import with_dynamic_lines
+
+    hist = []
+    for step in (dt, dt / 2.0):
+        m = cranes.build(with_dynamic_lines(cranes.load_scenario("moored_2000")))
+        m.equilibrium()
+        m.displace("crane_2000", surge=0.05)
+        r = m.simulate(t_end, step, record_interval=dt)
+        hist.append(r.fairlead_tension)
+    a, b = hist
+    n = min(a.shape[1], b.shape[1])
+    return float(np.sqrt(np.mean((a[:, :n] - b[:, :n]) ** 2)) / np.max(np.abs(b[:, :n])))
+
+
+# ------------------------------------------------------------------------------------ the study
+@dataclass(frozen=True)
+class LineResult:
+    name: str
+    transverse_period: float
+    slow_period: float
+    slow_worst: float
+    ic_difference: float
+    periods: tuple
+    amplification: tuple
+    peak_ratio: tuple
+    slow_t: tuple
+    slow_dynamic: tuple
+    slow_quasi_static: tuple
+
+
+@dataclass(frozen=True)
+class Result:
+    config: Config
+    lines: tuple
+    decays: tuple
+    coupling_difference: float
+    decay_traces: tuple
+
+
+def _line_result(case: LineCase, cfg: Config) -> LineResult:
+    t1 = transverse_period(case)
+    slow = forced(case, cfg.slow_factor * t1, steps_per_period=cfg.steps_per_period, n_periods=cfg.n_periods)
+    runs = [forced(case, p, steps_per_period=cfg.steps_per_period, n_periods=cfg.n_periods) for p in case.periods]
+    return LineResult(case.name, t1, slow.period, slow.worst_after_transient,
+                      max([slow.ic_difference] + [r.ic_difference for r in runs]), floats(case.periods),
+                      floats([r.amplification for r in runs]), floats([r.peak_ratio for r in runs]), floats(slow.t),
+                      floats(slow.dynamic), floats(slow.quasi_static))
+
+
+def run(config: Config = Config()) -> Result:
+    lines = (_line_result(model_line(config.model_periods), config),
+             _line_result(full_scale_chain(config.chain_periods), config))
+    decays, traces = [], []
+    for dof in config.decay_dofs:
+        cmp, trace = compare_decay(dof, config.decay_time, config.decay_dt)
+        decays.append(cmp)
+        traces.append(tuple(floats(v) for v in trace))
+    conv = coupling_convergence(config.convergence_time, config.decay_dt)
+    return Result(config, lines, tuple(decays), conv, tuple(traces))
+
+
+def _checks(result: Result):
+    out = [(f"{ln.name}: initial tension vs FEM", ln.ic_difference <= IC_TOLERANCE) for ln in result.lines]
+    out += [(f"{ln.name}: slow limit", ln.slow_worst <= SLOW_TOLERANCE) for ln in result.lines]
+    out += [(f"decay {d.dof}: period", abs(d.period_difference) <= PERIOD_TOLERANCE) for d in result.decays]
+    out.append(("coupling step halved", result.coupling_difference <= COUPLING_TOLERANCE))
+    return out
+
+
+def status(result: Result) -> Status:
+    checks = _checks(result)
+    failed = [name for name, ok in checks if not ok]
+    return Status(not failed, f"{count(ok for _, ok in checks)} checks pass (initial tensions within 0.5 %, slow "
+                  f"limit within 1 %, decay periods within 2 %, coupling step halved < 1 % RMS of peak)"
+                  + (f"; failed: {', '.join(failed)}" if failed else ""))
+
+
+def tables(result: Result) -> list[Table]:
+    rows = tuple((ln.name, ln.transverse_period, ln.slow_period, 100 * ln.slow_worst, 100 * ln.ic_difference)
+                 for ln in result.lines)
+    amp = tuple((ln.name, p, a, r) for ln in result.lines for p, a, r in zip(ln.periods, ln.amplification,
+                                                                          ln.peak_ratio))
+    dec = tuple((d.dof, d.period_quasi_static, d.period_dynamic, 100 * d.period_difference, d.damping_quasi_static,
+                 d.damping_dynamic, d.added_damping, d.seconds_quasi_static, d.seconds_dynamic) for d in result.decays)
+    return [
+        Table("Slow limit and initial conditions", ("line", "T1 estimate (s)", "forcing period (s)",
+                                                    "max |T_dyn/T_qs - 1| after 1st period (%)",
+                                                    "initial tension vs FEM (%)"), rows,
+              f"Tolerances {SLOW_TOLERANCE:.0%} (slow limit) and {IC_TOLERANCE:.1%} (initial conditions)."),
+        Table("Dynamic amplification of the fairlead tension", ("line", "period (s)", "range dyn/qs",
+                                                                "peak dyn/qs"), amp,
+              "Fairlead moved horizontally away from the anchor, amplitude 0.02 m (model line) and 2 m (chain); "
+              "range = max - min over the last period. Reported, not checked."),
+        Table("Coupled free decay of the 2000-ton crane", ("DOF", "T qs (s)", "T dyn (s)", "difference (%)",
+                                                           "zeta qs", "zeta dyn", "added by lines", "wall qs (s)",
+                                                           "wall dyn (s)"), dec,
+              f"Periods within {PERIOD_TOLERANCE:.0%}; coupling step halved: tension history changes by "
+              f"{100 * result.coupling_difference:.3g} % RMS of its peak (limit {COUPLING_TOLERANCE:.0%})."),
+    ]
+
+
+def report(result: Result, out_dir) -> list:
+    from matplotlib.figure import Figure
+
+    out = prepare_out_dir(out_dir)
+    files = []
+    fig = Figure(figsize=(11, 3.8), layout="constrained")
+    axes = fig.subplots(1, 3)
+    for ln in result.lines:
+        axes[0].semilogx(ln.periods, ln.amplification, "o-", label=ln.name)
+        axes[0].axvline(ln.transverse_period, ls=":", lw=0.8)
+    axes[0].axhline(1.0, color="k", lw=0.6)
+    axes[0].set(xlabel="fairlead period (s)", ylabel="tension range, dynamic / quasi-static",
+                title="dynamic amplification (dotted: T1)")
+    axes[0].legend(fontsize=7)
+    ln = result.lines[0]
+    axes[1].plot(ln.slow_t, ln.slow_quasi_static, label="Kim FEM (quasi-static)")
+    axes[1].plot(ln.slow_t, ln.slow_dynamic, "--", label="MoorDyn")
+    axes[1].set(xlabel="t (s)", ylabel="fairlead tension (N)", title=f"slow limit: {ln.name}")
+    axes[1].legend(fontsize=7)
+    if result.decay_traces:
+        t, q, d = result.decay_traces[0]
+        axes[2].plot(t, q, label="quasi-static lines")
+        axes[2].plot(t, d, "--", label="dynamic lines")
+        axes[2].set(xlabel="t (s)", ylabel=f"{result.decays[0].dof} (m or rad)", title="2000-ton crane free decay")
+        axes[2].legend(fontsize=7)
+    path = out / f"{NAME}.png"
+    fig.savefig(path, dpi=110)
+    files.append(path)
+    summary = dict(status=status(result).summary, lines=[{k: v for k, v in vars(ln).items()
+                                                          if not k.startswith("slow_") or k in ("slow_period",
+                                                                                                "slow_worst")}
+                                                         for ln in result.lines],
+                   decays=[dict(vars(d), period_difference=d.period_difference, added_damping=d.added_damping)
+                           for d in result.decays],
+                   coupling_difference=result.coupling_difference, config=vars(result.config))
+    files.append(write_json(summary, out / f"{NAME}.json"))
+    return files
