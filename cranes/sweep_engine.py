@@ -49,8 +49,10 @@ def local_cluster(workers: int | None = None):
     from distributed import LocalCluster
 
     n = workers or os.cpu_count() or 1
+    # no dashboard; the scheduler's small HTTP server (health, metrics) on a free loopback port
     return LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                        dashboard_address=None, protocol="tcp", silence_logs=40)
+                        dashboard_address=None, protocol="tcp", silence_logs=40,
+                        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
 
 
 def run_tasks(tasks, on_record, *, scheduler: str | None = None, workers: int | None = None,

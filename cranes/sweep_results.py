@@ -63,6 +63,7 @@ def plan_sweep(spec, out, *, tolerance: float = 1e-9) -> Plan:
     ``simulation.t_end`` / ``dt``, gets a failed record at once. A limit that selects nothing or a
     line without an MBL is a problem of the sweep file: :class:`SweepFileError`.
     """
+    from .errors import step_mismatch
     from .scenario_file import ScenarioFileError, load_scenario_document
 
     out = Path(out)
@@ -93,6 +94,8 @@ def plan_sweep(spec, out, *, tolerance: float = 1e-9) -> Plan:
             t_end, dt = document.run.t_end, document.run.dt
             if t_end is None or dt is None:
                 failed = "the case's scenario gives no simulation.t_end or simulation.dt (set them in [sweep.set])"
+            elif step_mismatch(t_end, dt):
+                failed = step_mismatch(t_end, dt, ("simulation.t_end", "simulation.dt"))
         except ScenarioFileError as exc:
             failed = "invalid scenario: " + "; ".join(str(p) for p in exc.problems)
         if failed is not None:

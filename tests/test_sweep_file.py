@@ -1,0 +1,154 @@
+"""Sweep files (cranes.sweep_file): key paths, the TOML writer, case expansion, checks and messages.
+
+No simulation and no dask here: these tests take well under a second.
+"""
+import math
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cranes.sweep_file import (SweepFileError, apply_overrides, case_document, expand_cases, load_sweep_file,
+                               parse_key_path, remove_keys, to_toml)
+
+ROOT = Path(__file__).resolve().parents[1]
+SHIPPED = ROOT / "validation" / "data" / "scenarios"
+
+
+def _write(tmp_path, text, name="s.toml"):
+    p = tmp_path / name
+    p.write_text(text, encoding="utf-8")
+    return p
+
+
+BASE = """
+[sweep]
+base = "moored_1200"
+[sweep.set]
+"simulation.t_end" = 1.0
+"""
+
+
+def test_parse_key_path():
+    assert parse_key_path("tower.mass") == ["tower", "mass"]
+    assert parse_key_path("lines[DF*].length") == ["lines", ("DF*",), "length"]
+    assert parse_key_path("barges[0].members[boom].angle_deg") == ["barges", ("0",), "members", ("boom",),
+                                                                    "angle_deg"]
+    for bad in ("", "a..b", ".a", "a.", "[0].x", "a b]", "a[0]b"):
+        with pytest.raises(ValueError, match="key path"):
+            parse_key_path(bad)
+
+
+def test_overrides_by_index_name_glob_and_new_tables():
+    doc = tomllib.loads((SHIPPED / "uprighting.toml").read_text())
+    out = apply_overrides(doc, [("lines[DF*].length", 9.6), ("lines[0].stiffness", 20.0),
+                                ("barges[crane_2000].hull.kg", 0.2), ("waves.height", 0.05),
+                                ("wires[*].damping", 2.0, True)])
+    assert [ln["length"] for ln in out["lines"] if ln["name"].startswith("DF")] == [9.6] * 4
+    assert out["lines"][0]["stiffness"] == 20.0 and out["lines"][1]["stiffness"] == doc["lines"][1]["stiffness"]
+    assert out["barges"][1]["hull"]["kg"] == 0.2 and out["barges"][0]["hull"]["kg"] == doc["barges"][0]["hull"]["kg"]
+    assert out["waves"] == {"height": 0.05}                 # a section the base does not have yet
+    assert [w["damping"] for w in out["wires"]] == [2.0 * w["damping"] for w in doc["wires"]]
+    assert doc["lines"][4]["length"] == 9.55                # the base document is untouched
+    with pytest.raises(ValueError, match=r"lines\[XX\]: no entry named so"):
+        apply_overrides(doc, [("lines[XX].length", 1.0)])
+    with pytest.raises(ValueError, match=r"lines\[12\]: index out of range \(8 entries\)"):
+        apply_overrides(doc, [("lines[12].length", 1.0)])
+    with pytest.raises(ValueError, match="scale needs a number"):
+        apply_overrides(doc, [("lines[0].model", 2.0, True)])
+    assert "unstretched_length" not in remove_keys(doc, ["lines[MF*].unstretched_length"])["lines"][0]
+
+
+@pytest.mark.parametrize("name", ["uprighting", "moored_1200", "moored_2000"])
+def test_toml_writer_reads_back_equal(name):
+    doc = tomllib.loads((SHIPPED / f"{name}.toml").read_text())
+    doc["extra"] = {"a b": [1.0 / 3.0, math.inf, -math.inf, 1e-300, 5e-324], "s": 'quote " and \\ \u00e9',
+                    "nested": {"k": [[1, 2], [3]]}, "t": True}
+    back = tomllib.loads(to_toml(doc, header="two\nlines"))
+    assert back == doc                                      # floats bit for bit (repr), inf, strings, nesting
+
+
+def test_expand_product_zip_range_linspace(tmp_path):
+    spec = load_sweep_file(_write(tmp_path, BASE + """
+[[parameters]]
+key = "barges[0].hull.kg"
+linspace = { start = 0.2, stop = 0.3, num = 3 }
+[[parameters]]
+key = "lines[MF01].stiffness"
+name = "k1"
+range = { start = 10.0, stop = 20.0, step = 5.0 }
+group = "springs"
+[[parameters]]
+key = "lines[MF02].stiffness"
+name = "k2"
+values = [11.0, 16.0, 21.0]
+group = "springs"
+"""))
+    kg, k1, k2 = spec.parameters
+    assert kg.name == "barges_0_hull_kg"
+    np.testing.assert_allclose(kg.values, np.linspace(0.2, 0.3, 3), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(k1.values, np.arange(10.0, 20.0 + 1e-9, 5.0))
+    assert [g for g, _ in spec.groups] == ["barges_0_hull_kg", "springs"]
+    cases = expand_cases(spec)
+    assert len(cases) == 9                                  # 3 x (3 zipped)
+    assert cases[4].index == (1, 1) and dict(cases[4].values) == {"barges_0_hull_kg": kg.values[1], "k1": 15.0,
+                                                                    "k2": 16.0}
+    d = case_document(spec, cases[4])
+    assert d["lines"][0]["stiffness"] == 15.0 and d["lines"][1]["stiffness"] == 16.0
+    assert d["simulation"]["t_end"] == 1.0
+    zipped = load_sweep_file(_write(tmp_path, BASE.replace("[sweep]", "[sweep]\ncombine = \"zip\"") + """
+[[parameters]]
+key = "tower.mass"
+values = [1.0, 2.0]
+[[parameters]]
+key = "seabed.friction"
+values = [0.1, 0.2]
+""", "z.toml"))
+    assert [g for g, _ in zipped.groups] == ["case"] and len(expand_cases(zipped)) == 2
+
+
+@pytest.mark.parametrize("text, message", [
+    ("[[parameters]]\nkey = 'tower.mass'\nvalues = []", r"parameters\[0\]\.values: must be a non-empty array \(got \[\]\)"),
+    ("[[parameters]]\nkey = 'tower.mass'\nrange = { start = 1.0, stop = 0.0, step = 1.0 }",
+     r"parameters\[0\]\.range\.step: 1\.0 does not go from 1\.0 to 0\.0"),
+    ("[[parameters]]\nkey = 'tower.mass'\nvalues = [1.0]\nvalue = 2", r"parameters\[0\]\.value: unknown key"),
+    ("[[parameters]]\nkey = 'lines[ZZ].length'\nvalues = [1.0]", r"lines\[ZZ\]: no entry named so"),
+    ("[[parameters]]\nkey = 'environment.gravity.x'\nvalues = [1.0]", r"environment\.gravity: is not a table"),
+    ("[[parameters]]\nkey = 'a'\nvalues = [1.0]\ngroup='g'\n[[parameters]]\nkey = 'b'\nvalues = [1.0, 2.0]\ngroup='g'",
+     r"zipped parameters of 'g' have different numbers of values \(a: 1, b: 2\)"),
+    ("[[parameters]]\nkey = 'a'\nvalues = [1.0]\n[[limits]]\nkind = 'line_tension'\nfraction = 1.5",
+     r"limits\[0\]\.fraction: must be in \(0, 1\] \(got 1\.5\)"),
+    ("[[parameters]]\nkey = 'a'\nvalues = [1.0]\n[[limits]]\nkind = 'body_motion'\ndof = 'pich'\nmax_abs = 1.0",
+     r"limits\[0\]\.dof: must be one of surge, sway, heave, roll, pitch, yaw \(got 'pich'\)"),
+    ("[[parameters]]\nkey = 'a'\nvalues = [1.0]\n[[limits]]\nkind = 'tension'",
+     r"limits\[0\]\.kind: must be one of line_tension, wire_slack, body_motion \(got 'tension'\)"),
+    ("[[parameters]]\nkey = 'a'\nvalues = [1.0]\n[security]\ntls_ca_file = 'nope.pem'",
+     r"security\.tls_ca_file: no such file 'nope\.pem'"),
+    ("[[parameters]]\nkey = 'a'\nvalues = [1.0]\n[outputs]\nlines = ['max', 'median']",
+     r"outputs\.lines: unknown statistic 'median'"),
+])
+def test_bad_sweep_files_name_the_key_and_value(tmp_path, text, message):
+    with pytest.raises(SweepFileError, match=message):
+        load_sweep_file(_write(tmp_path, BASE + text))
+
+
+def test_base_is_required_and_resolved(tmp_path):
+    with pytest.raises(SweepFileError, match="sweep.base: required"):
+        load_sweep_file(_write(tmp_path, "[[parameters]]\nkey='a'\nvalues=[1]"))
+    with pytest.raises(SweepFileError, match="sweep.base: no scenario file .*no_such"):
+        load_sweep_file(_write(tmp_path, "[sweep]\nbase = 'no_such'\n[[parameters]]\nkey='a'\nvalues=[1]"))
+    local = tmp_path / "sub"
+    local.mkdir()
+    (local / "mine.toml").write_text((SHIPPED / "moored_1200.toml").read_text())
+    spec = load_sweep_file(_write(tmp_path, "[sweep]\nbase = 'sub/mine.toml'\n[[parameters]]\n"
+                                            "key = 'seabed.friction'\nvalues = [0.1]"))
+    assert spec.base == str((local / "mine.toml").resolve())
+
+
+def test_example_sweeps_load():
+    files = sorted((ROOT / "validation" / "data" / "sweeps").glob("*.toml"))
+    assert files
+    for f in files:
+        spec = load_sweep_file(f)
+        assert len(expand_cases(spec)) >= 4
