@@ -22,9 +22,15 @@ errors (a typo must not silently fall back to a default).
                           (:func:`mooring.catalogue.line_type`, nominal diameter in m).
 ``[[barges]]``            ``name``, ``position = [x, y]`` (m), ``heading`` or ``heading_deg``;
   ``[barges.hull]``       the fields of :class:`cranes.Hull` (``length``, ``breadth``, ``depth``,
-                          ``draft``, ``displacement``, ``waterplane_area``, ``gm_transverse``, ``kg``,
-                          ``radii_of_gyration``; optional ``damping_ratio``, ``kb``,
-                          ``waterplane_inertia_longitudinal``, ``added_mass``);
+                          ``draft``, ``displacement``, ``waterplane_area``, ``kg``,
+                          ``radii_of_gyration``; optional ``gm_transverse`` (required with
+                          ``hydrostatics = "stated"``), ``damping_ratio``, ``kb``,
+                          ``waterplane_inertia_longitudinal``, ``added_mass``, ``hydrostatics``
+                          ("geometry" or "stated"), ``shape`` ("box", "paper",
+                          ``{type = "raked", bottom_length, rake_height}`` or ``{mesh = "file"}``);
+  ``[barges.hydrodynamics]`` ``model`` ("simple" or "bem"), ``database`` (NetCDF of ``cranesim hydro``,
+                          relative to this file), ``body``, ``viscous_linear``, ``viscous_quadratic``,
+                          ``viscous_damping_ratio`` (see :class:`cranes.Hydrodynamics`);
   ``[[barges.members]]``  ``name``, ``mass``, ``length``, ``foot = [x, y, z]`` (hull frame),
                           ``radius`` (default 0.02), ``angle`` or ``angle_deg`` (elevation from the
                           hull's +x axis): a number, or a schedule ``{times = [...], values = [...]}``.
@@ -94,14 +100,16 @@ from ._scenario_checks import (HALF_TURN_LIMIT, Problem, ScenarioFileError, Scen
                                _Checker, _unknown_barge)
 from ._scenario_deck import deck_lines as _deck_lines, dynamic_fields as _dynamic_fields, read_deck as _read_deck
 from ._scenario_environment import read_environment as _read_environment     # [waves], [current]
+from ._scenario_hydro import HULL_KEYS as _HULL_KEYS, hull_options as _hull_options, hydrodynamics as _hydrodynamics
 from .schedule import Schedule
-from .scenario import Barge, Hull, Member, MooringLine, Scenario, SolverSettings, Tower, Wire
+from .scenario import Barge, Hull, Hydrodynamics, Member, MooringLine, Scenario, SolverSettings, Tower, Wire
 
 __all__ = ["ScenarioFileError", "ScenarioFileWarning", "Problem", "Displacement", "RunSettings", "OutputSettings", "ScenarioDocument",
            "load_scenario_file", "load_scenario_document", "dump_scenario_file", "FORMAT_VERSION",
            "fairlead_inside_hull"]
 
 FORMAT_VERSION = 1
+_HULL_DEFAULT_HYDROSTATICS = Hull.__dataclass_fields__["hydrostatics"].default
 HULL_BOX_TOLERANCE = 1e-6
 """m: how far a fairlead (or an anchor, from the seabed) may stray before it counts as outside."""
 
@@ -150,9 +158,9 @@ class ScenarioDocument:
 
 _TOP = ("format_version", "scenario", "environment", "seabed", "line_types", "barges", "lines", "mooring_deck",
         "tower", "wires", "solver", "simulation", "outputs", "waves", "current")
-_HULL_REQUIRED = ("length", "breadth", "depth", "draft", "displacement", "waterplane_area", "gm_transverse", "kg",
+_HULL_REQUIRED = ("length", "breadth", "depth", "draft", "displacement", "waterplane_area", "kg",
                   "radii_of_gyration")
-_HULL_OPTIONAL = ("damping_ratio", "kb", "waterplane_inertia_longitudinal", "added_mass")
+_HULL_OPTIONAL = ("gm_transverse", "damping_ratio", "kb", "waterplane_inertia_longitudinal", "added_mass") + _HULL_KEYS
 _LINE_COMMON = ("name", "barge", "fairlead", "anchor", "model", "outboard")
 _LINE_MODEL_KEYS = {"catenary": ("type", "length", "elements"),
                     "spring": ("stiffness", "pretension", "unstretched_length"),
@@ -238,12 +246,19 @@ def _line_type(c, t, path, rho):
     return lt
 
 
-def _hull(c, t, path):
+def _hull(c, t, path, base=Path(".")):
     if not c.keys(t, path, _HULL_REQUIRED + _HULL_OPTIONAL, _HULL_REQUIRED):
         return None
     vals = {}
-    for k in ("length", "breadth", "depth", "draft", "displacement", "waterplane_area", "gm_transverse"):
+    for k in ("length", "breadth", "depth", "draft", "displacement", "waterplane_area"):
         vals[k] = c.number(t, k, path, positive=True)
+    if "gm_transverse" in t:
+        vals["gm_transverse"] = c.number(t, "gm_transverse", path, positive=True)
+    elif t.get("hydrostatics", _HULL_DEFAULT_HYDROSTATICS) == "stated":
+        c.add(f"{path}.gm_transverse", 'is required with hydrostatics = "stated"', None)
+        return None
+    else:
+        vals["gm_transverse"] = None
     vals["kg"] = c.number(t, "kg", path)
     vals["radii_of_gyration"] = c.vector(t, "radii_of_gyration", path, 3, positive=True)
     for k in ("kb", "waterplane_inertia_longitudinal"):
@@ -252,9 +267,12 @@ def _hull(c, t, path):
     for k in ("damping_ratio", "added_mass"):
         if k in t:
             vals[k] = c.vector(t, k, path, 6, nonnegative=True)
-    if any(v is None for v in vals.values()):
+    if any(v is None for k, v in vals.items() if k != "gm_transverse") or (
+            "gm_transverse" in t and vals["gm_transverse"] is None):
         return None
     ok = True
+    if None not in (vals["length"], vals["breadth"], vals["depth"]):
+        vals.update(_hull_options(c, t, path, base))
     if not vals["draft"] < vals["depth"]:
         ok = c.add(f"{path}.draft", f"must be less than the hull depth ({vals['depth']!r} m)", vals["draft"])
     if "kb" in vals and not vals["kb"] < vals["draft"]:
@@ -294,15 +312,17 @@ class _BargeParts:
         return None not in (self.hull, self.position, self.heading)
 
 
-def _barge(c, t, path, rho):
+def _barge(c, t, path, rho, base=Path(".")):
     """(Barge or None, _BargeParts or None) of one ``[[barges]]`` entry."""
-    if not c.keys(t, path, ("name", "position", "heading", "heading_deg", "hull", "members"),
+    if not c.keys(t, path, ("name", "position", "heading", "heading_deg", "hull", "members", "hydrodynamics"),
                   ("name", "position", "hull")):
         return None, None
     name = c.string(t, "name", path)
     position = c.vector(t, "position", path, 2)
     heading = c.angle(t, path, "heading", required=False)
-    hull = _hull(c, t["hull"], f"{path}.hull") if "hull" in t else None
+    hull = _hull(c, t["hull"], f"{path}.hull", base) if "hull" in t else None
+    hydro = _hydrodynamics(c, t["hydrodynamics"], f"{path}.hydrodynamics", base) if "hydrodynamics" in t \
+        else Hydrodynamics()
     member_tables = c.tables(t, "members", path)
     members = [_member(c, mt, mp) for mp, mt in member_tables]
     member_names = tuple(mt["name"] for _, mt in member_tables if isinstance(mt.get("name"), str))
@@ -318,9 +338,9 @@ def _barge(c, t, path, rho):
             c.add(f"{path}.members", f"the members weigh {m_members!r} kg, not less than the vessel mass "
                   f"water_density x displacement = {m_total!r} kg", [m.mass for m in members])
             return None, parts
-    if None in (name, position, heading, hull) or None in members:
+    if None in (name, position, heading, hull, hydro) or None in members:
         return None, parts
-    return _attempt(c, path, lambda: Barge(name, hull, position, heading, tuple(members))), parts
+    return _attempt(c, path, lambda: Barge(name, hull, position, heading, tuple(members), hydro)), parts
 
 
 def fairlead_inside_hull(hull: Hull, local, tolerance: float = HULL_BOX_TOLERANCE) -> bool:
@@ -638,7 +658,7 @@ def load_scenario_document(path) -> ScenarioDocument:
     barges, parts, barge_list = {}, {}, []
     name_entries = []
     for bp, bt in c.tables(doc, "barges"):
-        b, bparts = _barge(c, bt, bp, rho)
+        b, bparts = _barge(c, bt, bp, rho, path.parent)
         name_entries.append((f"{bp}.name", bt.get("name") if isinstance(bt.get("name"), str) else None))
         if bparts is not None:
             parts.setdefault(bparts.name, bparts)

@@ -7,6 +7,7 @@ file written here loads back to an equal scenario.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 import re
 
 import mooring
@@ -68,6 +69,18 @@ def _value(v) -> str:
 
 def _key(k: str) -> str:
     return k if _BARE_KEY.match(k) else _str(k)
+
+
+def _shape_value(shape):
+    """A hull shape (cranes.hull) as the scenario file's ``shape`` value."""
+    from .hull import BoxHull, RakedHull
+
+    if isinstance(shape, BoxHull):
+        return "box"
+    if isinstance(shape, RakedHull):
+        return {"type": "raked", "bottom_length": float(shape.bottom_length), "rake_height": float(shape.rake_height)}
+    return {"mesh": str(Path(shape.path).resolve()), **({"format": shape.file_format} if shape.file_format else {}),
+            "offset": [float(x) for x in shape.offset]}
 
 
 def _kv(key: str, value, comment: str = "", *, unit: str | None = None) -> str:
@@ -175,6 +188,19 @@ def scenario_to_toml(scenario: Scenario, *, run=None, outputs=None, header: str 
         for k in ("radii_of_gyration", "damping_ratio", "added_mass"):
             if getattr(h, k) is not None:
                 out.append(_kv(k, [float(x) for x in getattr(h, k)]))
+        out.append(_kv("hydrostatics", h.hydrostatics))
+        if h.shape is not None:
+            out.append(_kv("shape", _shape_value(h.shape), unit=""))
+        hd = b.hydrodynamics
+        if hd.model != "simple" or hd.database is not None:
+            out += ["", "[barges.hydrodynamics]", _kv("model", hd.model)]
+            if hd.database is not None:
+                out.append(_kv("database", str(Path(hd.database).resolve())))
+            if hd.body is not None:
+                out.append(_kv("body", hd.body))
+            for k in ("viscous_linear", "viscous_quadratic", "viscous_damping_ratio"):
+                if getattr(hd, k) is not None:
+                    out.append(_kv(k, [float(x) for x in getattr(hd, k)]))
         for m in b.members:
             out += ["", "[[barges.members]]", _kv("name", m.name), _kv("mass", float(m.mass)),
                     _kv("length", float(m.length)), _kv("foot", list(m.foot)), _kv("radius", float(m.radius))]
