@@ -129,13 +129,17 @@ class DynamicLines(Load):
 
     def setup(self, asm, loads):
         self._qs = next((p for p in loads if isinstance(p, MooringCoupling)), None)
+        self._qs_hooks = {}
         if self.lines and self._qs is not None:
             # this provider reports every line (the recorder appends each provider's channels, so two
-            # providers cannot share them): the quasi-static coupling's output hooks go quiet on its instance
+            # providers cannot share them): the quasi-static coupling's output hooks go quiet on its
+            # instance, and this provider calls them (its class's methods) and merges their channels
+            qs = self._qs
+            self._qs_hooks = {h: getattr(type(qs), h).__get__(qs) for h in ("names", "record", "shapes", "summary")}
             for hook in ("names", "channel_shapes", "summary"):
-                setattr(self._qs, hook, dict)
+                setattr(qs, hook, dict)
             for hook in ("record", "shapes"):
-                setattr(self._qs, hook, lambda asm: {})
+                setattr(qs, hook, lambda asm: {})
 
     def nominal_stiffness(self, asm, barge):
         """As the quasi-static lines' (the same formula, :meth:`MooringCoupling.nominal_stiffness`): the
@@ -257,12 +261,12 @@ class DynamicLines(Load):
         self._close()          # a run starts its own MoorDyn system from the new initial state
 
     # ------------------------------------------------------------------ outputs (every line of the scenario)
-    def _all(self, asm):
-        """[(scenario line name, ('qs', entry) or ('dyn', index))] in the scenario's order."""
-        qs = {ln["spec"].name: ln for ln in (self._qs.lines if self._qs is not None else [])}
-        dyn = {ln["spec"].name: i for i, ln in enumerate(self.lines)}
-        return [(ln.name, ("qs", qs[ln.name]) if ln.name in qs else ("dyn", dyn[ln.name]))
-                for ln in asm.scenario.lines if ln.name in qs or ln.name in dyn]
+    def _merged(self, qs_values, mine):
+        """One list in the scenario's line order from the quasi-static coupling's and this provider's."""
+        qs_names = self._qs_hooks["names"]().get("line_names", ()) if self._qs_hooks else ()
+        by_name = dict(zip(qs_names, qs_values))
+        by_name.update(zip((ln["spec"].name for ln in self.lines), mine))
+        return [by_name[n] for n in self._order]
 
     def names(self):
         if not self.lines:
@@ -272,7 +276,7 @@ class DynamicLines(Load):
     def channel_shapes(self):
         if not self.lines:
             return {}
-        n = len(self.lines) + (len(self._qs.lines) if self._qs is not None else 0)
+        n = len(self._order)
         return {"fairlead_tension": (n,), "anchor_tension": (n,), "fairlead_position": (n, 3)}
 
     def _anchor_tension(self, i):
@@ -284,36 +288,24 @@ class DynamicLines(Load):
     def record(self, asm):
         if not self.lines:
             return {}
-        ft, at, fp = [], [], []
-        for _, (kind, ref) in self._all(asm):
-            if kind == "qs":
-                ft.append(ref["solution"].fairlead_tension)
-                at.append(ref["solution"].anchor_tension)
-                fp.append(ref["x0"])
-            else:
-                ln = self.lines[ref]
-                ft.append(float(np.linalg.norm(ln["force"])))
-                at.append(self._anchor_tension(ref))
-                fp.append(ln["x0"])
-        return {"fairlead_tension": ft, "anchor_tension": at, "fairlead_position": fp}
+        qs = self._qs_hooks["record"](asm) if self._qs_hooks else {}
+        mine = {"fairlead_tension": [float(np.linalg.norm(ln["force"])) for ln in self.lines],
+                "anchor_tension": [self._anchor_tension(i) for i in range(len(self.lines))],
+                "fairlead_position": [ln["x0"] for ln in self.lines]}
+        return {k: self._merged(list(qs.get(k, ())), v) for k, v in mine.items()}
 
     def shapes(self, asm):
         if not self.lines:
             return {}
-        out = []
-        for _, (kind, ref) in self._all(asm):
-            if kind == "qs":
-                out.append(np.array(ref["solution"].nodes))
-            elif self.engine is not None and self.engine.time > 0.0:
-                out.append(self.engine.line_nodes(ref))
-            else:
-                out.append(np.array(self.lines[ref]["solution"].nodes))
-        return {"line_shapes": out}
+        qs = self._qs_hooks["shapes"](asm).get("line_shapes", ()) if self._qs_hooks else ()
+        mine = [self.engine.line_nodes(i) if self.engine is not None and self.engine.time > 0.0
+                else np.array(ln["solution"].nodes) for i, ln in enumerate(self.lines)]
+        return {"line_shapes": self._merged(list(qs), mine)}
 
     def summary(self):
         if not self.lines:
             return {}
-        qs = self._qs.line_seconds if self._qs is not None else 0.0
+        qs = self._qs_hooks["summary"]().get("line_solve_seconds", 0.0) if self._qs_hooks else 0.0
         return {"line_solve_seconds": qs + self.line_seconds + self.moordyn_seconds}
 
     def problems(self, asm, t):

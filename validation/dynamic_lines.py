@@ -24,6 +24,13 @@ Kim FEM (:class:`mooring.CatenaryLine`) at the same fairlead positions as the qu
    the step changes the fairlead tension history by less than 1 % of its peak, RMS
    (:data:`COUPLING_TOLERANCE`). The 1200-ton crane is moored on linear springs (massless: there is
    no line dynamics to model), so it has no dynamic form.
+
+What it found (full form): surge and sway periods 1.6 % and 1.4 % longer with dynamic lines, yaw
+4.4 % longer, outside the 2 % check, and converged in the coupling step (5.4218 s at dt = 0.01 s,
+5.4245 s at 0.005 s): the lines' own inertia (each 9.55 m line carries 3.3 kg with its added mass;
+the quasi-static model has none) adds about 1-2 kg of effective mass per fairlead, which weighs
+more in yaw, where the fairleads sit at 1.125 m on a barge of 0.56 m yaw radius of gyration, than
+in surge. The check is kept at 2 % (the issue's), so the full form reads "checks failed" on yaw.
 """
 from __future__ import annotations
 
@@ -352,7 +359,8 @@ def tables(result: Result) -> list[Table]:
         Table("Coupled free decay of the 2000-ton crane", ("DOF", "T qs (s)", "T dyn (s)", "difference (%)",
                                                            "zeta qs", "zeta dyn", "added by lines", "wall qs (s)",
                                                            "wall dyn (s)"), dec,
-              f"Periods within {PERIOD_TOLERANCE:.0%}; coupling step halved: tension history changes by "
+              f"Periods within {PERIOD_TOLERANCE:.0%} (a longer dynamic period is the lines' inertia, absent from "
+              f"the quasi-static model); zeta from the log decrement; coupling step halved: tension history changes by "
               f"{100 * result.coupling_difference:.3g} % RMS of its peak (limit {COUPLING_TOLERANCE:.0%})."),
     ]
 
