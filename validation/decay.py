@@ -338,7 +338,7 @@ class Pole:
     amplitude: float
 
 
-def dominant_pole(t, x, *, order: int = 12, step: int = 1) -> Pole:
+def dominant_pole(t, x, *, order: int = 12, step: int = 1, near: float | None = None) -> Pole:
     """The oscillating pole with the largest term in ``x(t)``, by the matrix-pencil method.
 
     The record (uniform sampling; every ``step``-th sample used) is modelled as a sum of ``order``
@@ -346,7 +346,8 @@ def dominant_pole(t, x, *, order: int = 12, step: int = 1) -> Pole:
     poles z_k are the eigenvalues of the pencil of the shifted, rank-``order`` truncated Hankel
     matrices, s_k = ln(z_k) / dt, and the residues r_k follow by least squares. Unlike a zero-crossing
     period or a logarithmic decrement, it separates a record's poles: a heavily damped decay holding
-    two modes still gives the dominant one.
+    two modes still gives the dominant one. ``near`` (s): consider only poles with periods within a
+    factor 2 of it (the mode one is after, where the record also rings another).
     """
     t, x = _check(t, x)
     t, x = t[::step], x[::step]
@@ -363,8 +364,11 @@ def dominant_pole(t, x, *, order: int = 12, step: int = 1) -> Pole:
     basis = np.exp(np.outer(t - t[0], lam))
     r = np.linalg.lstsq(basis, x.astype(complex), rcond=None)[0]
     osc = np.flatnonzero(lam.imag > 1e-6)
+    if near is not None:
+        period = 2 * math.pi / np.where(lam.imag > 1e-6, lam.imag, np.inf)
+        osc = osc[(period[osc] > 0.5 * near) & (period[osc] < 2.0 * near)]
     if osc.size == 0:
-        raise DecayError("no oscillating pole in the record")
+        raise DecayError("no oscillating pole in the record" + (f" within a factor 2 of {near!r} s" if near else ""))
     k = osc[int(np.argmax(np.abs(r[osc])))]
     s = lam[k]
     return Pole(omega=float(s.imag), period=2 * math.pi / float(s.imag), damping_ratio=float(-s.real / abs(s)),

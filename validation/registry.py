@@ -52,6 +52,7 @@ STUDIES: tuple[Study, ...] = (
     Study("systems", "validation.systems"),
     Study("hydrodynamics", "validation.hydrodynamics"),
     Study("free_decay", "validation.free_decay"),
+    Study("free_decay_bem", "validation.free_decay_bem"),
     Study("dynamic_lines", "validation.dynamic_lines"),
     Study("uprighting", "validation.uprighting"),
 )
