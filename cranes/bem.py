@@ -43,7 +43,8 @@ from .hydrostatics import ImmersedGeometry
 
 __all__ = ["BemBody", "BemInput", "HydroCoefficients", "hull_mesh", "floating_body", "mesh_immersed_geometry",
            "capytaine_hydrostatics", "solve", "coefficients", "save_database", "load_database",
-           "cached_database", "wavenumber", "default_omegas", "default_headings", "DATABASE_VERSION", "DOFS", "MIN_KH"]
+           "cached_database", "wavenumber", "default_omegas", "default_headings", "DATABASE_VERSION", "DOFS", "MIN_KH",
+           "kochin_theta", "solve_kochin", "far_field_drift", "cylinder_kochin"]
 
 LOG = logging.getLogger(__name__)
 DATABASE_VERSION = 1
@@ -486,4 +487,82 @@ def cached_database(spec: BemInput, cache_dir, *, progress: Callable | None = No
         LOG.warning("BEM cache file %s has another input hash; solving again", path)
     ds = solve(spec, progress=progress)
     save_database(ds, path)
+    return ds
+
+
+# ---------------------------------------------------------------------------------- mean wave drift (issue 10)
+
+def kochin_theta(n: int = 72) -> np.ndarray:
+    """The far-field angles of :func:`solve_kochin`: a step of 2 pi / n from -step to 2 pi + step (Capytaine's
+    far-field drift integrates over [0, 2 pi] and needs every wave direction strictly inside the range)."""
+    d = 2.0 * math.pi / int(n)
+    return d * np.arange(-1, int(n) + 2)
+
+
+def solve_kochin(spec: BemInput, *, n_theta: int = 72, fixed: bool = False) -> xr.Dataset:
+    """Radiation and diffraction of a single body with its Kochin functions (Capytaine's ``fill_dataset``
+    with a ``theta`` coordinate): the input of :func:`far_field_drift`. ``fixed``: diffraction only
+    (a body held fixed)."""
+    if not isinstance(spec, BemInput) or len(spec.bodies) != 1:
+        raise CraneInputError(f"solve_kochin needs a BemInput with one body, got {spec!r}")
+    with _quiet_capytaine():
+        body = floating_body(spec.bodies[0])
+        coords = {"omega": list(spec.omegas), "wave_direction": list(spec.headings), "theta": kochin_theta(n_theta),
+                  "water_depth": [spec.water_depth], "rho": [spec.water_density], "g": [spec.gravity]}
+        if not fixed:
+            coords["radiating_dof"] = list(body.dofs)
+        ds = cpt.BEMSolver().fill_dataset(xr.Dataset(coords=coords), body, hydrostatics=False,
+                                          progress_bar=False)
+    for k in ("water_depth", "rho", "g"):
+        if k in ds.dims:
+            ds = ds.squeeze(k)
+    ds.attrs.update({"input_hash": spec.key(), "inputs": json.dumps(spec.describe(), sort_keys=True),
+                     "water_depth": spec.water_depth, "water_density": spec.water_density, "gravity": spec.gravity})
+    return ds
+
+
+def far_field_drift(ds: xr.Dataset, motion=None) -> np.ndarray:
+    """Mean drift (n_omega, n_heading, 3): surge, sway force (N) and yaw moment (N m) per square metre of wave
+    amplitude, by Maruo's far-field momentum balance (Capytaine's ``far_field_mean_drift_force``) from the
+    Kochin functions of :func:`solve_kochin`, with the body's complex motions ``motion`` (n_omega, n_heading, 6)
+    per metre of amplitude about the rotation centre (None: a fixed body)."""
+    from capytaine.post_pro import far_field_mean_drift_force
+
+    n_w, n_b = ds.sizes["omega"], ds.sizes["wave_direction"]
+    dofs = list(ds["radiating_dof"].values) if "radiating_dof" in ds.coords else list(DOFS)
+    xi = np.zeros((n_w, n_b, len(dofs)), dtype=complex) if motion is None else np.asarray(motion, dtype=complex)
+    if xi.shape != (n_w, n_b, len(dofs)):
+        raise CraneInputError(f"motion must have shape {(n_w, n_b, len(dofs))}, got {xi.shape}")
+    work = ds
+    if "kochin_radiation" not in ds:         # a fixed body: no radiation, zero radiated Kochin functions
+        work = ds.assign(kochin_radiation=xr.zeros_like(ds["kochin_diffraction"].isel(wave_direction=0, drop=True))
+                         .expand_dims(radiating_dof=dofs))
+    X = xr.DataArray(xi, dims=("omega", "wave_direction", "radiating_dof"),
+                     coords={"omega": ds["omega"].values, "wave_direction": ds["wave_direction"].values,
+                             "radiating_dof": dofs})
+    out = far_field_mean_drift_force(X, work)
+    diag = [np.real(np.diagonal(out[f"drift_force_{c}"].values, axis1=1, axis2=2)) for c in ("surge", "sway", "yaw")]
+    return np.stack(diag, axis=-1)
+
+
+def cylinder_kochin(radius: float, draft: float, omegas, *, water_depth: float = math.inf, water_density=1000.0,
+                    gravity=9.81, resolution=(4, 40, 30), n_theta: int = 72) -> xr.Dataset:
+    """Diffraction of a FIXED truncated vertical circular cylinder (Capytaine's ``mesh_vertical_cylinder``,
+    ``resolution`` = (ends, around, along)) in waves along +x, with its Kochin functions: the drift
+    reference case (:func:`far_field_drift` with no motion; a deep draft approximates Havelock's
+    bottom-mounted cylinder)."""
+    r = check_number("radius", radius, positive=True)
+    t = check_number("draft", draft, positive=True)
+    w = [check_number("omegas", x, positive=True) for x in np.atleast_1d(omegas)]
+    with _quiet_capytaine():
+        mesh = cpt.mesh_vertical_cylinder(length=t + r, radius=r, center=(0.0, 0.0, -(t + r) / 2 + r),
+                                          resolution=tuple(int(n) for n in resolution)).immersed_part()
+        body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=(0.0, 0.0, 0.0)),
+                                center_of_mass=(0.0, 0.0, -t / 2), name="cylinder")
+        coords = {"omega": w, "wave_direction": [0.0], "theta": kochin_theta(n_theta), "water_depth": [water_depth],
+                  "rho": [water_density], "g": [gravity]}
+        ds = cpt.BEMSolver().fill_dataset(xr.Dataset(coords=coords), body, hydrostatics=False, progress_bar=False)
+    for k in ("water_depth", "rho", "g"):
+        if k in ds.dims:
+            ds = ds.squeeze(k)
     return ds
