@@ -33,7 +33,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 from exudyn.rigidBodyUtilities import HomogeneousTransformation, RigidBodyInertia, RotationMatrix2EulerParameters
 
-from . import hydro, sanity
+from . import _symbolic, hydro, sanity
 from .errors import CraneInputError, check_number
 from .kinematics import euler_parameter_rotation, roll_pitch_yaw, rot_x, rot_y, rot_z, rotation_vector
 from .scenario import Scenario
@@ -42,6 +42,10 @@ __all__ = ["Assembly", "Body", "BargeInfo", "NODE_TYPE", "CURRENT", "simulation_
 
 CURRENT = exu.ConfigurationType.Current
 INITIAL = exu.ConfigurationType.Initial
+
+SYMBOLIC_SCHEDULES = True
+"""The members' joint offsets as Exudyn symbolic (C++) user functions where Exudyn has them
+(cranes._symbolic); False: Python user functions (the same values)."""
 
 NODE_TYPE = exu.NodeType.RotationEulerParameters
 """Rigid-body nodes with Euler parameters. DESIGN.md suggests Lie-group rotation-vector nodes, but
@@ -230,6 +234,10 @@ class Assembly:
                                 axis=h.tolist(), useGlobalFrame=True, show=False)
 
     def _offset_function(self, schedule, th0):
+        if SYMBOLIC_SCHEDULES and _symbolic.available():
+            # evaluated in C++ by Exudyn (cranes._symbolic; issue 13): same formula, no Python call per
+            # Newton iteration
+            return _symbolic.joint_offset(self, schedule, th0, "ObjectJointGeneric")
         cache = [None, None]          # Newton evaluates the offset many times per step at the same t
 
         def offset(mbs, t, item, params):

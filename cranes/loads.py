@@ -16,6 +16,10 @@ Each step of a run
     repeated, so it must be idempotent); :meth:`Load.update` after each accepted step with the
     bodies' state in the system (re-linearise for the next step); :meth:`Load.refresh` only when a
     record is due (outputs that the dynamics do not need).
+    Optional: a provider whose ``prepare`` reads only the current state and its time argument sets the
+    class attribute ``prepare_after_step = True``; the time loop then calls it at the end of each
+    accepted step (after ``update``, ``refresh`` and the record) with the next step's end time, and
+    without a pre-step callback when no provider needs one (one Python callback per step).
 Statics and linearisation
     :meth:`Load.statics_begin` / :meth:`Load.statics_iteration` / :meth:`Load.statics_end` around
     and inside the outer equilibrium iterations (default iteration: ``prepare(0)``, ``update(0)``,
@@ -39,6 +43,9 @@ __all__ = ["Load"]
 
 class Load:
     """Base class of the load providers (see the module docstring); every hook defaults to nothing."""
+
+    prepare_after_step = False
+    """True: :meth:`prepare` may run at the end of the previous accepted step (see the module docstring)."""
 
     def add(self, asm) -> None:
         """Add this load's Exudyn items to ``asm.mbs`` (build time, before ``asm.assemble()``)."""

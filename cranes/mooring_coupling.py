@@ -13,13 +13,16 @@ from __future__ import annotations
 
 import math
 import time as _time
+import warnings
 
 import numpy as np
 import exudyn.itemInterface as eii
 
 import mooring
+import mooring.types
+from mooring import _batch
 
-from . import sanity
+from . import _coupling_jit as _jit, sanity
 from .loads import Load
 
 __all__ = ["MooringCoupling"]
@@ -51,9 +54,11 @@ class MooringCoupling(Load):
     ``line_seconds``: wall time spent in line solves since the last :meth:`start`, s.
     """
 
-    def __init__(self):
+    def __init__(self, relinearisation_distance: float = 0.0):
         self.lines: list[dict] = []
         self.line_seconds = 0.0
+        self.solves = 0
+        self.relinearisation_distance = relinearisation_distance
 
     # ------------------------------------------------------------------ build
     def add(self, asm):
@@ -118,63 +123,181 @@ class MooringCoupling(Load):
         return np.array(system.body_stiffness().matrix)
 
     # ------------------------------------------------------------------ per step
-    def _fairleads(self, asm, lines):
-        """(line entry, current global fairlead position) for each of ``lines``; one pose per body."""
-        q = asm.mbs.systemData.GetODE2Coordinates()
-        poses = {}
-        for ln in lines:
-            if ln["body"] not in poses:
-                poses[ln["body"]] = asm.pose(ln["body"], q)
-            p, R = poses[ln["body"]]
-            yield ln, p + R @ ln["local"]
+    def setup(self, asm, loads):
+        """Pack the lines for the per-step work (after assembly: the bodies' coordinate indices)."""
+        cat = [k for k, ln in enumerate(self.lines) if not ln["native"]]
+        spr = [k for k, ln in enumerate(self.lines) if ln["native"]]
+        self._cat, self._spr = cat, spr
+
+        def bodies(ks):
+            return (np.array([asm.q_start[self.lines[k]["body"]] for k in ks], dtype=np.int64),
+                    np.array([asm.q_ref[self.lines[k]["body"]] for k in ks], dtype=float).reshape(-1, 7),
+                    np.array([self.lines[k]["local"] for k in ks], dtype=float).reshape(-1, 3))
+        self._cat_bodies, self._spr_bodies = bodies(cat), bodies(spr)
+        self._cat_lines = [(self.lines[k], self.lines[k]["spec"].line) for k in cat]
+        n = len(cat)
+        self._batched = np.array([_batch.batchable(self.lines[k]["spec"].line) for k in cat], dtype=np.bool_)
+        self._all_batched = bool(self._batched.all())
+        self._batch = _batch.LineBatch([self.lines[k]["spec"].line for k, b in zip(cat, self._batched) if b])
+        self._bidx = (np.cumsum(self._batched) - 1).tolist()     # batch row of each catenary line
+        self._anchors = np.array([self.lines[k]["anchor"] for k in cat], dtype=float).reshape(-1, 3)
+        self._p_nominal = np.array([self.lines[k]["p_nominal"] for k in cat], dtype=float).reshape(-1, 3)
+        self._xc = np.zeros((n, 3))                              # catenary fairleads now
+        self._x_lin = np.full((n, 3), np.nan)                    # ... at each line's last solve
+        # the catenary lines' forces and tangents: the batch's own arrays when every line is batched
+        self._F = self._batch.fairlead_force if self._all_batched else np.zeros((n, 3))
+        self._K = self._batch.stiffness if self._all_batched else np.zeros((n, 3, 3))
+        self._S6, self._off6 = np.zeros((n, 6, 6)), np.zeros((n, 6))
+        self._residual = np.zeros(n, dtype=np.bool_)
+        self._mask = np.ones(n, dtype=np.bool_)
+        self._solved = np.ones(n, dtype=np.bool_)
+        self._sol_cache = {}
+        self._xs = np.zeros((len(spr), 3))
+        self._spr_anchor = np.array([self.lines[k]["anchor"] for k in spr], dtype=float).reshape(-1, 3)
+        self._spr_l0 = np.array([self.lines[k]["spec"].line.unstretched_length for k in spr], dtype=float)
+        self._spr_k = np.array([self.lines[k]["spec"].line.stiffness for k in spr], dtype=float)
+        self._spr_t = np.zeros(len(spr))
+        self._spr_f = np.zeros((len(spr), 3))
+        self._spr_active = np.ones(len(spr), dtype=np.bool_)
+        self._x_rec = np.zeros((len(self.lines), 3))
 
     def start(self, asm):
         for ln in self.lines:
             ln["solution"] = None
+        self._batch.forget()
+        self._x_lin[:] = np.nan
+        self._sol_cache = {}
         self.line_seconds = 0.0
+        self.solves = 0
+
+    def _solve_lines(self, asm, mask):
+        """Solve the catenary lines where ``mask`` at the fairleads in self._xc; set their connectors."""
+        t0 = _time.perf_counter()
+        x, batch = self._xc, self._batch
+        if self._all_batched:
+            fallbacks = batch.solve(self._anchors, x, mask)
+            strained = fallbacks or batch.strained.any()
+        else:
+            fallbacks = strained = True
+            if batch.lines:
+                batch.solve(self._anchors[self._batched], x[self._batched], mask[self._batched])
+        if fallbacks or strained:
+            for j, k in enumerate(self._cat):
+                if not mask[j]:
+                    continue
+                ln = self.lines[k]
+                b = self._bidx[j] if self._batched[j] else -1
+                if b < 0 or batch.status[b] != _batch.OK:
+                    prev = ln["solution"] if b < 0 else (batch.solution(b) if batch.has_state(b) else None)
+                    sol = ln["spec"].line.solve(ln["anchor"], x[j], initial=prev)
+                    if b >= 0:
+                        batch.store(b, sol)
+                    else:
+                        ln["solution"] = sol
+                elif batch.strained[b]:
+                    self._strain_warning(ln, batch.solution(b))
+                if not self._all_batched:
+                    sol = batch.solution(b) if b >= 0 else ln["solution"]
+                    self._F[j], self._K[j] = sol.fairlead_force, sol.stiffness
+        self.solves += int(np.count_nonzero(mask))
+        self.line_seconds += _time.perf_counter() - t0
+        self._x_lin[mask] = x[mask]
+        _jit.connectors(self._K, self._F, x, self._p_nominal, mask, self._S6, self._off6, self._residual)
+        mbs = asm.mbs
+        for j, k in enumerate(self._cat):
+            if not mask[j]:
+                continue
+            ln = self.lines[k]
+            mbs.SetObjectParameter(ln["obj"], "stiffness", self._S6[j].tolist())
+            mbs.SetObjectParameter(ln["obj"], "offset", self._off6[j].tolist())
+            residual = bool(self._residual[j])
+            if residual or ln["residual_load"]:         # slack line: no usable tangent, its force as a load
+                mbs.SetLoadParameter(ln["load"], "loadVector", self._F[j].tolist() if residual else [0.0, 0.0, 0.0])
+                ln["residual_load"] = residual
+        self._sol_cache = {}
+
+    @staticmethod
+    def _strain_warning(ln, sol):
+        line = ln["spec"].line
+        t_max = float(np.max(sol.tensions))
+        warnings.warn(f"line strained {t_max / line.line_type.ea:.1%} (largest tension {t_max:.4g} N, EA "
+                      f"{line.line_type.ea:.4g} N), beyond {mooring.types.STRAIN_WARNING:.0%}", mooring.MooringWarning,
+                      stacklevel=4)
+
+    def _spring_forces(self, q):
+        """The spring lines' fairleads, lengths and forces at the coordinates q."""
+        _jit.fairleads(q, *self._spr_bodies, self._xs)
+        _jit.springs(self._xs, self._spr_anchor, self._spr_l0, self._spr_k, self._spr_t, self._spr_f,
+                     self._spr_active)
 
     def update(self, asm, t=0.0):
-        """Solve every catenary line at its current fairlead; set the linearised force F0 + K (x - x0).
+        """Solve the catenary lines at their current fairleads (all in one compiled call); set each one's
+        linearised force F0 + K (x - x0). During a run, a line whose fairlead has moved at most
+        ``relinearisation_distance`` (m) since its last solve keeps its linearisation (0: every line at
+        every step; a record re-solves every line, see :meth:`refresh`).
 
         Spring lines are Exudyn connectors: here they are only switched off while slack.
         """
-        mbs = asm.mbs
-        for ln, x0 in self._fairleads(asm, self.lines):
-            if ln["native"]:
-                d = x0 - ln["anchor"]
-                active = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) > ln["spec"].line.unstretched_length
+        q = asm.mbs.systemData.GetODE2Coordinates()
+        if self._spr:
+            self._spring_forces(q)
+            for i, active in enumerate(self._spr_active.tolist()):
+                ln = self.lines[self._spr[i]]
                 if active != ln["active"]:
-                    mbs.SetObjectParameter(ln["obj"], "activeConnector", active)
+                    asm.mbs.SetObjectParameter(ln["obj"], "activeConnector", active)
                     ln["active"] = active
-                continue
-            t0 = _time.perf_counter()
-            sol = ln["spec"].line.solve(ln["anchor"], x0, initial=ln["solution"])
-            self.line_seconds += _time.perf_counter() - t0
-            ln["solution"], ln["x0"] = sol, x0
-            stiffness, offset = ln["stiffness"], ln["offset"]
-            np.negative(sol.stiffness, out=stiffness[:3, :3])  # the connector's stiffness S = -K
-            shift = _solve3(stiffness[:3, :3], sol.fairlead_force)
-            np.subtract(x0, ln["p_nominal"], out=offset[:3])
-            residual = None
-            if shift is not None:
-                offset[:3] += shift                            # -S (x - x0 - S^-1 F0) = F0 + K (x - x0)
-            else:                       # slack line: no usable tangent; apply its (small) force as a load
-                residual = sol.fairlead_force
-            mbs.SetObjectParameter(ln["obj"], "stiffness", stiffness)
-            mbs.SetObjectParameter(ln["obj"], "offset", offset)
-            if residual is not None or ln["residual_load"]:
-                mbs.SetLoadParameter(ln["load"], "loadVector",
-                                     (residual if residual is not None else np.zeros(3)).tolist())
-                ln["residual_load"] = residual is not None
+        if not self._cat:
+            return
+        if not all(ln["spec"].line is obj for ln, obj in self._cat_lines):
+            self.setup(asm, ())            # a line model was replaced (tests do): pack the lines again
+        tol = 0.0 if asm.static else self.relinearisation_distance
+        mask = self._mask
+        n_due = _jit.due(q, *self._cat_bodies, self._xc, self._x_lin, tol, mask)
+        self._solved = mask.copy() if n_due < mask.shape[0] else self._all_solved()
+        if n_due:
+            self._solve_lines(asm, mask)
+
+    def _all_solved(self):
+        return np.ones(len(self._cat), dtype=np.bool_)
 
     def refresh(self, asm):
-        """Solutions of the spring lines at the current fairleads (for records; their force is Exudyn's)."""
-        if not self._springs:
-            return
-        t0 = _time.perf_counter()
-        for ln, x0 in self._fairleads(asm, [ln for ln in self.lines if ln["native"]]):
-            ln["solution"], ln["x0"] = ln["spec"].line.solve(ln["anchor"], x0), x0
-        self.line_seconds += _time.perf_counter() - t0
+        """A record is due: solve the lines that kept their linearisation at this step (exact tensions in
+        every record), and the spring lines' forces at the current fairleads."""
+        q = asm.mbs.systemData.GetODE2Coordinates()
+        if self._cat:
+            if not self._solved.all():
+                _jit.fairleads(q, *self._cat_bodies, self._xc)
+                mask = ~self._solved
+                self._solved = self._all_solved()
+                self._solve_lines(asm, mask)
+            self._x_rec[self._cat] = self._xc
+        if self._spr:
+            self._spring_forces(q)
+            self._x_rec[self._spr] = self._xs
+        for k, ln in enumerate(self.lines):
+            ln["x0"] = self._x_rec[k]
+        self._sol_cache = {}
+
+    def solution(self, k):
+        """Line k's solution at the last refresh (a LineSolution; built on demand)."""
+        sol = self._sol_cache.get(k)
+        if sol is None:
+            ln = self.lines[k]
+            if "x0" not in ln:
+                return None
+            if ln["native"]:
+                sol = ln["spec"].line.solve(ln["anchor"], self._x_rec[k])
+            else:
+                j = self._cat.index(k)
+                b = self._bidx[j]
+                if not self._batched[j]:
+                    sol = ln["solution"]
+                elif self._batch.states[self._batch.st_off[b]] < 0.0:
+                    return None
+                else:
+                    sol = self._batch.solution(b)
+            self._sol_cache[k] = sol
+        return sol
 
     # ------------------------------------------------------------------ outputs
     def names(self):
@@ -185,13 +308,27 @@ class MooringCoupling(Load):
         return {"fairlead_tension": (n,), "anchor_tension": (n,), "fairlead_position": (n, 3)}
 
     def record(self, asm):
-        sols = [ln["solution"] for ln in self.lines]
-        return {"fairlead_tension": [s.fairlead_tension for s in sols],
-                "anchor_tension": [s.anchor_tension for s in sols],
-                "fairlead_position": [ln["x0"] for ln in self.lines]}
+        n = len(self.lines)
+        fair, anch = np.empty(n), np.empty(n)
+        if self._cat:
+            F = self._F
+            fair[self._cat] = np.sqrt(np.einsum("ij,ij->i", F, F))
+            A = self._anchor_forces()
+            anch[self._cat] = np.sqrt(np.einsum("ij,ij->i", A, A))
+        if self._spr:
+            fair[self._spr] = anch[self._spr] = self._spr_t
+        return {"fairlead_tension": fair, "anchor_tension": anch, "fairlead_position": self._x_rec.copy()}
+
+    def _anchor_forces(self):
+        if self._all_batched:
+            return self._batch.anchor_force
+        A = np.empty((len(self._cat), 3))
+        for j, k in enumerate(self._cat):
+            A[j] = self._batch.anchor_force[self._bidx[j]] if self._batched[j] else self.lines[k]["solution"].anchor_force
+        return A
 
     def shapes(self, asm):
-        return {"line_shapes": [np.array(ln["solution"].nodes) for ln in self.lines]}
+        return {"line_shapes": [np.array(self.solution(k).nodes) for k in range(len(self.lines))]}
 
     def summary(self):
         return {"line_solve_seconds": self.line_seconds}
@@ -208,7 +345,7 @@ class MooringCoupling(Load):
             p, R = asm.pose(info.body)
             o = p + R @ info.o_local
             lines = self._barge_lines(asm, bi)
-            sols = [(ln, ln["solution"]) for ln in lines if ln["solution"] is not None]
+            sols = [(ln, s) for ln, s in ((ln, self.solution(self.lines.index(ln))) for ln in lines) if s is not None]
             K, F = sanity.horizontal_stiffness((-Rh.T @ s.stiffness @ Rh, Rh.T @ s.fairlead_force, Rh.T @ (ln["x0"] - o))
                                                for ln, s in sols)
             out += sanity.restoring_problems(barge.name, K, F, len(lines),
@@ -218,11 +355,11 @@ class MooringCoupling(Load):
 
     def _anchor_problems(self):
         out = []
-        for ln in self.lines:
+        for k, ln in enumerate(self.lines):
             seabed = getattr(ln["spec"].line, "seabed", False)
             if seabed is False:                                # a spring line: no seabed to lie on
                 continue
-            nodes = getattr(ln["solution"], "nodes", None)
+            nodes = getattr(self.solution(k), "nodes", None)
             out += sanity.anchor_problems(ln["spec"].name, float(ln["anchor"][2]), None if seabed is None else
                                           seabed.depth, None if nodes is None else float(np.min(nodes[:, 2])))
         return out

@@ -16,15 +16,21 @@ from pathlib import Path
 import numpy as np
 import exudyn as exu
 
-from . import sanity
+from . import _symbolic, sanity
 from .assembly import CURRENT, simulation_settings
 from .checkpoint import CheckpointWriter, StopSignals, signal_name
+from .kinematics import euler_parameter_rotation
 from .errors import (CraneInputError, CraneWarning, SimulationError, SimulationInterrupted, check_number, step_count,
                      step_mismatch)
 from .loads import Load
 from .results import Results
 
-__all__ = ["simulate"]
+__all__ = ["simulate", "CHECK_INTERVAL"]
+
+CHECK_INTERVAL = 0.1
+"""Model seconds between the sanity checks of a run (waterline, the loads' ``problems``), made at the
+records: at every record when records are this far apart or more (the default), else at the first
+record after each interval (a record every step would otherwise pay ~50 us per step for them)."""
 
 
 class _Recorder:
@@ -32,7 +38,7 @@ class _Recorder:
 
     def __init__(self, asm, loads):
         self.asm, self.loads = asm, loads
-        self.t, self.p, self.R = [], [], []
+        self.t, self.q = [], []
         self.values = defaultdict(list)
         self.shape_t, self.shapes = [], defaultdict(list)
         self.names, self.tails = {}, {}
@@ -42,9 +48,8 @@ class _Recorder:
 
     def record(self, t):
         self.t.append(t)
-        p, R = self.asm.raw_poses()
-        self.p.append(p)
-        self.R.append(R)
+        # the raw coordinates (GetODE2Coordinates returns a new array); poses are made in bulk at the end
+        self.q.append(self.asm.mbs.systemData.GetODE2Coordinates())
         for prov in self.loads:
             for key, value in prov.record(self.asm).items():
                 self.values[key].append(value)
@@ -57,8 +62,11 @@ class _Recorder:
 
     def results(self, wall_seconds, checkpoint_seconds):
         asm, n = self.asm, len(self.t)
-        motion = (np.transpose(asm.motions_from(np.array(self.p), np.array(self.R)), (1, 0, 2))
-                  if n else np.zeros((len(asm.bodies), 0, 6)))
+        if n:
+            q = asm.q_ref + np.array(self.q)[:, asm.q_index]        # as Assembly.raw_poses, all records at once
+            motion = np.transpose(asm.motions_from(q[..., :3], euler_parameter_rotation(q[..., 3:])), (1, 0, 2))
+        else:
+            motion = np.zeros((len(asm.bodies), 0, 6))
         channels = {key: np.moveaxis(np.array(self.values[key]).reshape(n, *tail), 0, 1)
                     for key, tail in self.tails.items()}
         shapes = {}
@@ -115,14 +123,18 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
     for p in loads:
         p.start(asm)
     asm.static = False
+    _symbolic.set_dynamic(asm, True)
     for p in loads:
         p.prepare(asm, 0.0)
     recorder = _Recorder(asm, loads)
-    # the hot path calls only the hooks a provider overrides (a no-op call per step and provider adds up)
-    preparers = _overriding(loads, "prepare")
+    # the hot path calls only the hooks a provider overrides (a no-op call per step and provider adds up);
+    # a provider with ``prepare_after_step`` is prepared for the next step at the end of the accepted one
+    # (one Python callback per step instead of two; see cranes.loads)
+    preparers = [p for p in _overriding(loads, "prepare") if not getattr(p, "prepare_after_step", False)]
+    after_preparers = [p for p in _overriding(loads, "prepare") if getattr(p, "prepare_after_step", False)]
     updaters = _overriding(loads, "update")
     refreshers = _overriding(loads, "refresh")
-    state = dict(next_record=0.0, next_shape=0.0, next_progress=0.0, last_post=0.0, wall0=_time.perf_counter(),
+    state = dict(next_record=0.0, next_shape=0.0, next_check=0.0, next_progress=0.0, last_post=0.0, wall0=_time.perf_counter(),
                  failure=None, interrupted=None, warned=set())
     writer = CheckpointWriter(checkpoint, first=min(2.0, checkpoint_interval), interval=checkpoint_interval)
     stop = StopSignals()
@@ -151,7 +163,9 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
                 p.refresh(asm)
         if due_record:
             recorder.record(t)
-            check(t)
+            if t + 0.5 * dt >= state["next_check"]:
+                check(t)
+                state["next_check"] = t + CHECK_INTERVAL
             state["next_record"] = (math.floor((t + 0.5 * dt) / rec) + 1) * rec if rec > 0 else t
         if due_shape:
             recorder.record_shapes(t)
@@ -159,16 +173,18 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
         if writer.due():
             writer.write(collect)
 
-    def prestep(mbs_, t):
-        # t is the time at the END of the step being solved; time-dependent inputs follow it
-        for p in preparers:
-            p.prepare(asm, t)
+    def show_progress(t):
         if progress and t >= state["next_progress"]:
             wall = _time.perf_counter() - state["wall0"]
             line = f"{scenario.name}: t = {t:8.2f} / {t_end:.2f} s, wall {wall:7.1f} s"
             sys.stderr.write(f"\r{line}" if tty else f"{line}\n")
             sys.stderr.flush()
             state["next_progress"] = t + max(t_end / (100.0 if tty else 10.0), dt)
+
+    def prestep(mbs_, t):
+        # t is the time at the END of the step being solved; time-dependent inputs follow it
+        for p in preparers:
+            p.prepare(asm, t)
         return True
 
     def poststep(mbs_, t):
@@ -189,6 +205,13 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
             raise
         state["last_post"] = t
         record(t)
+        try:
+            for p in after_preparers:           # the next step's inputs, at its end time
+                p.prepare(asm, t + dt)
+        except Exception as exc:
+            state["failure"] = (t + dt, exc)
+            raise
+        show_progress(t + dt)
         return stop.received is None            # False stops the solver after this step (Ctrl-C, SIGTERM)
 
     ss = simulation_settings()
@@ -202,7 +225,11 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
         p.update(asm, 0.0)
         p.refresh(asm)
     record(0.0)
-    mbs.SetPreStepUserFunction(prestep)
+    for p in after_preparers:
+        p.prepare(asm, dt)
+    show_progress(dt)
+    if preparers:
+        mbs.SetPreStepUserFunction(prestep)
     mbs.SetPostStepUserFunction(poststep)
 
     def failed(cause):
@@ -233,9 +260,11 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
                 cause = state["failure"][1] if state["failure"] else exc
                 raise failed(f"{type(cause).__name__}: {cause}") from exc
         finally:
-            mbs.SetPreStepUserFunction(0)
+            if preparers:
+                mbs.SetPreStepUserFunction(0)
             mbs.SetPostStepUserFunction(0)
             asm.static = True
+            _symbolic.set_dynamic(asm, False)
         if tty:
             sys.stderr.write("\n")
         if state["interrupted"] is not None or stop.received is not None:

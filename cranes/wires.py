@@ -14,18 +14,11 @@ import math
 import numpy as np
 import exudyn.itemInterface as eii
 
+from . import _coupling_jit as _jit
 from .errors import SimulationError
-from .kinematics import euler_parameter_angular_velocity
 from .loads import Load
 
 __all__ = ["Wires"]
-
-
-def _cross(a, b):
-    """a x b for 3-vectors (np.cross costs ~10 us)."""
-    a0, a1, a2 = a.tolist()
-    b0, b1, b2 = b.tolist()
-    return np.array((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0))
 
 
 class Wires(Load):
@@ -55,6 +48,17 @@ class Wires(Load):
             self.wires.append(dict(spec=w, obj=conn, l0=l0, active=True, ends=(mbody, tuple(tip_local), asm.tower,
                                                                             tuple(hook_local))))
 
+    prepare_after_step = True        # prepare(t) reads only the state and t (cranes.loads.Load)
+
+    def setup(self, asm, loads):
+        """Pack both ends of every wire for the compiled per-step reads (after assembly)."""
+        ends = [(body, r) for w in self.wires for body, r in ((w["ends"][0], w["ends"][1]), (w["ends"][2], w["ends"][3]))]
+        self._q_start = np.array([asm.q_start[b] for b, _ in ends], dtype=np.int64)
+        self._q_ref = np.array([asm.q_ref[b] for b, _ in ends], dtype=float).reshape(-1, 7)
+        self._local = np.array([r for _, r in ends], dtype=float).reshape(-1, 3)
+        self._pos = np.zeros((len(ends), 3))
+        self._vel = np.zeros((len(ends), 3))
+
     def start(self, asm):
         self._warned = set()
 
@@ -67,15 +71,16 @@ class Wires(Load):
         if not self.wires:
             return
         mbs = asm.mbs
-        q = mbs.systemData.GetODE2Coordinates()
-        for w in self.wires:
+        _jit.fairleads(mbs.systemData.GetODE2Coordinates(), self._q_start, self._q_ref, self._local, self._pos)
+        pos = self._pos.tolist()
+        static = asm.static
+        for i, w in enumerate(self.wires):
             spec = w["spec"]
             ref = w["l0"] + spec.length_change(t)
             if not ref > 0:
                 raise SimulationError(f"wire {spec.name!r}: unstretched length {ref:.4g} m at t={t:.4g} s")
-            rate = 0.0 if asm.static else spec.length_change.rate(t)
-            a, ra, b, rb = w["ends"]
-            (x0, y0, z0), (x1, y1, z1) = asm.point(a, ra, q), asm.point(b, rb, q)
+            rate = 0.0 if static else spec.length_change.rate(t)
+            (x0, y0, z0), (x1, y1, z1) = pos[2 * i], pos[2 * i + 1]
             length = math.sqrt((x0 - x1) ** 2 + (y0 - y1) ** 2 + (z0 - z1) ** 2)
             active = length > ref
             if (ref, rate) != w.get("set"):
@@ -90,26 +95,22 @@ class Wires(Load):
     def tensions(self, asm):
         """Tension of each taut wire, N: Exudyn's spring-damper law k (L - L0) + d (dL/dt - v_offset),
         from one copy of the coordinates and velocities (GetObjectOutput allocates per call)."""
-        sd = asm.mbs.systemData
-        q, qt = sd.GetODE2Coordinates(), sd.GetODE2Coordinates_t()
         out = np.zeros(len(self.wires))
+        if not self.wires:
+            return out
+        sd = asm.mbs.systemData
+        _jit.point_velocities(sd.GetODE2Coordinates(), sd.GetODE2Coordinates_t(), self._q_start, self._q_ref,
+                              self._local, self._pos, self._vel)
+        d = self._pos[0::2] - self._pos[1::2]
+        length = np.sqrt(np.einsum("ij,ij->i", d, d))
+        rate = np.einsum("ij,ij->i", d, self._vel[0::2] - self._vel[1::2]) / length
         for i, w in enumerate(self.wires):
             if not w["active"]:
                 continue
-            a, ra, b, rb = w["ends"]
-            ends = []
-            for body, r in ((a, ra), (b, rb)):
-                p, R = asm.pose(body, q)
-                j = asm.q_start[body]
-                omega = euler_parameter_angular_velocity(asm.q_ref[body, 3:] + q[j + 3:j + 7], qt[j + 3:j + 7])
-                r = R @ np.array(r)
-                ends.append((p + r, qt[j:j + 3] + _cross(omega, r)))
-            d = ends[0][0] - ends[1][0]
-            length = math.sqrt(float(d @ d))
-            rate = float(d @ (ends[0][1] - ends[1][1])) / length
             ref, offset = w.get("set", (w["l0"], 0.0))
             spec = w["spec"]
-            out[i] = max(0.0, spec.axial_stiffness / ref * (length - ref) + spec.damping * (rate - offset))
+            out[i] = max(0.0, spec.axial_stiffness / ref * (float(length[i]) - ref)
+                         + spec.damping * (float(rate[i]) - offset))
         return out
 
     def names(self):

@@ -1,0 +1,135 @@
+"""Compiled helpers of the mooring coupling's per-step work (issue 13): every fairlead from one copy
+of the coordinates, every connector's linearisation, every spring line's force, each in one call.
+
+Plain arithmetic in the same order as the Python code it replaces (:meth:`cranes.assembly.Assembly.pose`,
+``cranes.mooring_coupling._solve3``, :meth:`mooring.SpringLine.solve`); no Exudyn, no physics beyond that.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ["fairleads", "connectors", "springs"]
+
+
+@njit(cache=True)
+def fairleads(q, q_start, q_ref, local, out):
+    """out[k] = p + R local[k] of the body whose coordinates start at q_start[k] (Euler-parameter node,
+    reference coordinates q_ref[k] (7,)), m."""
+    for k in range(q_start.shape[0]):
+        i = q_start[k]
+        x = q[i] + q_ref[k, 0]
+        y = q[i + 1] + q_ref[k, 1]
+        z = q[i + 2] + q_ref[k, 2]
+        e0 = q[i + 3] + q_ref[k, 3]
+        e1 = q[i + 4] + q_ref[k, 4]
+        e2 = q[i + 5] + q_ref[k, 5]
+        e3 = q[i + 6] + q_ref[k, 6]
+        u, v, w = local[k, 0], local[k, 1], local[k, 2]
+        out[k, 0] = x + ((1.0 - 2.0 * (e2 * e2 + e3 * e3)) * u + 2.0 * (e1 * e2 - e0 * e3) * v
+                         + 2.0 * (e1 * e3 + e0 * e2) * w)
+        out[k, 1] = y + (2.0 * (e1 * e2 + e0 * e3) * u + (1.0 - 2.0 * (e1 * e1 + e3 * e3)) * v
+                         + 2.0 * (e2 * e3 - e0 * e1) * w)
+        out[k, 2] = z + (2.0 * (e1 * e3 - e0 * e2) * u + 2.0 * (e2 * e3 + e0 * e1) * v
+                         + (1.0 - 2.0 * (e1 * e1 + e2 * e2)) * w)
+
+
+@njit(cache=True)
+def _solve3(S, f, x):
+    """x with S x = f (Cramer's rule, as cranes.mooring_coupling._solve3); False if singular or huge."""
+    a, b, c = S[0, 0], S[0, 1], S[0, 2]
+    d, e, g = S[1, 0], S[1, 1], S[1, 2]
+    h, i, j = S[2, 0], S[2, 1], S[2, 2]
+    f0, f1, f2 = f[0], f[1], f[2]
+    c0, c1, c2 = e * j - g * i, g * h - d * j, d * i - e * h
+    det = a * c0 + b * c1 + c * c2
+    scale = max(abs(a), abs(b), abs(c), abs(d), abs(e), abs(g), abs(h), abs(i), abs(j))
+    if scale == 0.0 or abs(det) < 1e-12 * scale ** 3:
+        return False
+    x0 = (f0 * c0 + f1 * (c * i - b * j) + f2 * (b * g - c * e)) / det
+    x1 = (f0 * c1 + f1 * (a * j - c * h) + f2 * (c * d - a * g)) / det
+    x2 = (f0 * c2 + f1 * (b * h - a * i) + f2 * (a * e - b * d)) / det
+    if max(abs(x0), abs(x1), abs(x2)) >= 1e3:
+        return False
+    x[0], x[1], x[2] = x0, x1, x2
+    return True
+
+
+@njit(cache=True)
+def connectors(K, F, x, p_nominal, mask, S6, off6, residual):
+    """For each line j with mask[j]: the connector stiffness S = -K (top-left 3x3 of S6[j]) and offset
+    x - p_nominal + S^-1 F (off6[j, :3]), so that its force is F + K (x' - x); residual[j] True where
+    S is singular (a slack line: its force is applied as a load instead, offset x - p_nominal)."""
+    shift = np.zeros(3)
+    for j in range(K.shape[0]):
+        if not mask[j]:
+            continue
+        for m in range(3):
+            for n in range(3):
+                S6[j, m, n] = -K[j, m, n]
+        ok = _solve3(S6[j, :3, :3], F[j], shift)
+        for m in range(3):
+            off6[j, m] = x[j, m] - p_nominal[j, m]
+            if ok:
+                off6[j, m] += shift[m]
+        residual[j] = not ok
+
+
+@njit(cache=True)
+def springs(x, anchors, l0, k, tension, f_fair, active):
+    """Tension-only linear springs from anchors[j] to x[j] (mooring.SpringLine.solve's force law):
+    tension (N), force on the fairlead (N) and whether longer than l0 (the connector is on)."""
+    for j in range(x.shape[0]):
+        dx, dy, dz = x[j, 0] - anchors[j, 0], x[j, 1] - anchors[j, 1], x[j, 2] - anchors[j, 2]
+        length = math.sqrt(dx * dx + dy * dy + dz * dz)
+        active[j] = length > l0[j]
+        t = k[j] * (length - l0[j])
+        if not t > 0.0 or length == 0.0:
+            t = 0.0
+            length = 1.0
+        tension[j] = t
+        f_fair[j, 0] = -(t * (dx / length))
+        f_fair[j, 1] = -(t * (dy / length))
+        f_fair[j, 2] = -(t * (dz / length))
+
+
+@njit(cache=True)
+def point_velocities(q, qt, q_start, q_ref, local, pos, vel):
+    """Positions (as :func:`fairleads`) and velocities qt + omega x (R local) of body points, m and m/s
+    (omega = 2 G(ep) ep_t, cranes.kinematics.euler_parameter_angular_velocity)."""
+    fairleads(q, q_start, q_ref, local, pos)
+    for k in range(q_start.shape[0]):
+        i = q_start[k]
+        e0 = q[i + 3] + q_ref[k, 3]
+        e1 = q[i + 4] + q_ref[k, 4]
+        e2 = q[i + 5] + q_ref[k, 5]
+        e3 = q[i + 6] + q_ref[k, 6]
+        d0, d1, d2, d3 = qt[i + 3], qt[i + 4], qt[i + 5], qt[i + 6]
+        wx = 2.0 * (-e1 * d0 + e0 * d1 - e3 * d2 + e2 * d3)
+        wy = 2.0 * (-e2 * d0 + e3 * d1 + e0 * d2 - e1 * d3)
+        wz = 2.0 * (-e3 * d0 - e2 * d1 + e1 * d2 + e0 * d3)
+        rx = pos[k, 0] - (q[i] + q_ref[k, 0])
+        ry = pos[k, 1] - (q[i + 1] + q_ref[k, 1])
+        rz = pos[k, 2] - (q[i + 2] + q_ref[k, 2])
+        vel[k, 0] = qt[i] + (wy * rz - wz * ry)
+        vel[k, 1] = qt[i + 1] + (wz * rx - wx * rz)
+        vel[k, 2] = qt[i + 2] + (wx * ry - wy * rx)
+
+
+@njit(cache=True)
+def due(q, q_start, q_ref, local, x, x_lin, tol, mask):
+    """Fairleads into x (as :func:`fairleads`); mask[j] = the fairlead has moved more than ``tol`` (m)
+    from x_lin[j] (every line where tol <= 0; a NaN x_lin: never solved). Returns the count."""
+    fairleads(q, q_start, q_ref, local, x)
+    count = 0
+    for j in range(x.shape[0]):
+        if tol > 0.0:
+            d0, d1, d2 = x[j, 0] - x_lin[j, 0], x[j, 1] - x_lin[j, 1], x[j, 2] - x_lin[j, 2]
+            mask[j] = not (d0 * d0 + d1 * d1 + d2 * d2 <= tol * tol)
+        else:
+            mask[j] = True
+        if mask[j]:
+            count += 1
+    return count
