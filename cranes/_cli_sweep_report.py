@@ -78,7 +78,8 @@ def _map(ds, values: np.ndarray, title: str, boolean: bool) -> str:
         else:
             finite = values[np.isfinite(values)]
             vmax = max(1.5, float(finite.max())) if finite.size else 1.5
-            im = ax.imshow(values, cmap="RdYlGn_r", vmin=0, vmax=vmax, origin="lower", aspect="auto")
+            norm = matplotlib.colors.TwoSlopeNorm(vmin=0.0, vcenter=1.0, vmax=vmax)   # green < 1 < red
+            im = ax.imshow(values, cmap="RdYlGn_r", norm=norm, origin="lower", aspect="auto")
             fig.colorbar(im, ax=ax, label="utilisation (limit at 1)")
         for (i, j), v in np.ndenumerate(values):
             text = ("pass" if v else "fail") if boolean else ("-" if not np.isfinite(v) else f"{v:.2f}")

@@ -595,27 +595,26 @@ def load_sweep_file(path) -> SweepSpec:
                     problems.append(f"security.{k}: no such file {v!r} (relative to the sweep file)")
                 else:
                     security[k] = str(p.resolve())
+    if base_doc:                           # the key paths must address the base scenario
+        for key, value in fixed.items():
+            try:
+                apply_overrides(base_doc, [(key, value, False)])
+            except ValueError as exc:
+                problems.append(f"sweep.set.{json.dumps(key)}: {exc}")
+        try:
+            remove_keys(base_doc, remove)
+        except ValueError as exc:
+            problems.append(f"sweep.remove: {exc}")
+        for p in params:
+            try:
+                apply_overrides(base_doc, [(p.key, p.values[0], p.scale)] if p.values else [])
+            except ValueError as exc:
+                problems.append(f"parameters ({p.name}).key: {exc}")
     if problems:
         raise SweepFileError(path, problems)
     spec = SweepSpec(path=str(path), name=name, description=str(description), base=base, base_document=base_doc,
                      combine=combine, fixed=tuple(fixed.items()), remove=tuple(remove), parameters=tuple(params),
                      outputs=outputs, limits=tuple(limits), security=security)
-    for key, value in spec.fixed:          # the fixed overrides must address the base scenario
-        try:
-            apply_overrides(base_doc, [(key, value, False)])
-        except ValueError as exc:
-            problems.append(f"sweep.set.{json.dumps(key)}: {exc}")
-    try:
-        remove_keys(base_doc, spec.remove)
-    except ValueError as exc:
-        problems.append(f"sweep.remove: {exc}")
-    for p in spec.parameters:
-        try:
-            apply_overrides(base_doc, [(p.key, p.values[0], p.scale)])
-        except ValueError as exc:
-            problems.append(f"parameters ({p.name}).key: {exc}")
-    if problems:
-        raise SweepFileError(path, problems)
     return spec
 
 
