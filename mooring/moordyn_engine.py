@@ -106,8 +106,11 @@ class MoorDynEngine:
         self._md = _moordyn()
         self._system = None
         self.time = 0.0
-        with _console_to(self.console):
-            self._system = self._md.Create(str(self.path))
+        try:
+            with _console_to(self.console):
+                self._system = self._md.Create(str(self.path))
+        except RuntimeError as exc:
+            raise MoorDynError(f"MoorDyn could not read {self.path}: {exc} (its messages: {self.console})") from None
         if self._system is None:
             raise MoorDynError(f"MoorDyn could not read {self.path} (see {self.console})")
         md = self._md
