@@ -2,7 +2,8 @@
 
 ``[waves]``  ``kind = "none" | "regular" | "irregular"`` (required in the table), ``heading`` or
 ``heading_deg`` (direction the waves travel towards, from global +x; default 0), ``ramp`` (s,
-default 0), ``water_depth`` (m; default the ``[seabed]`` depth, else deep water);
+default 0), ``water_depth`` (m; default the ``[seabed]`` depth, else deep water), ``drift`` ("auto",
+"newman", "mean", "none": the wave drift force, :mod:`cranes.drift_load`);
 regular: ``height`` (m, crest to trough), ``period`` (s), ``phase``/``phase_deg`` (default 0);
 irregular: ``spectrum = "jonswap" | "pierson_moskowitz" | "table"``, ``hs`` (m), ``tp`` (s),
 ``gamma`` (JONSWAP, default 3.3), ``table = {omegas = [...], values = [...]}`` (rad/s, m^2 s/rad),
@@ -22,7 +23,7 @@ from .waves import Current, IrregularWave, RegularWave
 
 __all__ = ["read_environment", "environment_toml"]
 
-_WAVE_COMMON = ("kind", "heading", "heading_deg", "ramp", "water_depth")
+_WAVE_COMMON = ("kind", "heading", "heading_deg", "ramp", "water_depth", "drift")
 _WAVE_KEYS = {"none": (), "regular": ("height", "period", "phase", "phase_deg"),
               "irregular": ("spectrum", "hs", "tp", "gamma", "table", "seed", "components", "discretisation",
                             "duration", "omega_min", "omega_max", "spreading")}
@@ -45,6 +46,9 @@ def _waves(c, doc, seabed_depth):
     ramp = c.number(t, "ramp", p, default=0.0, nonnegative=True, unit="s")
     depth = c.number(t, "water_depth", p, default=seabed_depth or math.inf, positive=True, allow_inf=True,
                      unit="m")
+    drift = c.string(t, "drift", p, default="auto", choices=("auto", "newman", "mean", "none"))
+    if drift is None:
+        return None
     if kind == "regular":
         for k in ("height", "period"):
             if k not in t:
@@ -54,7 +58,7 @@ def _waves(c, doc, seabed_depth):
         phase = c.angle(t, p, "phase", required=False)
         if None in (h, per, heading, ramp, depth, phase):
             return None
-        return _attempt(c, p, lambda: RegularWave(h, per, heading, phase, ramp, depth))
+        return _attempt(c, p, lambda: RegularWave(h, per, heading, phase, ramp, depth, drift))
     spec = c.string(t, "spectrum", p, default="jonswap", choices=("jonswap", "pierson_moskowitz", "table"))
     kw = {}
     if spec == "table":
@@ -95,7 +99,8 @@ def _waves(c, doc, seabed_depth):
     if None in required or any(v is None and k in t for k, v in optional) or \
             (spec == "table" and "table_omegas" not in kw) or (spec != "table" and None in (kw["hs"], kw["tp"])):
         return None
-    return _attempt(c, p, lambda: IrregularWave(spectrum=spec, heading=heading, ramp=ramp, depth=depth, **kw))
+    return _attempt(c, p, lambda: IrregularWave(spectrum=spec, heading=heading, ramp=ramp, depth=depth, drift=drift,
+                                                **kw))
 
 
 def _current(c, doc):
@@ -138,7 +143,7 @@ def environment_toml(scenario) -> list:
     if isinstance(w, RegularWave):
         out += ["[waves]", 'kind = "regular"', f"height = {_num(w.height)}  # m", f"period = {_num(w.period)}  # s",
                 f"heading = {_num(w.heading)}  # rad, direction of travel", f"phase = {_num(w.phase)}  # rad",
-                f"ramp = {_num(w.ramp)}  # s", f"water_depth = {_num(w.depth)}  # m", ""]
+                f"ramp = {_num(w.ramp)}  # s", f"water_depth = {_num(w.depth)}  # m", f'drift = "{w.drift}"', ""]
     elif isinstance(w, IrregularWave):
         out += ["[waves]", 'kind = "irregular"', f'spectrum = "{w.spectrum}"']
         if w.spectrum == "table":
@@ -152,7 +157,7 @@ def environment_toml(scenario) -> list:
                 f"components = {int(w.n_components)}", f'discretisation = "{w.discretisation}"']
         out += [f"{k} = {_num(getattr(w, k))}" for k in ("duration", "omega_min", "omega_max", "spreading")
                 if getattr(w, k) is not None]
-        out += [f"ramp = {_num(w.ramp)}  # s", f"water_depth = {_num(w.depth)}  # m", ""]
+        out += [f"ramp = {_num(w.ramp)}  # s", f"water_depth = {_num(w.depth)}  # m", f'drift = "{w.drift}"', ""]
     cur = scenario.current
     if cur is not None:
         out += ["[current]", f"speed = {_num(cur.speed)}  # m/s", f"heading = {_num(cur.heading)}  # rad, towards",

@@ -537,12 +537,15 @@ def far_field_drift(ds: xr.Dataset, motion=None) -> np.ndarray:
     if "kochin_radiation" not in ds:         # a fixed body: no radiation, zero radiated Kochin functions
         work = ds.assign(kochin_radiation=xr.zeros_like(ds["kochin_diffraction"].isel(wave_direction=0, drop=True))
                          .expand_dims(radiating_dof=dofs))
-    X = xr.DataArray(xi, dims=("omega", "wave_direction", "radiating_dof"),
-                     coords={"omega": ds["omega"].values, "wave_direction": ds["wave_direction"].values,
-                             "radiating_dof": dofs})
-    out = far_field_mean_drift_force(X, work)
-    diag = [np.real(np.diagonal(out[f"drift_force_{c}"].values, axis1=1, axis2=2)) for c in ("surge", "sway", "yaw")]
-    return np.stack(diag, axis=-1)
+    out = np.zeros((n_w, n_b, 3))
+    for j, beta in enumerate(ds["wave_direction"].values):     # one direction at a time: only k = l is needed
+        one = work.isel(wave_direction=[j])
+        X = xr.DataArray(xi[:, j:j + 1], dims=("omega", "wave_direction", "radiating_dof"),
+                         coords={"omega": ds["omega"].values, "wave_direction": [beta], "radiating_dof": dofs})
+        res = far_field_mean_drift_force(X, one)
+        for c, comp in enumerate(("surge", "sway", "yaw")):
+            out[:, j, c] = np.real(res[f"drift_force_{comp}"].values[:, 0, 0])
+    return out
 
 
 def cylinder_kochin(radius: float, draft: float, omegas, *, water_depth: float = math.inf, water_density=1000.0,

@@ -136,41 +136,63 @@ class Rao:
         return np.abs(np.concatenate([self.com, self.xi[:, 3:]], axis=1))
 
 
-def model_rao(model, barge: str, heading: float, omega, *, database=None, hydrodynamics="simple") -> Rao:
-    """The RAO of ``barge`` of a built (equilibrium found) ``model`` in waves travelling towards ``heading``.
+def _loads_of(model, cls):
+    return next((p for p in model._loads if isinstance(p, cls)), None)
 
-    ``database``: its BEM database (path or Dataset; default as :mod:`cranes.wave_load` chooses it) for
-    X and, with ``hydrodynamics="bem"``, A and B. ``"simple"``: the model's constant added mass and
-    linear damping (module docstring).
+
+def model_rao(model, barge: str, heading: float, omega, *, database=None, radiation: str = "table") -> Rao:
+    """The RAO of ``barge`` of a built (equilibrium found) ``model`` in waves travelling towards ``heading``,
+    for the barge's own hydrodynamics (``barge.hydrodynamics.model``):
+
+    - ``"simple"``: the model's constant added mass and linear damping (module docstring);
+    - ``"bem"``: A(omega), B(omega) of its database, ``radiation = "table"`` (the database's tables,
+      linear in omega) or ``"fit"`` (A_inf plus the state-space fit the time domain integrates,
+      :func:`cranes.radiation.fitted`), plus the model's linear viscous damping.
+
+    ``database``: where X comes from (path or Dataset; default as :mod:`cranes.wave_load` chooses it).
+    The restoring is the model's hydrostatic matrix (couplings included) and the mooring's tangent.
     """
-    from . import bem, waves as wv
-    from .wave_load import barge_database, excitation_amplitudes
+    from . import waves as wv
+    from .wave_load import barge_coefficients, excitation_amplitudes
 
-    if hydrodynamics not in ("simple", "bem"):
-        raise CraneInputError(f"hydrodynamics must be 'simple' or 'bem', got {hydrodynamics!r}")
+    if radiation not in ("table", "fit"):
+        raise CraneInputError(f"radiation must be 'table' or 'fit', got {radiation!r}")
     sc = model.scenario
     b = sc.barge(barge)
     asm = model._asm
     bi = asm.barge_index(barge)
     info = asm.barges[bi]
     hs = model.hydrostatics(barge)
-    coefs = bem.coefficients(barge_database(b, database))
+    kind = getattr(getattr(b, "hydrodynamics", None), "model", "simple")
+    coefs = barge_coefficients(b, sc, database)
     w = np.atleast_1d(np.asarray(omega, dtype=float))
     T = heading_rotation(b.heading)
     K_m = T.T @ model.mooring_stiffness(barge) @ T
-    C = np.diag([0.0, 0.0, *hs.restoring, 0.0])
-    if hydrodynamics == "simple":
+    C = getattr(hs, "restoring_matrix", None)
+    C = np.diag([0.0, 0.0, *hs.restoring, 0.0]) if C is None else np.asarray(C, dtype=float)
+    if kind == "simple":
         M = vessel_mass_matrix(b, sc.water_density, added_mass=info.added_mass)
         A, B = np.zeros((6, 6)), np.diag(hs.damping)
     else:
+        from .radiation_load import RadiationLoad
+        from .viscous_load import ViscousLoad
+
         M = vessel_mass_matrix(b, sc.water_density)
-        sel = lambda arr: np.stack([np.interp(w, coefs.omega, arr[:, i, j]) for i in range(6) for j in range(6)],
-                                   axis=-1).reshape(w.size, 6, 6)
-        A, B = sel(coefs.added_mass), sel(coefs.damping)
-        A, B = 0.5 * (A + np.swapaxes(A, 1, 2)), 0.5 * (B + np.swapaxes(B, 1, 2))
-        visc = getattr(getattr(b, "hydrodynamics", None), "viscous_linear", None)
+        db = _loads_of(model, RadiationLoad).database(bi)
+        if radiation == "fit":
+            from .radiation import fitted
+
+            dA, B = fitted(db.fit, w)
+            A = db.added_mass_infinite + dA
+        else:
+            c = db.coefs
+            sel = lambda arr: np.stack([np.interp(w, c.omega, arr[:, i, j]) for i in range(6) for j in range(6)],
+                                       axis=-1).reshape(w.size, 6, 6)
+            A, B = sel(c.added_mass), sel(c.damping)
+            A, B = 0.5 * (A + np.swapaxes(A, 1, 2)), 0.5 * (B + np.swapaxes(B, 1, 2))
+        visc = _loads_of(model, ViscousLoad)
         if visc is not None:
-            B = B + np.diag(visc)
+            B = B + np.diag(visc.coefficients(bi)[0])
     depth = sc.waves.depth if sc.waves is not None else coefs.water_depth
     comp = wv.WaveComponents(omega=w, amplitude=np.ones(w.size), phase=np.zeros(w.size),
                              heading=np.full(w.size, float(heading)), k=wv.wavenumber(w, depth, sc.gravity),

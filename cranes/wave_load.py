@@ -23,7 +23,9 @@ frequency's X; above its highest the excitation is taken as zero (short waves: t
 end at 12.8 rad/s, where |X| is below 2 % of its peak) and the energy left out is reported.
 
 Which database: the one given to the constructor, else the barge's ``hydrodynamics.database``, else
-the shipped database of the paper's barge of the same name (``validation/data/bem/<name>.nc``).
+the shipped database of the paper's barge of the same name (``validation/data/bem/<name>.nc``). A
+database of the same hull at another scale (or density) is Froude-scaled to the barge
+(:func:`barge_coefficients`).
 """
 from __future__ import annotations
 
@@ -37,7 +39,7 @@ from . import waves as wv
 from .errors import CraneInputError
 from .loads import Load
 
-__all__ = ["WaveExcitationLoad", "sea_loads", "excitation_at", "barge_database", "excitation_amplitudes", "SHIPPED_BEM"]
+__all__ = ["WaveExcitationLoad", "sea_loads", "excitation_at", "barge_database", "barge_coefficients", "excitation_amplitudes", "SHIPPED_BEM"]
 
 SHIPPED_BEM = Path(__file__).resolve().parent.parent / "validation" / "data" / "bem"
 _MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
@@ -58,6 +60,44 @@ def barge_database(barge, given=None):
                                   f"hydrodynamics.database (cranesim hydro writes one)")
         path = shipped
     return bem.load_database(path)
+
+
+def database_length(ds, name=None):
+    """The hull length the database was solved for (from its inputs; None for a mesh hull)."""
+    import json
+
+    try:
+        bodies = json.loads(ds.attrs["inputs"])["bodies"]
+    except (KeyError, ValueError, TypeError):
+        return None
+    body = next((b for b in bodies if b.get("name") == name), bodies[0] if len(bodies) == 1 else None)
+    return None if body is None else body.get("hull", {}).get("length")
+
+
+def barge_coefficients(barge, scenario, given=None):
+    """The HydroCoefficients of ``barge``'s database, Froude-scaled to the barge when the database holds the
+    same hull at another scale (length ratio s from the hull lengths, density ratio r): omega / sqrt(s),
+    forces per metre of amplitude r s^2, moments r s^3, added mass r s^3 / r s^5, damping r s^2.5 / r s^4.5."""
+    from dataclasses import replace
+
+    from . import bem
+
+    ds = barge_database(barge, given)
+    coefs = bem.coefficients(ds)
+    length = database_length(ds, barge.name)
+    s = 1.0 if length is None else barge.hull.length / float(length)
+    r = scenario.water_density / coefs.water_density
+    if abs(s - 1.0) < 1e-9 and abs(r - 1.0) < 1e-12:
+        return coefs
+    n = len(coefs.dofs)
+    rot = np.array([1.0 if (i % 6) < 3 else 0.0 for i in range(n)])
+    ex = np.where(rot > 0, s ** 2, s ** 3)                  # force or moment per metre of amplitude
+    mm = np.outer(np.where(rot > 0, 1.0, s), np.where(rot > 0, 1.0, s)) * s ** 3
+    scale = lambda a, f: None if a is None else np.asarray(a) * f
+    return replace(coefs, omega=coefs.omega / math.sqrt(s), excitation=scale(coefs.excitation, r * ex),
+                   added_mass=scale(coefs.added_mass, r * mm), damping=scale(coefs.damping, r * mm / math.sqrt(s)),
+                   added_mass_infinite=scale(coefs.added_mass_infinite, r * mm), water_depth=coefs.water_depth * s,
+                   water_density=scenario.water_density)
 
 
 def _body_dofs(coefs, name):
@@ -143,8 +183,6 @@ class WaveExcitationLoad(Load):
         self.left_out = {}
 
     def add(self, asm):
-        from . import bem
-
         s = asm.scenario
         if self.comp is None:
             if s.waves is None:
@@ -153,8 +191,7 @@ class WaveExcitationLoad(Load):
         self._w = np.asarray(self.comp.omega, dtype=float)
         mbs = asm.mbs
         for bi, (barge, info) in enumerate(zip(s.barges, asm.barges)):
-            ds = barge_database(barge, self.databases.get(barge.name))
-            coefs = bem.coefficients(ds)
+            coefs = barge_coefficients(barge, s, self.databases.get(barge.name))
             body_name = getattr(getattr(barge, "hydrodynamics", None), "body", None)
             names = list(coefs.dofs)
             if any("__" in d for d in names):
@@ -205,6 +242,15 @@ def sea_loads(scenario) -> list:
         return out
     if scenario.waves is not None:
         out.append(WaveExcitationLoad())
+        mode = scenario.waves.drift
+        if mode == "auto":
+            from .drift_load import _same_scale, kochin_path
+            paths = [kochin_path(b) for b in scenario.barges]
+            ok = [p is not None and _same_scale(p, b) for p, b in zip(paths, scenario.barges)]
+            mode = "newman" if any(ok) else "none"
+        if mode != "none":
+            from .drift_load import DriftLoad
+            out.append(DriftLoad(mode))
     if scenario.current is not None and scenario.current.speed > 0:
         from .current_load import CurrentLoad
         out.append(CurrentLoad())

@@ -142,7 +142,8 @@ def spreading(theta, heading, s):
 class RegularWave:
     """A regular (Airy) wave: ``height`` (crest to trough, m), ``period`` (s), ``heading`` (rad,
     direction of travel), ``phase`` (rad, at the global origin at t = 0), ``ramp`` (s), ``depth``
-    (water depth of the dispersion, m; ``inf``: deep water)."""
+    (water depth of the dispersion, m; ``inf``: deep water), ``drift`` (the wave drift force:
+    :mod:`cranes.drift_load`)."""
 
     height: float
     period: float
@@ -150,6 +151,7 @@ class RegularWave:
     phase: float = 0.0
     ramp: float = 0.0
     depth: float = math.inf
+    drift: str = "auto"
 
     def __post_init__(self):
         object.__setattr__(self, "height", check_number("waves.height", self.height, nonnegative=True))
@@ -158,6 +160,15 @@ class RegularWave:
         object.__setattr__(self, "phase", check_number("waves.phase", self.phase))
         object.__setattr__(self, "ramp", check_number("waves.ramp", self.ramp, nonnegative=True))
         object.__setattr__(self, "depth", _check_depth(self.depth))
+        _check_drift(self.drift)
+
+
+DRIFT_MODES = ("auto", "newman", "mean", "none")
+
+
+def _check_drift(mode):
+    if mode not in DRIFT_MODES:
+        raise CraneInputError(f"waves.drift must be one of {', '.join(DRIFT_MODES)}, got {mode!r}")
 
 
 def _check_depth(depth):
@@ -198,6 +209,8 @@ class IrregularWave:
         s.
     depth : float
         Water depth of the dispersion, m (``inf``: deep water).
+    drift : str
+        Wave drift force: "auto", "newman", "mean" or "none" (:mod:`cranes.drift_load`).
     """
 
     spectrum: str = "jonswap"
@@ -216,6 +229,7 @@ class IrregularWave:
     spreading: float | None = None
     ramp: float = 0.0
     depth: float = math.inf
+    drift: str = "auto"
 
     def __post_init__(self):
         if self.spectrum not in SPECTRA:
@@ -251,6 +265,7 @@ class IrregularWave:
             raise CraneInputError(f"waves.omega_max={hi!r} must exceed waves.omega_min={lo!r} rad/s")
         object.__setattr__(self, "ramp", check_number("waves.ramp", self.ramp, nonnegative=True))
         object.__setattr__(self, "depth", _check_depth(self.depth))
+        _check_drift(self.drift)
 
     def density(self, omega):
         """S(omega), m^2 s/rad."""

@@ -41,3 +41,57 @@ def test_fixed_cylinder_drift_against_havelock():
     # symmetry: no sway force, no yaw moment (up to the far-field formula's discretisation)
     assert np.all(np.abs(d[:, 1]) < 0.01 * np.abs(d[:, 0]))
     assert np.all(np.abs(d[:, 2]) < 0.02 * np.abs(d[:, 0]) * a)
+
+
+def test_newman_force_equals_the_double_sum():
+    from cranes.drift_load import newman_force
+
+    rng = np.random.default_rng(0)
+    n = 7
+    a, p, w = rng.uniform(0.1, 1, n), rng.uniform(0, 6, n), np.sort(rng.uniform(2, 6, n))
+    T = rng.normal(size=(n, 3))
+    t = 3.7
+    ref = np.zeros(3)
+    for i in range(n):
+        for j in range(n):
+            ref += a[i] * a[j] * 0.5 * (T[i] + T[j]) * np.cos((w[i] - w[j]) * t - p[i] + p[j])
+    assert np.allclose(newman_force(a, p, w, T, t), ref, rtol=1e-12)
+    # one component: the constant mean a^2 T
+    assert np.allclose(newman_force(a[:1], p[:1], w[:1], T[:1], 9.0), a[0] ** 2 * T[0])
+
+
+def test_drift_table_mirror_and_range():
+    from cranes.drift_load import drift_at
+
+    w = np.array([1.0, 2.0, 3.0])
+    b = np.radians([0.0, 90.0, 180.0])
+    d = np.arange(27.0).reshape(3, 3, 3) + 1
+    x = drift_at(w, b, d, [2.0, 2.0, 0.5, 3.5], np.radians([90.0, 270.0, 0.0, 0.0]))
+    assert np.allclose(x[0], d[1, 1]) and np.allclose(x[1], d[1, 1] * [1, -1, -1])
+    assert np.all(x[2:] == 0.0)
+
+
+def test_moored_barge_mean_offset_in_regular_waves():
+    """The 1200-ton crane's mean surge in regular waves = (a^2 D) / k_surge (the drift coefficient from its
+    shipped Kochin database, the mooring's linearised stiffness), within 3 %: the waves ramp up over 40 s
+    (2.5 surge periods, so that the drift's onset hardly rings the surge mode); mean over the last two surge
+    periods (31.6 s)."""
+    import warnings
+    from dataclasses import replace
+
+    import cranes
+    from cranes import waves
+    from cranes.drift_load import DriftLoad
+
+    sc = cranes.load_scenario_file(cranes.example_path("moored_1200"))
+    sc = replace(sc, waves=waves.RegularWave(0.02, 1.0, 0.0, ramp=40.0, depth=3.2, drift="mean"))
+    m = cranes.build(sc)
+    drift = next(p for p in m._loads if isinstance(p, DriftLoad))
+    e = m.equilibrium()
+    k = m.mooring_stiffness("crane_1200")[0, 0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", cranes.CraneWarning)
+        r = m.simulate(100.0, 0.02)
+    x = r.motion[0, r.time > 100.0 - 31.6, 0].mean() - e.motion[0, 0]
+    assert drift.items[0]["mean"][0] > 0                      # pushed along the waves' direction
+    assert x == pytest.approx(drift.items[0]["mean"][0] / k, rel=0.03)

@@ -1,0 +1,194 @@
+"""Mean and slowly varying wave drift on each barge (a Load): Newman's approximation.
+
+Drift coefficients D(omega, beta) (surge, sway force per m^2 of wave amplitude, N/m^2, and yaw moment,
+N m/m^2; hull frame) come from Maruo's far-field momentum balance on the barge's Kochin functions
+(:func:`cranes.bem.far_field_drift`) with the free-floating barge's first-order motions
+(:func:`cranes.rao.response` from the Kochin database's own A, B, X, the vessel's mass and the model's
+hydrostatic restoring; the mooring's stiffness, far below the wave frequencies, is left out, as
+WAMIT-type drift coefficients are). A regular wave of amplitude a gives the mean force a^2 D.
+
+In an irregular sea of components (a_i, omega_i, beta_i, phase p_i at the barge's reference point O), the
+second-order difference-frequency force with Newman's (1974) approximation T_ij = (T_ii + T_jj) / 2,
+T_ii = D(omega_i, beta_i - psi), is
+
+    F(t) = sum_i sum_j a_i a_j T_ij cos((omega_i - omega_j) t - p_i + p_j)
+         = Re[ (sum_i a_i T_ii z_i) conj(sum_j a_j z_j) ],   z_i = e^{i (p_i - omega_i t)},
+
+O(n) per step. Its mean is sum a_i^2 T_ii; its slow part excites the moored barge's 10-20 s surge and
+sway. ``waves.drift``: "newman" (the above), "mean" (its mean only), "none"; "auto" (default): "newman"
+where the barge has a Kochin database (``<database stem>_kochin.nc`` beside its database, or the shipped
+one of the paper's barge of that name), "none" otherwise. The force acts at O, in global axes; zero in
+the statics.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from pathlib import Path
+
+import numpy as np
+import exudyn.itemInterface as eii
+
+from . import waves as wv
+from .errors import CraneInputError
+from .loads import Load
+
+__all__ = ["DriftLoad", "kochin_path", "drift_coefficients", "drift_at", "newman_force", "DRIFT_MODES"]
+
+DRIFT_MODES = ("auto", "newman", "mean", "none")
+_MIRROR = np.array([1.0, -1.0, -1.0])      # surge, sway, yaw under the port-starboard mirror
+
+
+def kochin_path(barge):
+    """The Kochin database of ``barge`` (module docstring), or None."""
+    from .wave_load import SHIPPED_BEM
+
+    db = getattr(getattr(barge, "hydrodynamics", None), "database", None)
+    cands = [Path(db).with_name(Path(db).stem + "_kochin.nc")] if db else []
+    cands.append(SHIPPED_BEM / f"{barge.name}_kochin.nc")
+    return next((p for p in cands if p.is_file()), None)
+
+
+def drift_coefficients(ds, mass, restoring, *, extra_damping=None) -> tuple:
+    """(omega (n,), headings (m,), D (n, m, 3)) of a Kochin database ``ds`` (:func:`cranes.bem.solve_kochin`)
+    for a body of 6x6 ``mass`` and ``restoring`` about the database's rotation centre (hull axes)."""
+    from . import bem
+    from .rao import response
+
+    w = np.asarray(ds["omega"].values, dtype=float)
+    b = np.asarray(ds["wave_direction"].values, dtype=float)
+    dofs = list(bem.DOFS)
+    A = ds["added_mass"].sel(radiating_dof=dofs, influenced_dof=dofs).transpose("omega", "influenced_dof",
+                                                                                 "radiating_dof").values
+    B = ds["radiation_damping"].sel(radiating_dof=dofs, influenced_dof=dofs).transpose(
+        "omega", "influenced_dof", "radiating_dof").values
+    if extra_damping is not None:
+        B = B + np.asarray(extra_damping, dtype=float)
+    if "excitation_force" in ds:
+        X = ds["excitation_force"]
+    else:
+        X = ds["diffraction_force"] + ds["Froude_Krylov_force"]
+    X = X.sel(influenced_dof=dofs).transpose("omega", "wave_direction", "influenced_dof").values
+    xi = np.stack([response(w, mass, A, B, restoring, X[:, j]) for j in range(b.size)], axis=1)
+    return w, b, bem.far_field_drift(ds, xi)
+
+
+def drift_at(omegas, headings, table, omega, heading) -> np.ndarray:
+    """D (n, 3) at ``omega``, ``heading`` (n,) (rad, hull frame): linear in both; headings 0..180 deg mirrored to
+    180..360 deg (symmetric hull); zero outside the tabulated frequencies (drift vanishes in long waves;
+    short waves beyond the table are left out)."""
+    w, b, d = np.asarray(omegas, float), np.mod(np.asarray(headings, float), 2 * math.pi), np.asarray(table, float)
+    order = np.argsort(b)
+    b, d = b[order], d[:, order]
+    if b[-1] - b[0] <= math.pi + 1e-6:
+        b = np.concatenate([b, 2 * math.pi - b[-2:0:-1]])
+        d = np.concatenate([d, d[:, -2:0:-1] * _MIRROR], axis=1)
+    b = np.concatenate([b, [b[0] + 2 * math.pi]])
+    d = np.concatenate([d, d[:, :1]], axis=1)
+    om = np.atleast_1d(np.asarray(omega, dtype=float))
+    hd = np.mod(np.broadcast_to(np.asarray(heading, dtype=float), om.shape), 2 * math.pi)
+    jw = np.clip(np.searchsorted(w, om) - 1, 0, w.size - 2)
+    fw = np.clip((om - w[jw]) / (w[jw + 1] - w[jw]), 0.0, 1.0)
+    jb = np.clip(np.searchsorted(b, hd, side="right") - 1, 0, b.size - 2)
+    fb = (hd - b[jb]) / (b[jb + 1] - b[jb])
+    out = ((1 - fw)[:, None] * ((1 - fb)[:, None] * d[jw, jb] + fb[:, None] * d[jw, jb + 1])
+           + fw[:, None] * ((1 - fb)[:, None] * d[jw + 1, jb] + fb[:, None] * d[jw + 1, jb + 1]))
+    out[(om < w[0] * (1 - 1e-12)) | (om > w[-1] * (1 + 1e-12))] = 0.0
+    return out
+
+
+def newman_force(amplitude, phase_at_body, omega, T, t) -> np.ndarray:
+    """Newman's difference-frequency force (3,) at time ``t`` (module docstring): ``T`` (n, 3) the diagonal
+    drift coefficients, ``phase_at_body`` p_i (n,)."""
+    z = amplitude * np.exp(1j * (phase_at_body - omega * t))
+    return np.real((T.T @ z) * np.conj(np.sum(z)))
+
+
+class DriftLoad(Load):
+    """Wave drift on every barge with a Kochin database (module docstring). ``mode``: "newman" or "mean"."""
+
+    def __init__(self, mode: str = "newman", kochin=None, components=None):
+        if mode not in ("newman", "mean"):
+            raise CraneInputError(f"DriftLoad mode must be 'newman' or 'mean', got {mode!r}")
+        self.mode = mode
+        self.kochin = dict(kochin or {})
+        self.comp = components
+        self.items = []
+
+    def add(self, asm):
+        from .rao import vessel_mass_matrix
+
+        s, mbs = asm.scenario, asm.mbs
+        if self.comp is None:
+            self.comp = wv.components(s.waves, gravity=s.gravity)
+        c = self.comp
+        for bi, (barge, info) in enumerate(zip(s.barges, asm.barges)):
+            src = self.kochin.get(barge.name) or kochin_path(barge)
+            if src is None:
+                continue
+            if isinstance(src, (str, Path)) and not _same_scale(src, barge):
+                raise CraneInputError(f"barge {barge.name!r}: its Kochin database {str(src)!r} is for a hull of "
+                                      f"another size; give waves.drift = 'none' or a database at this scale")
+            mass = vessel_mass_matrix(barge, s.water_density)
+            C = _restoring(asm, bi, barge, s)
+            if isinstance(src, (str, Path)):
+                w, b, d = _cached_coefficients(str(Path(src).resolve()), Path(src).stat().st_mtime, mass.tobytes(),
+                                               C.tobytes())
+            else:
+                w, b, d = drift_coefficients(src, mass, C)
+            T = drift_at(w, b, d, c.omega, c.heading - barge.heading)
+            cs, sn = math.cos(barge.heading), math.sin(barge.heading)
+            Tg = np.column_stack([cs * T[:, 0] - sn * T[:, 1], sn * T[:, 0] + cs * T[:, 1], T[:, 2]])
+            o_hull = np.array([0.0, 0.0, barge.hull.draft])
+            o_g = info.origin + info.Rh @ o_hull
+            p = c.k * (o_g[0] * np.cos(c.heading) + o_g[1] * np.sin(c.heading)) + c.phase
+            mk = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.bodies[info.body].obj,
+                                                   localPosition=(o_hull - info.com).tolist()))
+            lf = mbs.AddLoad(eii.LoadForceVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
+            lt = mbs.AddLoad(eii.LoadTorqueVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
+            self.items.append(dict(barge=bi, T=Tg, p=p, force=lf, torque=lt, table=(w, b, d),
+                                   mean=(c.amplitude ** 2) @ Tg))
+
+    def drift(self, t: float) -> list:
+        """The drift force (3,) (Fx, Fy global, N; Mz, N m) of each barge with a Kochin database at ``t``."""
+        c = self.comp
+        r = wv.ramp(t, c.ramp) if c.ramp > 0 else (1.0 if t >= 0 else 0.0)
+        if self.mode == "mean":
+            return [r * r * it["mean"] for it in self.items]
+        return [r * r * newman_force(c.amplitude, it["p"], c.omega, it["T"], t) for it in self.items]
+
+    def prepare(self, asm, t):
+        mbs = asm.mbs
+        forces = [np.zeros(3) for _ in self.items] if asm.static else self.drift(t)
+        for it, f in zip(self.items, forces):
+            mbs.SetLoadParameter(it["force"], "loadVector", [float(f[0]), float(f[1]), 0.0])
+            mbs.SetLoadParameter(it["torque"], "loadVector", [0.0, 0.0, float(f[2])])
+
+    def statics_iteration(self, asm):
+        self.prepare(asm, 0.0)
+
+
+def _same_scale(path, barge) -> bool:
+    from . import bem
+    from .wave_load import database_length
+
+    length = database_length(bem.load_database(path), barge.name)
+    return length is None or abs(barge.hull.length / float(length) - 1.0) < 1e-9
+
+
+@functools.lru_cache(maxsize=8)
+def _cached_coefficients(path, mtime, mass, restoring):
+    """drift_coefficients of a Kochin database file (the far-field post-processing takes seconds)."""
+    from . import bem
+
+    return drift_coefficients(bem.load_database(path), np.frombuffer(mass).reshape(6, 6),
+                              np.frombuffer(restoring).reshape(6, 6))
+
+
+def _restoring(asm, bi, barge, scenario):
+    """The hydrostatic restoring (6x6, hull axes about O) the hydrostatic load built for barge ``bi``."""
+    from .hydrostatic_load import restoring_of
+
+    r = restoring_of(barge, scenario.water_density, scenario.gravity, asm.barges[bi].mass)
+    m = getattr(r, "matrix", None)
+    return np.asarray(m, dtype=float) if m is not None else np.diag([0.0, 0.0, r.c33, r.c44, r.c55, 0.0])
