@@ -357,7 +357,7 @@ def newton_loaded(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, k
     while True:
         assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True)
         if load.shape[0] > 0:
-            add_loads(u, xa, xb, s0, load, r, ab, acol, bcol, True)
+            add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, True)
         # forces are measured against the weight or the largest tension, whichever is larger, so
         # the tolerance never falls below the round-off of a very taut line's force balance
         fs = f_scale
@@ -397,7 +397,7 @@ def newton_loaded(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, k
                 trial[i] = u[i] + alpha * du[i]
             assemble(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, dummy_ab, dummy_c, dummy_c, False)
             if load.shape[0] > 0:
-                add_loads(trial, xa, xb, s0, load, rt, dummy_ab, dummy_c, dummy_c, False)
+                add_loads(trial, xa, xb, s0, load, zc, rt, dummy_ab, dummy_c, dummy_c, False)
             m = _merit(rt, fs, l_scale)
             if m <= (1.0 - 1e-4 * alpha) * merit0 or scaled_norm(rt, fs, l_scale) < tol:
                 accepted = True

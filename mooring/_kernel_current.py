@@ -25,6 +25,8 @@ import math
 import numpy as np
 from numba import njit
 
+from ._kernel_seabed import RESTING_BAND, resting_share
+
 KV = 12            # the band's diagonal column, as mooring._kernel.KV
 HEADER = 10        # load[HEADER:] is the profile table
 
@@ -112,19 +114,22 @@ def _add(ab, i, j, val):
 
 
 @njit(cache=True)
-def add_loads(u, xa, xb, s0, load, r, ab, acol, bcol, jacobian):
+def free_share(z, zc, s0e):
+    """The part of a node's lumped drag (and horizontal constant load) that the line carries, and its
+    derivative d/dz: 0 for a node resting on the seabed (the seabed holds it, as it holds the node's
+    weight), 1 clear of it, blended over RESTING_BAND s0 above the contact plane ``zc`` (C1)."""
+    phi, dphi = resting_share(z - zc, RESTING_BAND * s0e)
+    return 1.0 - phi, -dphi
+
+
+@njit(cache=True)
+def add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, jacobian):
     """Add the distributed loads to the residual r (the force rows of the free nodes) and, if
     ``jacobian``, their derivatives to the band ab and the end columns acol, bcol (see
-    mooring._kernel.assemble for the layout)."""
+    mooring._kernel.assemble for the layout). ``zc``: the contact plane (-inf: no seabed); a node
+    resting on the seabed sheds its drag and horizontal constant load to it (free_share)."""
     n = u.shape[0]
     n_el = (n + 3) // 4
-    for i in range(1, n_el):
-        c = 4 * i - 3
-        share = (s0[i - 1] + s0[i]) / 2.0
-        for k in range(3):
-            r[c + k] += load[k] * share
-    if load[6] == 0.0 and load[7] == 0.0:
-        return
     x = np.empty((n_el + 1, 3))
     for k in range(3):
         x[0, k] = xa[k]
@@ -132,6 +137,20 @@ def add_loads(u, xa, xb, s0, load, r, ab, acol, bcol, jacobian):
     for i in range(1, n_el):
         for k in range(3):
             x[i, k] = u[4 * i - 3 + k]
+    keep = np.ones(n_el + 1)
+    dkeep = np.zeros(n_el + 1)
+    if zc > -np.inf:
+        for i in range(1, n_el):
+            keep[i], dkeep[i] = free_share(x[i, 2], zc, min(s0[i - 1], s0[i]))
+    for i in range(1, n_el):
+        c = 4 * i - 3
+        share = (s0[i - 1] + s0[i]) / 2.0
+        for k in range(3):
+            r[c + k] += load[k] * share * (keep[i] if k < 2 else 1.0)
+            if jacobian and k < 2 and dkeep[i] != 0.0:
+                _add(ab, c + k, c + 2, load[k] * share * dkeep[i])
+    if load[6] == 0.0 and load[7] == 0.0:
+        return
     jd = np.empty((3, 3))
     pz = np.empty(3)
     for e in range(n_el):
@@ -140,15 +159,21 @@ def add_loads(u, xa, xb, s0, load, r, ab, acol, bcol, jacobian):
             if node < 1 or node > n_el - 1:
                 continue
             c = 4 * node - 3
+            kp = keep[node]
             for k in range(3):
-                r[c + k] += 0.5 * force[k]
+                r[c + k] += 0.5 * force[k] * kp
             if not jacobian:
+                continue
+            if dkeep[node] != 0.0:
+                for k in range(3):
+                    _add(ab, c + k, c + 2, 0.5 * force[k] * dkeep[node])
+            if kp == 0.0:
                 continue
             for other in (e, e + 1):
                 sgn = 1.0 if other == e + 1 else -1.0          # d(d)/dx_b = I, d(d)/dx_a = -I
                 for k in range(3):
                     for m in range(3):
-                        val = 0.5 * (sgn * jd[k, m] + (pz[k] if m == 2 else 0.0))
+                        val = 0.5 * kp * (sgn * jd[k, m] + (pz[k] if m == 2 else 0.0))
                         if val == 0.0:
                             continue
                         if other == 0:
@@ -161,8 +186,9 @@ def add_loads(u, xa, xb, s0, load, r, ab, acol, bcol, jacobian):
 
 @njit(cache=True)
 def end_loads(x_end, x_next, s0e, load):
-    """The distributed load an end node carries (half its element's drag and constant load), N, and
-    its partials with respect to the end's and its neighbour's positions (3, 3) each."""
+    """The distributed load an end node carries (half its element's drag and constant load, whether
+    or not the end rests on the seabed: the end is a fixed point), N, and its partials with respect
+    to the end's and its neighbour's positions (3, 3) each."""
     jd = np.empty((3, 3))
     pz = np.empty(3)
     force = element_drag(x_end, x_next, load, jd, pz)       # d = x_next - x_end

@@ -68,6 +68,8 @@ SIDEWAYS_FRACTION = 1e-9
 It only removes the exact singularity of zero-tension grounded nodes; a prototype used 1e-3,
 which leaves the forces unchanged but biases the lateral fairlead stiffness by ~10 % on lines
 whose friction drives part of the grounded tension to zero (tests/test_fem.py checks 1e-4)."""
+LOAD_RAMP_SOLVES = 40
+"""Most kernel solves of the load continuation that backs up a loaded line's failed cold solve."""
 TOUCHDOWN_TANGENTS = ("closed_form", "discrete")
 """The choices of ``CatenaryLine.touchdown_tangent``."""
 _STATUS = {_kernel.MAX_ITER: "iteration limit reached", _kernel.SINGULAR: "singular tangent",
@@ -244,10 +246,42 @@ class CatenaryLine:
                             and self.touchdown_tangent == "closed_form"):
                         stiffness = touchdown_stiffness(f_hi, ex, xf, L, self._ea_inv, w, mu, stiffness)
                     return self._solution(u, nodes, f_hi, f_lo, stiffness, state, grounded, total, flip)
+        if load.shape[0] > 0:
+            out, spent = self._load_ramp(self._cold_start(origin, rel_hi, lo[2], s0), load, args,
+                                         (flip, lower_grounded, upper_grounded, lo, hi))
+            total += spent
+            status, it, norm = out[0], out[1], out[2]
+            if status == _kernel.CONVERGED:
+                return self._solution(*out[9:], *out[3:9], total, flip)
         raise ConvergenceError(
             f"line solve failed: {_STATUS.get(status, status)} (length={self.length!r} m, "
             f"n_elements={self.n_elements!r}, anchor={lo.tolist()!r}, fairlead={hi.tolist()!r})",
             residual=float(norm), iterations=total)
+
+    def _load_ramp(self, u0, load, args, tail):
+        """A loaded solve that failed from its start, by continuation: the drag and the constant load
+        ramped up from zero, each step started from the last (steps halved on failure, grown by 1.5 on
+        success; at most LOAD_RAMP_SOLVES solves). Returns the kernel's output (the converged u
+        appended) and the iterations spent."""
+        u, frac, step, spent = u0.copy(), 0.0, 0.25, 0
+        out = None
+        for _ in range(LOAD_RAMP_SOLVES):
+            target = min(1.0, frac + step)
+            scaled = load.copy()
+            scaled[0:3] *= target
+            scaled[6:8] *= target
+            trial = u.copy()
+            out = _kernel.solve_loaded(trial, *args, float(self.length) / int(self.n_elements), *tail, scaled)
+            spent += out[1]
+            if out[0] == _kernel.CONVERGED:
+                u, frac, step = trial, target, step * 1.5
+                if frac == 1.0:
+                    return (*out, trial), spent
+            else:
+                step *= 0.5
+                if step < 1e-3:
+                    break
+        return out, spent
 
     def _solution(self, u, nodes, f_hi, f_lo, stiffness, state, grounded, iterations, flip) -> LineSolution:
         lam = u[0::4].copy()

@@ -120,6 +120,50 @@ def test_end_forces_carry_weight_and_every_elements_drag():
     np.testing.assert_allclose(sol.fairlead_force + sol.anchor_force, total, atol=1e-8 * np.abs(total).max())
 
 
+def test_drag_far_above_the_weight_converges_by_load_continuation():
+    # drag ~ 23 times the weight: the cold start (the unloaded catenary) is far off and the plain
+    # Newton fails from it; the load ramp gets there, and a warm re-solve confirms the equilibrium
+    lt = mooring.LineType(ea=3.0e7, submerged_weight=20.0, diameter=0.3)
+    cur = Current.from_heading(2.5, 1.6)
+    line = mooring.CatenaryLine(lt, 150.0, 40, current=cur)
+    a, b = (0.0, 0.0, -100.0), (10.0, 0.0, 0.0)
+    sol = line.solve(a, b)
+    assert sol.iterations > 100                                     # it did need the ramp
+    again = line.solve(a, b, initial=sol)
+    assert again.iterations == 0 and np.array_equal(again.fairlead_force, sol.fairlead_force)
+    d = np.diff(sol.nodes, axis=0)
+    total = sum(drag_per_length(di, cur.velocity, lt) * np.linalg.norm(di) for di in d) + (0.0, 0.0, -20.0 * 150.0)
+    np.testing.assert_allclose(sol.fairlead_force + sol.anchor_force, total, atol=1e-8 * np.abs(total).max())
+
+
+def test_nodes_resting_on_the_seabed_shed_their_drag_to_it():
+    seabed = mooring.Seabed(320, friction=0.5)
+    cur = Current((0.0, 0.5, 0.0))
+    line = mooring.CatenaryLine(LT, 900.0, 60, seabed, current=cur)
+    a, b = np.array((0.0, 0.0, -320.0)), np.array((800.0, 30.0, -10.0))
+    sol = line.solve(a, b)
+    assert sol.grounded_length > 150.0
+    # the drag the kernel lumps on each free node at the solution: none on the resting nodes (the seabed
+    # holds them, as it holds their weight), the element's drag on the hanging ones
+    n = line._n_unknowns
+    u = sol.state[7:7 + n]
+    load = line._load.copy()
+    load[8] = a[2]
+    r = np.zeros(n)
+    dummy = np.empty((1, 1)), np.empty((1, 3)), np.empty((1, 3))
+    zc = line._contact_parameters[0] - a[2]
+    _kernel_current.add_loads(u, np.zeros(3), b - a, line._s0, load, zc, r, *dummy, False)
+    lumped = np.array([r[4 * i - 3:4 * i] for i in range(1, 60)])
+    height = sol.nodes[1:-1, 2] - (zc + a[2])
+    resting = height <= 0.0
+    clear = height >= _kernel_current.RESTING_BAND * line._s0[0]
+    assert resting.sum() > 10 and clear.sum() > 30
+    assert np.all(lumped[resting] == 0.0)
+    assert np.all(np.abs(lumped[clear, 1]) > 0.1)
+    plain = mooring.CatenaryLine(LT, 900.0, 60, seabed).solve(a, b)
+    assert sol.fairlead_force[1] > plain.fairlead_force[1] + 1e3     # the current pushes the line along +y
+
+
 # ------------------------------------------------------------------ (3) no load: the unloaded path
 
 @pytest.mark.parametrize("extra", [dict(current=Current((0.0, 0.0, 0.0))), dict(current=None),
@@ -182,7 +226,7 @@ def _residual(line, u, lo, hi):
     args = (u, np.zeros(3), rel, line._s0)
     _kernel.assemble(*args, line.weight, line._ea_inv, zc - lo[2], kc, onset, mu, ex, math.hypot(rel[0], rel[1]),
                      ks, r, ab, acol, bcol, True)
-    _kernel_current.add_loads(*args, load, r, ab, acol, bcol, True)
+    _kernel_current.add_loads(*args, load, zc - lo[2], r, ab, acol, bcol, True)
     dense = np.zeros((n, n))
     for j in range(n):
         for i in range(max(0, j - _kernel.KL), min(n, j + _kernel.KU + 1)):
