@@ -55,7 +55,7 @@ from mooring.moordyn_writer import CHAIN, DeckLine, write_deck
 from .loads import Load
 from .mooring_coupling import MooringCoupling, _solve3
 
-__all__ = ["DynamicLines", "IC_TOLERANCE", "with_dynamic_lines", "dynamic_line_names"]
+__all__ = ["DynamicLines", "IC_TOLERANCE", "with_dynamic_lines", "dynamic_line_names", "use_folder"]
 
 IC_TOLERANCE = 0.005
 """Largest relative difference of MoorDyn's initial fairlead tension from the Kim FEM's, before a warning."""
@@ -64,6 +64,16 @@ IC_TOLERANCE = 0.005
 def dynamic_line_names(scenario) -> tuple:
     """Names of the scenario's dynamic lines."""
     return tuple(ln.name for ln in scenario.lines if ln.model == "dynamic")
+
+
+def use_folder(model, folder):
+    """Write ``model``'s MoorDyn files (input, console, output) into ``folder`` (a run's output folder)
+    from its next run on, instead of a temporary folder; returns the folder's path."""
+    from pathlib import Path
+
+    provider = next(p for p in model._loads if isinstance(p, DynamicLines))
+    provider.folder = Path(folder)
+    return provider.folder
 
 
 def with_dynamic_lines(scenario, names=None, *, hydro=None):
@@ -94,7 +104,10 @@ class DynamicLines(Load):
     ``moordyn_seconds``, ``line_seconds``: wall time in MoorDyn and in the FEM since the last start.
     """
 
-    def __init__(self, folder=None):
+    def __init__(self, folder=None, *, predictor: str = "quasi_static"):
+        if predictor not in ("quasi_static", "none"):
+            raise mooring.MooringInputError(f"predictor must be 'quasi_static' or 'none', got {predictor!r}")
+        self.predictor = predictor     # "none": MoorDyn's force applied explicitly (the lagged scheme, for tests)
         self.folder = folder
         self.lines: list[dict] = []
         self.engine = None
@@ -216,7 +229,10 @@ class DynamicLines(Load):
         """The connector's force F(x) = force + K (x - x0), K the FEM's tangent at x0 (see mooring_coupling)."""
         mbs = asm.mbs
         stiffness, offset = ln["stiffness"], ln["offset"]
-        np.negative(sol.stiffness, out=stiffness[:3, :3])
+        if self.predictor == "none" and not asm.static:
+            stiffness[:3, :3] = 0.0           # no tangent: _solve3 fails and the force goes on as a load
+        else:
+            np.negative(sol.stiffness, out=stiffness[:3, :3])
         shift = _solve3(stiffness[:3, :3], force)
         np.subtract(x0, ln["p_nominal"], out=offset[:3])
         residual = None

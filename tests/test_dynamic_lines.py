@@ -17,7 +17,7 @@ pytest.importorskip("moordyn")
 
 import cranes                                                    # noqa: E402
 import mooring                                                   # noqa: E402
-from cranes.dynamic_lines import DynamicLines, dynamic_line_names, with_dynamic_lines  # noqa: E402
+from cranes.dynamic_lines import DynamicLines, dynamic_line_names, use_folder, with_dynamic_lines  # noqa: E402
 from cranes.scenario_file import ScenarioFileError, load_scenario_file  # noqa: E402
 from mooring.moordyn import parse_moordyn                        # noqa: E402
 from mooring.moordyn_engine import MoorDynEngine                 # noqa: E402
@@ -139,6 +139,16 @@ def test_coupled_crane_starts_in_equilibrium_and_records_every_line():
     assert p.engine is not None and p.engine.folder != Path.cwd()
 
 
+def test_moordyn_files_go_to_the_run_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    m = cranes.build(with_dynamic_lines(cranes.load_scenario("moored_2000")))
+    out = use_folder(m, tmp_path / "run" / "moordyn")
+    m.equilibrium()
+    m.simulate(0.05, 0.01)
+    assert (out / "moordyn_lines.dat").is_file() and (out / "moordyn_lines.console.txt").is_file()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
+
+
 def test_quasi_static_scenarios_are_untouched():
     m = cranes.build(cranes.load_scenario("moored_2000"))
     p = _provider(m)
@@ -152,6 +162,27 @@ def test_halving_the_coupling_step_changes_the_tensions_by_under_one_percent():
     """The exchange converges: a surge decay's dynamic tension histories at dt = 0.02 and 0.01 s differ by
     < 1 % of the peak tension (RMS)."""
     assert study.coupling_convergence(4.0, 0.02) < study.COUPLING_TOLERANCE
+
+
+def test_without_the_tangent_the_lag_is_a_negative_damper_of_closed_form_size():
+    """The reason for the quasi-static predictor: MoorDyn's force applied explicitly (one step late, no
+    tangent in Newton) is the spring plus a negative damper k dt, which lowers a mode's damping ratio by
+    k dt / (2 sqrt(k M)) = pi dt / T. Measured on the 2000-ton crane's surge decay at dt = 0.04 s (0.0112
+    at 40 s; 0.0056 at dt = 0.02 s), within 3 % of that closed form; with the predictor it is not there."""
+    from validation import decay
+
+    dt, out = 0.04, {}
+    for predictor in ("quasi_static", "none"):
+        m = cranes.build(with_dynamic_lines(cranes.load_scenario("moored_2000")))
+        _provider(m).predictor = predictor
+        m.equilibrium()
+        m.displace("crane_2000", surge=0.05)
+        r = m.simulate(40.0, dt)
+        out[predictor] = decay.analyse(r.time, r.motion[0, :, 0], mean=0.0)
+    lost = out["quasi_static"].damping_ratio - out["none"].damping_ratio
+    assert lost == pytest.approx(math.pi * dt / out["quasi_static"].undamped_period, rel=0.03)
+    with pytest.raises(mooring.MooringInputError, match="predictor"):
+        DynamicLines(predictor="explicit")
 
 
 def test_dynamic_lines_only_on_catenary_lines():
