@@ -55,6 +55,7 @@ STUDIES: tuple[Study, ...] = (
     Study("free_decay_bem", "validation.free_decay_bem"),
     Study("dynamic_lines", "validation.dynamic_lines"),
     Study("uprighting", "validation.uprighting"),
+    Study("waves", "validation.waves"),
 )
 
 

@@ -13,8 +13,11 @@
 2. **Irregular sea.** JONSWAP Hs = 1.25 m, Tp = 7 s, gamma = 3.3 at full scale (sea state 4, "moderate",
    the lower end: floating heavy-lift operations are commonly limited to Hs 1-1.5 m), at the paper's
    model scale 1:40 by Froude scaling (:mod:`cranes.scaling`): Hs = 31.25 mm, Tp = 1.107 s, head seas
-   (towards +x). The elevation's Hs over a long record within 2 % of the target and its Welch spectrum
-   against S(omega) (within 15 % of the peak over 0.7-2 omega_p); the moored 1200-ton crane's surge,
+   (towards +x), 400 random components. The elevation's Hs over a long record within 2 % of the target;
+   its spectrum: the record's energy in each 0.2 omega_p band from 0.6 to 2 omega_p that holds over 5 % of
+   m0 within 5 % of the target's (a few components per band make the discretised spectrum itself accurate to
+   a few percent there; a Welch estimate at a resolution that resolves the JONSWAP peak has one component
+   per bin and scatters by 20-30 %: it is plotted, not checked); the moored 1200-ton crane's surge,
    heave and pitch spectra against |RAO|^2 S over the first-order band (0.7-1.6 omega_p; the energy over
    that band within 10 %).
 3. **Uprighting in that sea** (the shipped simple hydrodynamics; the scenario's own start): per line and
@@ -39,6 +42,8 @@ EXPECTED_WARNINGS = (
     ("CraneWarning", r"hull shape's (displacement|waterplane area)", "the raked hull reproduces Table 2 within 1 %"),
     ("CraneWarning", r"time step", "the step check of the simple model's periods"),
     ("CraneWarning", r"wave excitation .* variance", "JONSWAP tail above the database's 12.8 rad/s"),
+    ("CraneWarning", r"wire .* went slack", "the 1200-ton crane's wire carries < 1 N early in the operation; "
+                                            "the waves slacken it briefly"),
 )
 FULL_SCALE_SEA = {"hs": 1.25, "tp": 7.0, "gamma": 3.3, "scale": 40.0}
 
@@ -53,7 +58,7 @@ class Config:
     settle_periods: float = 40.0
     tolerance: float = 0.02
     seed: int = 1
-    components: int = 200
+    components: int = 400
     elevation_record: float = 1200.0
     irregular_t_end: float = 600.0
     uprighting_t_end: float = 600.0
@@ -160,11 +165,10 @@ def _irregular(config):
     eta = waves.elevation(comp, 0.0, 0.0, t)
     steady = t >= 2 * sea.ramp
     hs = waves.significant_height(eta[steady])
-    w, p = _welch(eta[steady], dt, 512)
     wp = 2 * math.pi / sea.tp
-    band = (w > 0.7 * wp) & (w < 2.0 * wp)
-    target = sea.density(w[band])
-    spec_err = float(np.max(np.abs(p[band] - target)) / target.max())
+    bands = band_energies(eta[steady], dt, sea)
+    spec_err = max(abs(e) for frac, e in bands if frac > 0.05)
+    w, p = _welch(eta[steady], dt, 512)
     # the moored 1200-ton crane in that sea: motion spectra against |RAO|^2 S
     sc = replace(_bem_scenario(config.crane), waves=replace(sea, drift="none"))
     m = cranes.build(sc)
@@ -174,7 +178,6 @@ def _irregular(config):
     nseg = min(512, int(keep.sum()) // 2)
     ratios, spectra = {}, {"omega": None}
     R = rao.model_rao(m, config.crane, 0.0, np.maximum(w, 1e-3), radiation="fit").amplitude()
-    fb = (w > 0.7 * wp) & (w < 1.6 * wp)
     for j in (0, 2, 4):
         wm, pm = _welch(r.motion[0, keep, j] - r.motion[0, keep, j].mean(), dt, nseg)
         pred = np.interp(wm, w, R[:, j] ** 2 * sea.density(w))
@@ -182,8 +185,27 @@ def _irregular(config):
         ratios[DOF_NAMES[j]] = float(np.trapezoid(pm[sel], wm[sel]) / np.trapezoid(pred[sel], wm[sel]))
         spectra[DOF_NAMES[j]] = (wm.tolist(), pm.tolist(), pred.tolist())
     spectra["elevation"] = (w.tolist(), p.tolist(), sea.density(w).tolist())
-    del fb
     return sea, hs, spec_err, ratios, spectra
+
+
+def band_energies(eta, dt, sea, edges=np.arange(0.6, 2.01, 0.2)) -> list:
+    """[(fraction of m0 the target puts in the band, relative error of the record's energy there)] for bands
+    ``edges`` (multiples of omega_p): the record's periodogram summed over each band (its resolution 2 pi /
+    duration is far below the band width) against the integral of S."""
+    e = np.asarray(eta, dtype=float) - np.mean(eta)
+    n = e.size
+    power = 2.0 * np.abs(np.fft.rfft(e)) ** 2 / n ** 2
+    w = 2 * math.pi * np.fft.rfftfreq(n, dt)
+    wp = 2 * math.pi / sea.tp
+    lo, hi = sea.band()
+    wq = np.linspace(lo, hi, 200001)
+    m0 = np.trapezoid(sea.density(wq), wq)
+    out = []
+    for a, b in zip(edges[:-1] * wp, edges[1:] * wp):
+        q = (wq >= a) & (wq < b)
+        target = np.trapezoid(sea.density(wq[q]), wq[q])
+        out.append((float(target / m0), float(power[(w >= a) & (w < b)].sum() / target - 1)))
+    return out
 
 
 def uprighting_statistics(results, t_min: float = 0.0) -> dict:
@@ -246,8 +268,8 @@ def checks(result: Result) -> list:
                         (max(e) if e else 0.0) <= tol))
     out.append(("elevation Hs", abs(result.hs_elevation / result.hs_target - 1), 0.02,
                 abs(result.hs_elevation / result.hs_target - 1) <= 0.02))
-    out.append(("elevation spectrum (fraction of peak)", result.elevation_spectrum_error, 0.15,
-                result.elevation_spectrum_error <= 0.15))
+    out.append(("elevation spectrum: energy per 0.2 wp band (bands > 5 % of m0)", result.elevation_spectrum_error,
+                0.05, result.elevation_spectrum_error <= 0.05))
     for k, v in result.motion_energy_ratio.items():
         out.append((f"{k} spectrum energy vs |RAO|^2 S", abs(v - 1), 0.10, abs(v - 1) <= 0.10))
     return out
