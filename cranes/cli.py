@@ -544,6 +544,14 @@ def _write_results(res, out: Path, outputs, args, scenario) -> list:
     files = []
     if outputs.csv:
         files += write_run_csv(res, out, args.units)
+    if scenario.waves is not None:          # statistics table, waves.csv, waves.png (cranes._cli_waves)
+        from ._cli_tables import FORCE_UNITS
+        from ._cli_waves import wave_outputs
+        text, more = wave_outputs(res, scenario, out, unit=args.units, scale=FORCE_UNITS[args.units],
+                                  csv=outputs.csv, plots=outputs.plots)
+        if not args.quiet:
+            print(text)
+        files += more
     if outputs.npz:
         files.append(res.to_npz(out / "results.npz"))
     if outputs.plots:
