@@ -32,7 +32,8 @@ The exchange, per accepted step t_n -> t_n+1 (:meth:`DynamicLines.update`)
     dt changes them by well under 1 % RMS of the peak).
 Statics and linearisation
     As a quasi-static line: the FEM force with its tangent in the connector (so the natural periods
-    and the equilibrium are the quasi-static model's).
+    and the equilibrium are the quasi-static model's); ``Model.mooring_stiffness`` counts the dynamic
+    lines with their FEM tangent.
 Outputs
     ``line_names``, ``fairlead_tension``, ``anchor_tension``, ``fairlead_position`` and ``line_shapes``
     cover every line of the scenario, in its order: the quasi-static coupling's records for its lines
@@ -153,6 +154,15 @@ class DynamicLines(Load):
                 setattr(qs, hook, dict)
             for hook in ("record", "shapes"):
                 setattr(qs, hook, lambda asm: {})
+            # Model.mooring_stiffness asks the quasi-static coupling: it counts these lines too, with their
+            # quasi-static (FEM) tangent, by the same formula
+            own = type(qs).body_stiffness
+
+            def body_stiffness(asm, barge, _qs=qs, _mine=self):
+                both = MooringCoupling()
+                both.lines = list(_qs.lines) + list(_mine.lines)
+                return own(both, asm, barge)
+            qs.body_stiffness = body_stiffness
 
     def nominal_stiffness(self, asm, barge):
         """As the quasi-static lines' (the same formula, :meth:`MooringCoupling.nominal_stiffness`): the

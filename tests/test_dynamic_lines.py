@@ -126,7 +126,13 @@ def test_coupled_crane_starts_in_equilibrium_and_records_every_line():
     m = cranes.build(sc)
     eq = m.equilibrium()
     ref = cranes.build(cranes.load_scenario("moored_2000")).equilibrium()
+    assert m.mooring_stiffness("crane_2000")[0, 0] > 10.0
     np.testing.assert_allclose(eq.fairlead_tension, ref.fairlead_tension, rtol=1e-9)   # statics: the FEM
+    ref_model = cranes.build(cranes.load_scenario("moored_2000"))
+    ref_model.equilibrium()
+    np.testing.assert_allclose(m.mooring_stiffness("crane_2000"), ref_model.mooring_stiffness("crane_2000"),
+                               rtol=1e-8, atol=1e-9)
+    np.testing.assert_allclose(m.natural_periods(), ref_model.natural_periods(), rtol=1e-9)
     with warnings.catch_warnings():
         warnings.simplefilter("error")                    # no IC mismatch warning
         r = m.simulate(2.0, 0.01)
