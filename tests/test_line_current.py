@@ -310,3 +310,14 @@ def test_system_passes_the_current_through():
 def test_bad_input_names_the_parameter(make, words):
     with pytest.raises(mooring.MooringInputError, match=words.replace("[", r"\[").replace("]", r"\]")):
         make()
+
+
+def test_the_docs_example_runs_and_says_what_it_prints(capsys):
+    import re
+    from pathlib import Path
+    text = (Path(__file__).resolve().parents[1] / "docs" / "current.md").read_text()
+    scope = {}
+    exec(re.findall(r"```python\n(.*?)```", text, re.S)[0], scope)
+    assert scope["wet"].fairlead_force[1] > scope["calm"].fairlead_force[1] + 1e3     # pushed toward +y
+    err = float(capsys.readouterr().out.split()[-1])
+    assert 1.0e-4 < err < 1.2e-4                                                      # "1.1e-4 at 40 elements"
