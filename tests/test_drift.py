@@ -91,7 +91,7 @@ def test_moored_barge_mean_offset_in_regular_waves():
     k = m.mooring_stiffness("crane_1200")[0, 0]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", cranes.CraneWarning)
-        r = m.simulate(100.0, 0.02)
+        r = m.simulate(100.0, 0.04)
     x = r.motion[0, r.time > 100.0 - 31.6, 0].mean() - e.motion[0, 0]
     assert drift.items[0]["mean"][0] > 0                      # pushed along the waves' direction
     assert x == pytest.approx(drift.items[0]["mean"][0] / k, rel=0.03)

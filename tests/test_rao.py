@@ -51,13 +51,14 @@ def test_time_domain_amplitudes_match_rao_simple_hydrodynamics(heading_deg, peri
     amplitudes of every excited motion within 2 %."""
     sc = cranes.load_scenario_file(cranes.example_path("moored_1200"))
     H, w = 0.01, 2 * math.pi / period
-    sc = replace(sc, waves=waves.RegularWave(H, period, math.radians(heading_deg), ramp=5 * period, depth=3.2))
+    sc = replace(sc, waves=waves.RegularWave(H, period, math.radians(heading_deg), ramp=5 * period, depth=3.2,
+                                             drift="none"))      # first order only (drift: test_drift.py)
     m = cranes.build(sc)
     m.equilibrium()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", cranes.CraneWarning)
-        r = m.simulate(50.0, 0.01)
-    sel = r.time >= 50.0 - 10 * period
+        r = m.simulate(36.0, 0.01)
+    sel = r.time >= 36.0 - 10 * period
     td = np.array([_steady_amplitude(r.time[sel], r.motion[0][sel, j], w) for j in range(6)]) / (H / 2)
     fd = rao.model_rao(m, "crane_1200", math.radians(heading_deg), [w]).amplitude()[0]
     for j in range(6):

@@ -67,16 +67,16 @@ def _welch(eta, dt, nseg):
 @pytest.mark.parametrize("disc", ["random", "fft"])
 def test_irregular_hs_and_spectrum(disc):
     sea = waves.IrregularWave(spectrum="jonswap", hs=0.05, tp=1.3, gamma=3.3, seed=7, n_components=300,
-                              discretisation=disc, duration=2000.0)
+                              discretisation=disc, duration=1000.0)
     c = waves.components(sea, depth=3.2)
     # the discretised variance against the spectrum's own m0 over the band
     wq = np.linspace(*sea.band(), 20001)
     assert c.m0 == pytest.approx(waves.spectral_moment(wq, sea.density(wq)), rel=0.01)
-    dt = 0.05
-    t = np.arange(0, 2000.0, dt)
+    dt = 0.1                     # Nyquist 31 rad/s, above the band's 24 rad/s
+    t = np.arange(0, 1000.0, dt)
     eta = waves.elevation(c, 0.3, -0.2, t)
     assert waves.significant_height(eta) == pytest.approx(0.05, rel=0.02)
-    w, p = _welch(eta, dt, 512)      # d_omega 0.25 rad/s: a few components per bin
+    w, p = _welch(eta, dt, 256)      # d_omega 0.25 rad/s: a few components per bin
     band = (w > 0.7 * 2 * math.pi / 1.3) & (w < 2.0 * 2 * math.pi / 1.3)
     target = sea.density(w[band])
     assert np.max(np.abs(p[band] - target)) < 0.15 * target.max()

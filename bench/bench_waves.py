@@ -1,0 +1,87 @@
+"""Benchmark: what the sea costs a step of the uprighting (issue 10: waves may add at most 30 %).
+
+The shipped uprighting (validation/data/scenarios/uprighting.toml) against uprighting_waves.toml (the same
+with JONSWAP Hs 1.25 m / Tp 7 s at 1:40, 400 components, wave excitation and Newman drift on both barges),
+schedules advanced by ``--advance`` s (while the cranes hoist), ``--t-end`` s of model time at dt 0.01 s,
+records every 0.1 s; ``--runs`` runs of each, alternating calm / waves in ONE process (paired: the machine's
+load drifts), the model built and its equilibrium found before the clock starts. Reports the medians of the
+wall time per step and of the real-time factor, and their ratio. Writes bench/results_waves.md. Run from the
+repository root:
+
+    python bench/bench_waves.py [--runs 5] [--t-end 30] [--advance 175]
+"""
+from __future__ import annotations
+
+import argparse
+import datetime
+import os
+import platform
+import statistics
+import sys
+import time
+import warnings
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import cranes  # noqa: E402
+
+SCEN = ROOT / "validation" / "data" / "scenarios"
+
+
+def one_run(path, advance, t_end, dt):
+    sc = cranes.load_scenario_file(path)
+    if advance:
+        sc = cranes.advance_schedules(sc, advance)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = cranes.build(sc)
+        m.equilibrium()
+        t0 = time.perf_counter()
+        r = m.simulate(t_end, dt, record_interval=0.1)
+        wall = time.perf_counter() - t0
+    steps = round(t_end / dt)
+    return wall / steps * 1e6, t_end / wall, r.line_solve_seconds
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--t-end", type=float, default=30.0)
+    ap.add_argument("--advance", type=float, default=175.0)
+    ap.add_argument("--dt", type=float, default=0.01)
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results_waves.md"))
+    a = ap.parse_args(argv)
+    load0 = os.getloadavg()[0]
+    res = {"calm": [], "waves": []}
+    one_run(SCEN / "uprighting_waves.toml", a.advance, 1.0, a.dt)        # warm-up (numba, caches)
+    for _ in range(a.runs):
+        res["calm"].append(one_run(SCEN / "uprighting.toml", a.advance, a.t_end, a.dt))
+        res["waves"].append(one_run(SCEN / "uprighting_waves.toml", a.advance, a.t_end, a.dt))
+    load1 = os.getloadavg()[0]
+    med = {k: statistics.median(x[0] for x in v) for k, v in res.items()}
+    rtf = {k: statistics.median(x[1] for x in v) for k, v in res.items()}
+    pairs = [w[0] / c[0] for c, w in zip(res["calm"], res["waves"])]
+    lines = [
+        "## cranes: the uprighting in irregular waves vs calm water (bench/bench_waves.py)", "",
+        f"Run {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC on {platform.node()} "
+        f"({os.cpu_count()} cores); load average {load0:.2f} before, {load1:.2f} after. Schedules advanced "
+        f"{a.advance:g} s, {a.t_end:g} s of model time, dt = {a.dt:g} s, records every 0.1 s; {a.runs} runs of "
+        "each, alternating in one process (models built and in equilibrium before the clock starts).", "",
+        "Waves: uprighting_waves.toml (JONSWAP Hs 1.25 m, Tp 7 s full scale at 1:40; 400 components; first-order "
+        "excitation and Newman slow drift on both barges).", "",
+        "| run | wall per step (us), median | runs (us) | real-time factor, median |",
+        "|---|---|---|---|",
+    ]
+    for k in ("calm", "waves"):
+        lines.append(f"| {k} | {med[k]:.0f} | {', '.join(f'{x[0]:.0f}' for x in res[k])} | {rtf[k]:.2f} |")
+    lines += ["", f"Waves / calm per step: median of the medians {med['waves'] / med['calm']:.3f}; paired ratios "
+              f"{', '.join(f'{p:.3f}' for p in pairs)} (median {statistics.median(pairs):.3f}). Budget: 1.30.", ""]
+    text = "\n".join(lines)
+    Path(a.out).write_text(text + "\n")
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
