@@ -24,6 +24,7 @@ import os
 import platform
 import re
 import signal
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -136,6 +137,192 @@ def compare_codes(ref, *, advance, t_end, dt, repeat, out, label=None):
     print(text)
 
 
+_SPEED_CHILD = """
+import json, math, sys, time, warnings
+from dataclasses import replace
+import numpy as np
+warnings.simplefilter("ignore")
+import exudyn
+import cranes
+cfg = json.loads(sys.argv[1])
+
+
+def split(sc, k):
+    # each catenary line as k lines of 1/k its weight and EA: the same total force and tangent
+    # (the line equations are homogeneous in w, EA and the tensions), k times the line solves
+    if k == 1:
+        return sc
+    out = []
+    for ln in sc.lines:
+        if type(ln.line).__name__ != "CatenaryLine":
+            out.append(ln)
+            continue
+        lt = ln.line.line_type
+        ch = dict(ea=lt.ea / k)
+        if getattr(lt, "mass_per_length", None) is not None:
+            ch["mass_per_length"] = lt.mass_per_length / k
+        if getattr(lt, "diameter", 0.0):
+            ch["diameter"] = lt.diameter / math.sqrt(k)
+        if getattr(lt, "submerged_weight", None) is not None:
+            ch["submerged_weight"] = lt.submerged_weight / k
+        line = replace(ln.line, line_type=replace(lt, **ch))
+        out += [replace(ln, name=f"{ln.name}_{i}", line=line) for i in range(k)]
+    return replace(sc, lines=tuple(out))
+
+
+sc = split(cranes.advance_schedules(cranes.load_scenario("uprighting", n_elements=cfg["n_elements"]), cfg["advance"])
+           if cfg["advance"] else cranes.load_scenario("uprighting", n_elements=cfg["n_elements"]), cfg["split"])
+m = cranes.build(sc)
+m.equilibrium()
+kw = {}
+if cfg["tol"] is not None:
+    kw["relinearisation_distance"] = cfg["tol"]
+a0 = np.array(exudyn.special.InfoStat(False))
+c0 = time.process_time()
+r = m.simulate(cfg["t_end"], cfg["dt"], record_interval=cfg["rec"], **kw)
+cpu = time.process_time() - c0
+a1 = np.array(exudyn.special.InfoStat(False))
+steps = int(round(cfg["t_end"] / cfg["dt"]))
+allocs = float(max((a1 - a0)[[0, 2, 4]])) / steps
+np.savez(cfg["out"], time=r.time, motion=r.motion, fairlead_tension=r.fairlead_tension,
+         anchor_tension=r.anchor_tension, wire_tension=r.wire_tension, fairlead_position=r.fairlead_position)
+print(json.dumps(dict(file=cranes.__file__, rtf=r.real_time_factor, wall=r.wall_seconds, lines=r.line_solve_seconds,
+                      allocs=allocs, steps=steps, cpu_rtf=cfg["t_end"] / cpu)))
+"""
+
+_CHANNELS = ("fairlead_tension", "anchor_tension", "wire_tension", "motion", "fairlead_position")
+
+
+def _speed_run(root, **cfg):
+    """One simulation in a fresh interpreter with the code under ``root``; its stats and results file."""
+    cfg.setdefault("split", 1)
+    cfg.setdefault("advance", 0.0)
+    cfg.setdefault("n_elements", 20)
+    cfg.setdefault("tol", None)
+    fd, out = tempfile.mkstemp(suffix=".npz")
+    os.close(fd)
+    cfg["out"] = out
+    import json
+    r = subprocess.run([sys.executable, "-c", _SPEED_CHILD, json.dumps(cfg)], cwd=root,
+                       env=dict(os.environ, PYTHONPATH=root), capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"child failed ({root}, {cfg}): {r.stderr[-2000:]}")
+    stats = json.loads(r.stdout.strip().splitlines()[-1])
+    if not stats["file"].startswith(str(root)):
+        raise RuntimeError(f"imported {stats['file']}, not the code under {root}")
+    stats["out"] = out
+    return stats
+
+
+def _deviation(a_path, b_path):
+    """Largest |b - a| over the range in run a, per quantity, at the common record times: each tension
+    channel's own range; for the motions (translations and rotations apart) and the fairlead positions
+    the largest channel range of the quantity (a DOF that hardly moves, e.g. the hinged tower's sway,
+    is measured against the motion's scale). Also the largest |b - a| itself (N, m, rad)."""
+    a, b = np.load(a_path), np.load(b_path)
+    ia = np.round(a["time"] * 1e6).astype(np.int64)
+    ib = np.round(b["time"] * 1e6).astype(np.int64)
+    common, ja, jb = np.intersect1d(ia, ib, return_indices=True)
+    out, absolute = {}, {}
+    for key in _CHANNELS:
+        xa, xb = np.take(a[key], ja, axis=1), np.take(b[key], jb, axis=1)
+        d = np.abs(xb - xa)
+        if key == "motion":
+            out[key] = max(float(np.max(d[..., s])) / float(np.max(np.ptp(xa[..., s], axis=1)))
+                           for s in (slice(0, 3), slice(3, 6)))
+        elif key == "fairlead_position":
+            out[key] = float(np.max(d)) / float(np.max(np.ptp(xa, axis=1)))
+        else:
+            out[key] = float(np.max(d.max(axis=1) / np.ptp(xa, axis=1))) if xa.size else 0.0
+        absolute[key] = float(np.max(d)) if d.size else 0.0
+    return out, absolute, len(common)
+
+
+def speed_report(ref, *, t_end, dt, repeat, out, advance_lines=265.0, t_lines=20.0, tol=None):
+    """Issue 13's figures: this checkout against the code in ``ref`` (the present main before the
+    speed work, a ``git archive`` of it), in one run; appends to ``out``."""
+    here = str(Path(__file__).resolve().parents[1])
+    ref = str(Path(ref).resolve())
+    load_before = os.getloadavg()
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')
+    # A: the 600 s uprighting, records every 0.1 s and every step, the two codes alternating
+    configs = {(code, rec, t): [] for code in ("ref", "new") for rec in (0.1, 0.0)
+               for t in ((None,) if code == "ref" else (tol, 0.0))}
+    for i in range(repeat):
+        for (code, rec, t), runs in (configs.items() if i % 2 == 0 else reversed(list(configs.items()))):
+            runs.append(_speed_run(ref if code == "ref" else here, t_end=t_end, dt=dt, rec=rec, tol=t))
+            print(code, rec, t, runs[-1]["rtf"], flush=True)
+    rows = []
+    for (code, rec, t), runs in configs.items():
+        rtfs = [r["rtf"] for r in runs]
+        med = sorted(runs, key=lambda r: r["rtf"])[len(runs) // 2]
+        if code == "new":
+            dev, absolute, n = _deviation(configs[("ref", rec, None)][0]["out"], med["out"])
+            acc = ", ".join(f"{k} {v:.1e} ({absolute[k]:.1e})" for k, v in dev.items())
+        else:
+            acc = "(the reference)"
+        name = ("present main (reference)" if code == "ref" else
+                f"this checkout, relinearisation_distance = {'default' if t is None else f'{t:g} m'}")
+        rows.append(f"| {name} | {'0.1 s' if rec else 'every step'} | **{statistics.median(rtfs):.1f}x** | "
+                    f"{', '.join(f'{x:.1f}x' for x in rtfs)} | {med['lines'] / med['steps'] * 1e6:.0f} | "
+                    f"{(med['wall'] - med['lines']) / med['steps'] * 1e6:.0f} | {med['allocs']:.4f} | {acc} |")
+    # B: accuracy against the time step (this checkout, default settings), against dt = dt_ref
+    dts = (0.005, 0.01, 0.02, 0.05)
+    dt_runs = {d: _speed_run(here, t_end=t_end, dt=d, rec=0.1, tol=tol) for d in dts}
+    dt_rows = []
+    for d in dts:
+        dev, _, n = _deviation(dt_runs[dts[0]]["out"], dt_runs[d]["out"])
+        dt_rows.append(f"| {d:g} | {dt_runs[d]['rtf']:.1f}x | " + " | ".join(f"{dev[k]:.1e}" for k in _CHANNELS) + " |")
+    # C: the cost per added catenary line (each line split into k lines of 1/k its weight and EA)
+    splits = (1, 2, 4, 8)
+    per = {code: {} for code in ("ref", "new")}
+    for code in ("ref", "new"):
+        for k in splits:
+            rs = [_speed_run(ref if code == "ref" else here, t_end=t_lines, dt=dt, rec=0.1, split=k,
+                             advance=advance_lines, tol=None if code == "ref" else tol) for _ in range(repeat)]
+            per[code][k] = statistics.median(r["wall"] / r["steps"] * 1e6 for r in rs)
+    slopes = {}
+    for code in per:
+        x = np.array([4 * k for k in splits], dtype=float)
+        y = np.array([per[code][k] for k in splits])
+        slopes[code] = float(np.polyfit(x, y, 1)[0])
+    load_after = os.getloadavg()
+    rtf = {key: statistics.median(r["rtf"] for r in runs) for key, runs in configs.items()}
+    lines = ["", "## issue 13: speed of the coupled uprighting, this checkout against the present main (bench/bench_cranes.py --speed)",
+             "", f"Run {stamp} on {platform.node()} ({os.cpu_count()} cores); load average {load_before[0]:.2f} before, "
+             f"{load_after[0]:.2f} after (a shared machine: compare rows of one run only). Reference: {ref} "
+             f"(a `git archive` of the main before this work). The 600 s uprighting, dt = {dt:g} s, 20-element lines, "
+             f"each run a fresh interpreter, the codes alternating, {repeat} runs each; accuracy: the largest "
+             "difference from the reference run with the same records, over each channel's range in that run "
+             "(records at the same times).", "",
+             "| code | records | real-time factor (median) | runs | line solves, us/step | the rest, us/step "
+             "| Exudyn allocations per step | max difference / range |",
+             "|---|---|---|---|---|---|---|---|", *rows, "",
+             f"Speed-up (medians): records every 0.1 s {rtf[('new', 0.1, tol)] / rtf[('ref', 0.1, None)]:.2f}x, "
+             f"every step {rtf[('new', 0.0, tol)] / rtf[('ref', 0.0, None)]:.2f}x.", "",
+             f"Accuracy against the time step (this checkout, records every 0.1 s; differences from the dt = "
+             f"{dts[0]:g} s run over each channel's range):", "",
+             "| dt (s) | real-time factor | " + " | ".join(_CHANNELS) + " |", "|---" * (2 + len(_CHANNELS)) + "|",
+             *dt_rows, "",
+             f"Cost per catenary line: the uprighting ({t_lines:g} s from t = {advance_lines:g} s, records every "
+             "0.1 s) with each catenary line split into k lines of 1/k its weight and EA (the same forces), "
+             f"medians of {repeat} runs, wall us per step:", "",
+             "| catenary lines | " + " | ".join(str(4 * k) for k in splits) + " | per added line (slope) |",
+             "|---" * (len(splits) + 2) + "|",
+             *(f"| {'present main' if code == 'ref' else 'this checkout'} | "
+               + " | ".join(f"{per[code][k]:.0f}" for k in splits) + f" | {slopes[code]:.1f} us |" for code in per),
+             ""]
+    text = "\n".join(lines)
+    with open(out, "a") as f:
+        f.write(text)
+    print(text)
+    for runs in configs.values():
+        for r in runs:
+            os.unlink(r["out"])
+    for r in dt_runs.values():
+        os.unlink(r["out"])
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--t-end", type=float, default=600.0)
@@ -151,7 +338,11 @@ def main(argv=None):
     ap.add_argument("--compare-label", help="name of the compared code in the table (default DIR)")
     ap.add_argument("--compare-t-end", type=float, default=60.0)
     ap.add_argument("--advance", type=float, default=265.0)
+    ap.add_argument("--speed", metavar="REF", help="issue 13's figures against the code in REF (see speed_report)")
     args = ap.parse_args(argv)
+    if args.speed:
+        speed_report(args.speed, t_end=args.t_end, dt=args.dt, repeat=args.repeat, out=args.out)
+        return
     if args.compare:
         compare_codes(args.compare, advance=args.advance, t_end=args.compare_t_end, dt=args.dt, repeat=args.repeat,
                       out=args.out, label=args.compare_label)

@@ -44,6 +44,38 @@ def ours_round(n_elements=20, warm=True):
     return (time.perf_counter() - t0) / MOTION
 
 
+def static_round():
+    """Warm solves through the functional API ``mooring.solve_static`` (a line built per call)."""
+    lt = mooring.LineType(ea=LINE["ea"], submerged_weight=LINE["w"])
+    seabed = mooring.Seabed(depth=300.0)
+    sol = mooring.solve_static(lt, length=LINE["length"], anchor=LINE["anchor"], fairlead=motion(0), seabed=seabed)
+    t0 = time.perf_counter()
+    for k in range(1, MOTION + 1):
+        sol = mooring.solve_static(lt, length=LINE["length"], anchor=LINE["anchor"], fairlead=motion(k),
+                                   seabed=seabed, initial=sol)
+    return (time.perf_counter() - t0) / MOTION
+
+
+def batch_round(n_lines=1):
+    """Warm solves of ``n_lines`` copies of the line in one compiled call per position
+    (mooring._batch.LineBatch, the coupling's hot path), per line solve."""
+    from mooring import _batch
+    line = mooring.CatenaryLine(mooring.LineType(ea=LINE["ea"], submerged_weight=LINE["w"]), LINE["length"], 20,
+                                mooring.Seabed(depth=300.0))
+    batch = _batch.LineBatch([line] * n_lines)
+    sol = line.solve(LINE["anchor"], motion(0))
+    for j in range(n_lines):
+        batch.store(j, sol)
+    anchors = np.tile(LINE["anchor"], (n_lines, 1))
+    fairleads = np.zeros((n_lines, 3))
+    active = np.ones(n_lines, dtype=bool)
+    t0 = time.perf_counter()
+    for k in range(1, MOTION + 1):
+        fairleads[:] = motion(k)
+        batch.solve(anchors, fairleads, active)
+    return (time.perf_counter() - t0) / MOTION / n_lines
+
+
 def moorpy_round(warm=True):
     from moorpy.Catenary import catenary
     a = LINE["anchor"]
@@ -94,7 +126,7 @@ def main():
     ours_round()                       # compile / warm caches
     moorpy_round()
     rows = {"ours warm": [], "ours cold": [], "moorpy warm": [], "moorpy cold": [],
-            "sweep ours": [], "sweep moorpy": []}
+            "sweep ours": [], "sweep moorpy": [], "static warm": [], "batch 1": [], "batch 4": []}
     ns = [10, 20, 50, 100, 200, 500, 1000]
     scale = {n: [] for n in ns}
     for _ in range(args.rounds):
@@ -104,6 +136,9 @@ def main():
         rows["moorpy cold"].append(moorpy_round(warm=False))
         rows["sweep ours"].append(sweep_ours())
         rows["sweep moorpy"].append(sweep_moorpy())
+        rows["static warm"].append(static_round())
+        rows["batch 1"].append(batch_round(1))
+        rows["batch 4"].append(batch_round(4))
         for n in ns:
             scale[n].append(ours_round(n_elements=n, warm=True))
     med = {k: statistics.median(v) for k, v in rows.items()}
@@ -127,6 +162,16 @@ def main():
         f"| {med['ours cold'] / med['moorpy cold']:.2f} |",
         f"| pulling sweep, 111 positions x 2 lines (ms) | {med['sweep ours'] * 1e3:.2f} | "
         f"{med['sweep moorpy'] * 1e3:.2f} | {med['sweep ours'] / med['sweep moorpy']:.2f} |",
+        f"| `solve_static`, warm start (a line built per call) | {med['static warm'] * 1e6:.1f} | "
+        f"{med['moorpy warm'] * 1e6:.1f} | {med['static warm'] / med['moorpy warm']:.2f} |",
+        f"| the compiled call alone (`mooring._batch`, 1 line per call) | {med['batch 1'] * 1e6:.1f} | "
+        f"{med['moorpy warm'] * 1e6:.1f} | {med['batch 1'] / med['moorpy warm']:.2f} |",
+        f"| the compiled call, 4 lines per call (the coupling's hot path), per line | {med['batch 4'] * 1e6:.1f} | "
+        f"{med['moorpy warm'] * 1e6:.1f} | {med['batch 4'] / med['moorpy warm']:.2f} |",
+        "",
+        f"Where a warm `CatenaryLine.solve` goes: the compiled Newton (prediction, assembly, banded LU, "
+        f"sensitivities, the touchdown tangent) {med['batch 1'] * 1e6:.1f} us, the Python wrapper "
+        f"(input checks, argument set-up, the LineSolution) {(med['ours warm'] - med['batch 1']) * 1e6:.1f} us.",
         "",
         "Warm solve time against the number of elements (same motion):",
         "",

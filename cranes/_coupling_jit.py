@@ -133,3 +133,30 @@ def due(q, q_start, q_ref, local, x, x_lin, tol, mask):
         if mask[j]:
             count += 1
     return count
+
+
+@njit(cache=True)
+def wire_lengths(q, q_start, q_ref, local, pos, lengths):
+    """Points as :func:`fairleads` (pairs: the two ends of each wire) and the distance within each pair, m."""
+    fairleads(q, q_start, q_ref, local, pos)
+    for i in range(lengths.shape[0]):
+        a, b = 2 * i, 2 * i + 1
+        lengths[i] = math.sqrt((pos[a, 0] - pos[b, 0]) ** 2 + (pos[a, 1] - pos[b, 1]) ** 2
+                               + (pos[a, 2] - pos[b, 2]) ** 2)
+
+
+@njit(cache=True)
+def wire_tensions(q, qt, q_start, q_ref, local, pos, vel, law, out):
+    """Tension of each wire i between points 2i and 2i+1: max(0, EA / L0 (L - L0) + d (dL/dt - v0)), N
+    (Exudyn's spring-damper law); ``law[i]`` = (EA, d, L0, v0, active), 0 where not active."""
+    point_velocities(q, qt, q_start, q_ref, local, pos, vel)
+    for i in range(out.shape[0]):
+        out[i] = 0.0
+        if law[i, 4] == 0.0:
+            continue
+        a, b = 2 * i, 2 * i + 1
+        d0, d1, d2 = pos[a, 0] - pos[b, 0], pos[a, 1] - pos[b, 1], pos[a, 2] - pos[b, 2]
+        length = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        rate = (d0 * (vel[a, 0] - vel[b, 0]) + d1 * (vel[a, 1] - vel[b, 1]) + d2 * (vel[a, 2] - vel[b, 2])) / length
+        ea, damping, ref, offset = law[i, 0], law[i, 1], law[i, 2], law[i, 3]
+        out[i] = max(0.0, ea / ref * (length - ref) + damping * (rate - offset))

@@ -158,7 +158,7 @@ class Model:
 
     def simulate(self, t_end: float, dt: float, *, progress: bool = False, record_interval: float | None = None,
                  spectral_radius: float | None = None, checkpoint=None,
-                 checkpoint_interval: float = 10.0) -> Results:
+                 checkpoint_interval: float = 10.0, relinearisation_distance: float | None = None) -> Results:
         """Integrate from the initial state (the equilibrium, if computed) to ``t_end`` with step ``dt``.
 
         Parameters
@@ -181,6 +181,11 @@ class Model:
             (Ctrl-C, SIGTERM) or a failed step loses nothing recorded.
         checkpoint_interval : float
             Wall seconds between checkpoint writes.
+        relinearisation_distance : float, optional
+            m: a catenary line is solved again (and its tangent renewed) once its fairlead has moved
+            more than this since its last solve; in between its linearised force F0 + K (x - x0) acts,
+            inside Newton. Every line is solved at every record. 0: every line at every step (the exact
+            coupling). Default :data:`cranes.mooring_coupling.RELINEARISATION_DISTANCE`.
 
         Raises
         ------
@@ -192,9 +197,10 @@ class Model:
             writes the checkpoint (a second Ctrl-C does not disturb the write) and raises, naming
             the model time and the checkpoint.
         """
-        return timeloop.simulate(self._asm, self._loads, t_end, dt, progress=progress, record_interval=record_interval,
-                                 spectral_radius=spectral_radius, checkpoint=checkpoint,
-                                 checkpoint_interval=checkpoint_interval)
+        with self._mooring.relinearised(relinearisation_distance):
+            return timeloop.simulate(self._asm, self._loads, t_end, dt, progress=progress,
+                                     record_interval=record_interval, spectral_radius=spectral_radius,
+                                     checkpoint=checkpoint, checkpoint_interval=checkpoint_interval)
 
 
 def build(scenario: Scenario) -> Model:

@@ -8,10 +8,17 @@
 - each linear spring line is Exudyn's own ``SpringDamper`` from the anchor to the fairlead (exact
   force and Jacobian inside Newton), switched off while slack; it is solved by ``mooring.SpringLine``
   only for the recorded tensions. This halves the cost of a step of the two-crane uprighting.
+
+Per step (issue 13): every fairlead is computed from one copy of the coordinates, and every catenary
+line is solved in one compiled call (:mod:`mooring._batch`, the kernel's own warm solve; a line it
+cannot take, e.g. one with a current, goes through its public ``solve``); the connectors' linearisations
+are computed in one more (:mod:`cranes._coupling_jit`). During a run a line whose fairlead has moved
+less than ``relinearisation_distance`` since its last solve keeps its linearisation (its tangent still
+acts inside Newton; see :data:`RELINEARISATION_DISTANCE`); every record solves every line.
 """
 from __future__ import annotations
 
-import math
+import contextlib
 import time as _time
 import warnings
 
@@ -23,9 +30,19 @@ import mooring.types
 from mooring import _batch
 
 from . import _coupling_jit as _jit, sanity
+from .errors import check_number
 from .loads import Load
 
-__all__ = ["MooringCoupling"]
+__all__ = ["MooringCoupling", "RELINEARISATION_DISTANCE"]
+
+RELINEARISATION_DISTANCE = 1e-4
+"""Default fairlead travel (m) after which a catenary line is solved again during a run (see
+:meth:`cranes.Model.simulate`); 0: every line at every step (the exact coupling). Every record solves
+every line, so with records every step the coupling is exact whatever this is. Between solves a line
+acts as its linearisation F0 + K (x - x0), inside Newton: the force error is second order in the
+travel. Measured on the 600 s two-crane uprighting (dt 0.01 s, records every 0.1 s, against the exact
+coupling): every recorded tension within 2.6e-5 of its range (2.3e-5 N), wire tensions within 4e-6,
+motions within 8.2e-7 m, at a tenth of the line solves (bench/results_cranes.md, issue 13)."""
 
 
 def _solve3(S, f):
@@ -54,11 +71,24 @@ class MooringCoupling(Load):
     ``line_seconds``: wall time spent in line solves since the last :meth:`start`, s.
     """
 
-    def __init__(self, relinearisation_distance: float = 0.0):
+    def __init__(self, relinearisation_distance: float | None = None):
         self.lines: list[dict] = []
         self.line_seconds = 0.0
         self.solves = 0
-        self.relinearisation_distance = relinearisation_distance
+        self.relinearisation_distance = (RELINEARISATION_DISTANCE if relinearisation_distance is None else
+                                         check_number("relinearisation_distance", relinearisation_distance,
+                                                      nonnegative=True))
+
+    @contextlib.contextmanager
+    def relinearised(self, distance):
+        """``relinearisation_distance`` set to ``distance`` (m; None: unchanged) while the block runs."""
+        saved = self.relinearisation_distance
+        if distance is not None:
+            self.relinearisation_distance = check_number("relinearisation_distance", distance, nonnegative=True)
+        try:
+            yield self
+        finally:
+            self.relinearisation_distance = saved
 
     # ------------------------------------------------------------------ build
     def add(self, asm):

@@ -197,14 +197,14 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
         try:
             for p in updaters:
                 p.update(asm, t)
+            state["last_post"] = t
+            record(t)                           # a record may solve lines too (MooringCoupling.refresh)
         except KeyboardInterrupt:
             state["interrupted"] = t
             raise
         except Exception as exc:
             state["failure"] = (t, exc)
             raise
-        state["last_post"] = t
-        record(t)
         try:
             for p in after_preparers:           # the next step's inputs, at its end time
                 p.prepare(asm, t + dt)
@@ -221,6 +221,9 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
     ti.generalizedAlpha.spectralRadius = rho
     ti.newton.relativeTolerance = cfg.newton_tolerance
     ti.newton.useModifiedNewton = True
+    # Eigen's sparse LU: the same Newton iterations, ~10-15 % less CPU per step than the dense default on
+    # the two-crane system (bench/results_cranes.md, issue 13); round-off-level differences only
+    ss.linearSolver.solverType = exu.LinearSolverType.EigenSparse
     for p in loads:
         p.update(asm, 0.0)
         p.refresh(asm)

@@ -9,7 +9,6 @@ schedules other than the members' driven joints.
 """
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import exudyn.itemInterface as eii
@@ -58,6 +57,8 @@ class Wires(Load):
         self._local = np.array([r for _, r in ends], dtype=float).reshape(-1, 3)
         self._pos = np.zeros((len(ends), 3))
         self._vel = np.zeros((len(ends), 3))
+        self._length = np.zeros(len(self.wires))
+        self._law = np.zeros((len(self.wires), 5))
 
     def start(self, asm):
         self._warned = set()
@@ -71,17 +72,15 @@ class Wires(Load):
         if not self.wires:
             return
         mbs = asm.mbs
-        _jit.fairleads(mbs.systemData.GetODE2Coordinates(), self._q_start, self._q_ref, self._local, self._pos)
-        pos = self._pos.tolist()
+        _jit.wire_lengths(mbs.systemData.GetODE2Coordinates(), self._q_start, self._q_ref, self._local, self._pos,
+                          self._length)
         static = asm.static
-        for i, w in enumerate(self.wires):
+        for w, length in zip(self.wires, self._length.tolist()):
             spec = w["spec"]
             ref = w["l0"] + spec.length_change(t)
             if not ref > 0:
                 raise SimulationError(f"wire {spec.name!r}: unstretched length {ref:.4g} m at t={t:.4g} s")
             rate = 0.0 if static else spec.length_change.rate(t)
-            (x0, y0, z0), (x1, y1, z1) = pos[2 * i], pos[2 * i + 1]
-            length = math.sqrt((x0 - x1) ** 2 + (y0 - y1) ** 2 + (z0 - z1) ** 2)
             active = length > ref
             if (ref, rate) != w.get("set"):
                 mbs.SetObjectParameter(w["obj"], "referenceLength", ref)
@@ -98,19 +97,12 @@ class Wires(Load):
         out = np.zeros(len(self.wires))
         if not self.wires:
             return out
-        sd = asm.mbs.systemData
-        _jit.point_velocities(sd.GetODE2Coordinates(), sd.GetODE2Coordinates_t(), self._q_start, self._q_ref,
-                              self._local, self._pos, self._vel)
-        d = self._pos[0::2] - self._pos[1::2]
-        length = np.sqrt(np.einsum("ij,ij->i", d, d))
-        rate = np.einsum("ij,ij->i", d, self._vel[0::2] - self._vel[1::2]) / length
         for i, w in enumerate(self.wires):
-            if not w["active"]:
-                continue
             ref, offset = w.get("set", (w["l0"], 0.0))
-            spec = w["spec"]
-            out[i] = max(0.0, spec.axial_stiffness / ref * (float(length[i]) - ref)
-                         + spec.damping * (float(rate[i]) - offset))
+            self._law[i] = (w["spec"].axial_stiffness, w["spec"].damping, ref, offset, 1.0 if w["active"] else 0.0)
+        sd = asm.mbs.systemData
+        _jit.wire_tensions(sd.GetODE2Coordinates(), sd.GetODE2Coordinates_t(), self._q_start, self._q_ref,
+                           self._local, self._pos, self._vel, self._law, out)
         return out
 
     def names(self):

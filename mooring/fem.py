@@ -525,8 +525,27 @@ def solve_static(line_type: LineType, *, length: float, anchor, fairlead, n_elem
     -------
     LineSolution
     """
-    line = CatenaryLine(line_type, length, n_elements, seabed, water_density)
-    return line.solve(anchor, fairlead, initial)
+    return _line_for(line_type, length, n_elements, seabed, water_density).solve(anchor, fairlead, initial)
+
+
+_LINES: dict = {}
+"""solve_static's recent CatenaryLine objects by their inputs (issue 13: building one and its cached
+element data cost more than a warm solve). Only lines whose construction does not warn are kept."""
+
+
+def _line_for(line_type, length, n_elements, seabed, water_density) -> CatenaryLine:
+    key = (line_type, length, type(length), n_elements, type(n_elements), seabed, water_density, type(water_density))
+    try:
+        line = _LINES.get(key)
+    except TypeError:                    # an unhashable input: let the constructor name it
+        return CatenaryLine(line_type, length, n_elements, seabed, water_density)
+    if line is None:
+        line = CatenaryLine(line_type, length, n_elements, seabed, water_density)
+        if seabed is None or line._element_length <= seabed.depth:      # no construction warning to repeat
+            if len(_LINES) >= 64:
+                _LINES.clear()
+            _LINES[key] = line
+    return line
 
 
 def touchdown_stiffness(force, ex, xf, length, ea_inv, weight, friction, fallback):

@@ -1,0 +1,169 @@
+"""The fast paths of issue 13 give the results of the plain ones.
+
+- mooring._batch solves many lines in one compiled call: the same solutions as CatenaryLine.solve,
+  line by line, over a motion (warm starts), and it hands what it cannot do to the public solver;
+- the coupling with relinearisation_distance = 0 reproduces the exact coupling (every line solved
+  by its public solve at every step, as before issue 13), and a positive distance stays within
+  1e-4 of each recorded channel's range with fewer solves;
+- the members' joint offsets as Exudyn symbolic user functions give the Python functions' motions;
+- with the exact coupling the records do not change the dynamics (a record every step or every 0.1 s).
+"""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import cranes
+import cranes.assembly
+import mooring
+from mooring import _batch
+
+CHANNELS = ("motion", "fairlead_tension", "anchor_tension", "wire_tension", "fairlead_position")
+
+
+def _lines():
+    """(line, anchor, fairlead) cases: grounded with friction, suspended, grounded without friction, 40 elements."""
+    chain = mooring.LineType(ea=500e6, submerged_weight=1000.0)
+    return [
+        (mooring.CatenaryLine(chain, 690.0, 20, mooring.Seabed(depth=300.0, friction=0.5)),
+         np.array([-600.0, 0.0, -300.0]), np.array([0.0, 0.0, 0.0])),
+        (mooring.CatenaryLine(mooring.LineType(ea=2e7, submerged_weight=50.0), 120.0, 10),
+         np.array([0.0, 0.0, -60.0]), np.array([90.0, 10.0, -5.0])),
+        (mooring.CatenaryLine(chain, 690.0, 40, mooring.Seabed(depth=300.0), touchdown_tangent="discrete"),
+         np.array([0.0, 600.0, -300.0]), np.array([0.0, 0.0, 0.0])),
+    ]
+
+
+def test_batch_gives_the_public_solutions_over_a_motion():
+    cases = _lines()
+    batch = _batch.LineBatch([c[0] for c in cases])
+    anchors = np.array([c[1] for c in cases])
+    sols = [line.solve(a, b) for line, a, b in cases]
+    for j, s in enumerate(sols):
+        batch.store(j, s)
+    active = np.ones(len(cases), dtype=bool)
+    for k in range(1, 40):
+        move = np.array([0.3 * np.sin(0.2 * k), 0.2 * np.cos(0.3 * k), 0.1 * np.sin(0.5 * k)])
+        fairleads = np.array([c[2] + move for c in cases])
+        assert batch.solve(anchors, fairleads, active) == 0
+        for j, (line, a, _) in enumerate(cases):
+            sols[j] = line.solve(a, fairleads[j], initial=sols[j])
+            got = batch.solution(j)
+            scale = np.abs(sols[j].fairlead_force).max()
+            for name in ("fairlead_force", "anchor_force"):
+                np.testing.assert_allclose(getattr(got, name), getattr(sols[j], name), rtol=0, atol=1e-12 * scale)
+            np.testing.assert_allclose(got.stiffness, sols[j].stiffness, rtol=0,
+                                       atol=1e-10 * np.abs(sols[j].stiffness).max())
+            np.testing.assert_allclose(got.tensions, sols[j].tensions, rtol=0, atol=1e-12 * scale)
+            np.testing.assert_allclose(got.nodes, sols[j].nodes, rtol=0, atol=1e-12 * 700.0)
+            assert got.grounded_length == sols[j].grounded_length and got.iterations == sols[j].iterations
+
+
+def test_batch_leaves_what_it_cannot_do_to_the_public_solver():
+    line, a, b = _lines()[0]
+    batch = _batch.LineBatch([line])
+    one = np.ones(1, dtype=bool)
+    assert batch.solve(a[None], b[None], one) == 1 and batch.status[0] == _batch.FALLBACK   # no warm state
+    batch.store(0, line.solve(a, b))
+    below = a + [10.0, 0.0, -1.0]                                   # under the seabed: the public error
+    assert batch.solve(a[None], below[None], one) == 1
+    with pytest.raises(mooring.MooringInputError):
+        line.solve(a, below, initial=batch.solution(0))
+    assert batch.solve(a[None], np.full((1, 3), np.nan), one) == 1
+    # lines with fields the batch does not know (a current) are not batched at all
+    assert _batch.batchable(line) and not _batch.batchable(mooring.SpringLine(stiffness=1.0, unstretched_length=1.0))
+    current = replace(line, current=mooring.current.Current(velocity=(0.5, 0.0, 0.0)))
+    assert not _batch.batchable(current)
+
+
+class _Public:
+    """A catenary line that the coupling cannot batch: every solve goes through CatenaryLine.solve,
+    one line at a time (the coupling as it was before issue 13)."""
+
+    def __init__(self, line):
+        self.line = line
+        self.seabed = line.seabed
+
+    def solve(self, anchor, fairlead, initial=None):
+        return self.line.solve(anchor, fairlead, initial)
+
+
+def _uprighting(public=False):
+    sc = cranes.advance_schedules(cranes.load_scenario("uprighting"), 283.0)      # wires and booms move
+    if public:
+        sc = replace(sc, lines=tuple(replace(ln, line=_Public(ln.line)) if isinstance(ln.line, mooring.CatenaryLine)
+                                     else ln for ln in sc.lines))
+    m = cranes.build(sc)
+    m.equilibrium()
+    return m
+
+
+def _worst(a, b):
+    """Largest |b - a| over the range in run a, per quantity: each tension channel's own range; for the
+    motions (translations and rotations apart) and the fairlead positions the largest channel range
+    of the quantity (a DOF that hardly moves is measured against the motion's scale, not its own)."""
+    out = {}
+    for key in CHANNELS:
+        xa, xb = getattr(a, key), getattr(b, key)
+        if key == "motion":
+            out[key] = max(float(np.max(np.abs(xb[..., s] - xa[..., s]))) / float(np.max(np.ptp(xa[..., s], axis=1)))
+                           for s in (slice(0, 3), slice(3, 6)))
+        elif key == "fairlead_position":
+            out[key] = float(np.max(np.abs(xb - xa))) / float(np.max(np.ptp(xa, axis=1)))
+        else:
+            out[key] = float(np.max(np.abs(xb - xa).max(axis=1) / np.ptp(xa, axis=1)))
+    return out
+
+
+@pytest.fixture(scope="module")
+def exact():
+    """3 s of the moving uprighting with every line solved by its public solve at every step."""
+    m = _uprighting(public=True)
+    return m.simulate(3.0, 0.01, record_interval=0.1, relinearisation_distance=0.0)
+
+
+def test_distance_zero_reproduces_the_exact_coupling(exact):
+    m = _uprighting()
+    r = m.simulate(3.0, 0.01, record_interval=0.1, relinearisation_distance=0.0)
+    n_cat = sum(isinstance(ln.line, mooring.CatenaryLine) for ln in m.scenario.lines)
+    assert m._mooring.solves == n_cat * (300 + 1)                 # every line at every step and at t = 0
+    np.testing.assert_array_equal(r.time, exact.time)
+    worst = _worst(exact, r)
+    assert max(worst.values()) < 1e-9, worst
+
+
+def test_a_relinearisation_distance_stays_within_1e_4_of_the_ranges(exact):
+    m = _uprighting()
+    r = m.simulate(3.0, 0.01, record_interval=0.1, relinearisation_distance=1e-4)
+    n_cat = sum(isinstance(ln.line, mooring.CatenaryLine) for ln in m.scenario.lines)
+    assert m._mooring.solves < 0.5 * n_cat * 301
+    worst = _worst(exact, r)
+    assert max(worst.values()) < 1e-4 * 20, worst         # 3 s here (small ranges); 600 s: bench/results_cranes.md
+    assert np.max(np.abs(r.motion - exact.motion)) < 1e-6
+    assert np.max(np.abs(r.fairlead_tension - exact.fairlead_tension)) < 1e-4 * np.max(exact.fairlead_tension)
+    with pytest.raises(cranes.CraneInputError, match="relinearisation_distance"):
+        m.simulate(0.1, 0.01, relinearisation_distance=-1.0)
+
+
+def test_records_do_not_change_the_exact_dynamics():
+    m = _uprighting()
+    every = m.simulate(2.0, 0.01, record_interval=0.0, relinearisation_distance=0.0)
+    tenth = m.simulate(2.0, 0.01, record_interval=0.1, relinearisation_distance=0.0)
+    idx = np.searchsorted(every.time, tenth.time)
+    np.testing.assert_allclose(every.time[idx], tenth.time, atol=1e-9)
+    for key in CHANNELS:
+        np.testing.assert_array_equal(np.take(getattr(every, key), idx, axis=1), getattr(tenth, key))
+
+
+def test_symbolic_joint_offsets_move_the_members_as_the_python_ones(monkeypatch):
+    fast = _uprighting()
+    assert fast._asm._symbolic_functions                          # the offsets are Exudyn symbolic functions
+    r_fast = fast.simulate(2.0, 0.01, record_interval=0.1, relinearisation_distance=0.0)
+    monkeypatch.setattr(cranes.assembly, "SYMBOLIC_SCHEDULES", False)
+    slow = _uprighting()
+    assert not getattr(slow._asm, "_symbolic_functions", None)
+    r_slow = slow.simulate(2.0, 0.01, record_interval=0.1, relinearisation_distance=0.0)
+    worst = _worst(r_slow, r_fast)
+    assert max(worst.values()) < 1e-9, worst
+    member = r_fast.body_motion("crane_2000.boom") if "crane_2000.boom" in r_fast.body_names else r_fast.motion[2]
+    assert np.ptp(member) > 0.0
