@@ -200,7 +200,7 @@ def sweep_command(args) -> int:
             return 1
     records = read_records(plan)
     ds = build_dataset(plan, records)
-    files = write_dataset(ds, out, zarr=spec.outputs.zarr or None)
+    files = write_dataset(ds, out, zarr=spec.outputs.zarr)
     files.append(write_summary(plan, records))
     if code == 130:
         print(f"\n{_PROG}: interrupted: {len(records)} of {total} cases written in {out / 'cases'}; run the same "

@@ -237,24 +237,21 @@ def build_dataset(plan: Plan, records: dict):
     return xr.Dataset(dvars, coords=coords, attrs=attrs)
 
 
-def write_dataset(ds, out, *, zarr: bool | None = None) -> list:
-    """Write ``out/sweep.nc`` (and ``out/sweep.zarr`` when ``zarr`` is true, or None and zarr is installed)."""
+def write_dataset(ds, out, *, zarr: bool = False) -> list:
+    """Write ``out/sweep.nc`` and, with ``zarr``, ``out/sweep.zarr`` (Zarr format 2: its string
+    arrays have a settled specification there); returns the paths."""
     out = Path(out)
-    files = []
     tmp = out / "sweep.nc.tmp"
     ds.to_netcdf(tmp)
     os.replace(tmp, out / "sweep.nc")
-    files.append(out / "sweep.nc")
-    if zarr is not False:
+    files = [out / "sweep.nc"]
+    if zarr:
         try:
             import zarr as _zarr  # noqa: F401
         except ImportError:
-            if zarr:
-                raise ImportError("[outputs] zarr = true needs the zarr package (pip install zarr)") from None
-            return files
-        if zarr:
-            ds.to_zarr(out / "sweep.zarr", mode="w")
-            files.append(out / "sweep.zarr")
+            raise ImportError("[outputs] zarr = true needs the zarr package (pip install zarr)") from None
+        ds.to_zarr(out / "sweep.zarr", mode="w", zarr_format=2, consolidated=True)
+        files.append(out / "sweep.zarr")
     return files
 
 

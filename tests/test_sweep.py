@@ -132,6 +132,16 @@ def test_rerun_skips_done_cases_and_retries_failed(swept, capsys):
             assert after[k] == r                          # untouched
 
 
+def test_zarr_copy_is_identical(swept, tmp_path):
+    pytest.importorskip("zarr")
+    from cranes.sweep_results import write_dataset
+
+    _, out, _ = swept
+    ds = xr.open_dataset(out / "sweep.nc").load()
+    write_dataset(ds, tmp_path, zarr=True)
+    assert xr.open_zarr(tmp_path / "sweep.zarr").load().identical(ds)
+
+
 def test_report_page(swept):
     _, out, _ = swept
     assert main(["sweep-report", str(out)]) == 0
@@ -218,3 +228,31 @@ def test_local_cluster_listens_on_loopback_only():
             socket.create_connection(("127.0.0.1", port), timeout=2).close()         # reachable here
             with pytest.raises(OSError):                                            # not from the network
                 socket.create_connection((ip, port), timeout=2).close()
+
+
+@pytest.mark.slow
+def test_interrupted_sweep_keeps_finished_cases_and_a_rerun_finishes(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    f = tmp_path / "i.toml"
+    f.write_text('[sweep]\nbase = "uprighting"\n[sweep.set]\n"simulation.t_end" = 3.0\n"simulation.dt" = 0.01\n'
+                 '[[parameters]]\nkey = "tower.mass"\nvalues = [6.0, 6.5, 7.0, 7.5, 8.0, 8.5, 9.0, 9.5]\n')
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "cranes", "sweep", str(f), "--out", str(out), "--workers", "1"]
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    log, deadline = out / "completed.log", time.time() + 120
+    while time.time() < deadline and not (log.is_file() and log.read_text().strip()):
+        time.sleep(0.05)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 130, err
+    first = log.read_text().split()[::2]
+    assert 1 <= len(first) < 8 and "run the same command again to finish" in err
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=240)
+    assert r.returncode == 0, r.stderr
+    ids = log.read_text().split()[::2]
+    assert len(ids) == 8 and len(set(ids)) == 8 and ids[:len(first)] == first     # nothing done twice
+    assert (xr.open_dataset(out / "sweep.nc")["status"] == "ok").all()

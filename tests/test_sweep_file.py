@@ -3,8 +3,12 @@
 No simulation and no dask here: these tests take well under a second.
 """
 import math
-import tomllib
 from pathlib import Path
+
+try:
+    import tomllib
+except ImportError:          # Python 3.10
+    import tomli as tomllib
 
 import numpy as np
 import pytest
@@ -152,3 +156,37 @@ def test_example_sweeps_load():
     for f in files:
         spec = load_sweep_file(f)
         assert len(expand_cases(spec)) >= 4
+
+
+def test_mbl_from_the_catalogue_or_the_sweep_file(tmp_path):
+    """A line type written as a catalogue entry gets its MBL from DNV-OS-E302 (studless chain R4:
+    MBL = 0.0274 d^2 (44 - 0.08 d) kN, d in mm); a stated mbl wins; a line without one is an error."""
+    from cranes.sweep_results import plan_sweep
+
+    text = BASE.replace("moored_1200", "moored_2000") + """
+"simulation.dt" = 0.01
+"line_types.type_1" = { catalogue = { kind = "studless_chain", diameter = 0.005 } }
+[[parameters]]
+key = "seabed.friction"
+values = [0.0]
+[[limits]]
+name = "chain"
+kind = "line_tension"
+fraction = 0.6
+[[limits]]
+name = "stated"
+kind = "line_tension"
+lines = "DF01"
+mbl = { DF01 = 1000.0 }
+"""
+    plan = plan_sweep(load_sweep_file(_write(tmp_path, text)), tmp_path / "out")
+    (task,) = plan.todo
+    chain, stated = task.limits
+    d = 5.0
+    assert chain["bounds"]["DF02"] == pytest.approx(0.6 * 0.0274 * d * d * (44 - 0.08 * d) * 1e3, rel=1e-12)
+    assert set(chain["bounds"]) == {"DF01", "DF02", "DF03", "DF04"}
+    assert stated["bounds"] == {"DF01": 1000.0}
+    no_mbl = load_sweep_file(_write(tmp_path, BASE + '"simulation.dt" = 0.01\n[[parameters]]\nkey = "barges[0].hull.kg"\n'
+                                    'values = [0.229]\n[[limits]]\nkind = "line_tension"\nfraction = 0.5\n', "n.toml"))
+    with pytest.raises(SweepFileError, match="line 'MF01' has no MBL"):
+        plan_sweep(no_mbl, tmp_path / "out2")
