@@ -222,7 +222,7 @@ class DynamicLines(Load):
         self.moordyn_seconds += _time.perf_counter() - t0
         diffs = []
         for ln, x, f in zip(self.lines, xs, forces):
-            sol = ln["spec"].line.solve(ln["anchor"], x, initial=ln["solution"])
+            sol = ln["spec"].line.solve(ln["anchor"], x)        # cold: every run starts alike (no warm start)
             t_fem, t_md = sol.fairlead_tension, float(np.linalg.norm(f))
             d = abs(t_md - t_fem) / max(t_fem, 1e-300)
             diffs.append(d)

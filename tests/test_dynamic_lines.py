@@ -150,7 +150,11 @@ def test_moordyn_files_go_to_the_run_folder(tmp_path, monkeypatch):
     m = cranes.build(with_dynamic_lines(cranes.load_scenario("moored_2000")))
     out = use_folder(m, tmp_path / "run" / "moordyn")
     m.equilibrium()
-    m.simulate(0.05, 0.01)
+    m.displace("crane_2000", surge=0.02)
+    first = m.simulate(0.3, 0.01)
+    again = m.simulate(0.3, 0.01)                 # a second run starts its own MoorDyn system afresh
+    np.testing.assert_array_equal(first.fairlead_tension, again.fairlead_tension)
+    assert np.ptp(first.fairlead_tension[0]) > 0.01
     assert (out / "moordyn_lines.dat").is_file() and (out / "moordyn_lines.console.txt").is_file()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
 
