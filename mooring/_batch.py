@@ -222,6 +222,8 @@ class LineBatch:
         self.iterations = self.out[:, _IT]
         self.strained = self.out[:, _STRAIN]
         self.status = self.out[:, _STATUS]
+        self._ends = np.zeros((2, n, 3))
+        self._one = np.ones(n, dtype=np.bool_)
 
     def forget(self):
         """Drop every warm state (the next solve of each line goes the public way)."""
@@ -238,6 +240,18 @@ class LineBatch:
         """
         return _solve_all(anchors, fairleads, active, self.states, self.offs, self.geom, self.params, self.out,
                           self.nodes, self.tensions)
+
+    def solve_one(self, state, anchor, fairlead):
+        """CatenaryLine.solve's warm path for a one-line batch: the LineSolution from ``state`` (a previous
+        solution's) at the new ends, or None where the public path must do it (a fallback, or a
+        strained line, whose warning the public path gives)."""
+        self.states[:] = state
+        self._ends[0, 0] = anchor
+        self._ends[1, 0] = fairlead
+        if _solve_all(self._ends[0], self._ends[1], self._one, self.states, self.offs, self.geom, self.params,
+                      self.out, self.nodes, self.tensions) or self.out[0, _STRAIN] != 0.0:
+            return None
+        return self.solution(0)
 
     def store(self, j, sol: LineSolution):
         """Take line j's solution from the public solver (its forces and warm state)."""

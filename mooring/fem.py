@@ -202,8 +202,19 @@ class CatenaryLine:
         if initial is not None:
             st = initial.state
             if st.shape[0] == 7 + 4 * self._n_unknowns and (st[0] != 0.0) == flip:
+                fast = self._fast
+                if fast is not None:             # the same warm solve in one compiled call (mooring._batch)
+                    sol = fast.solve_one(st, a, b)
+                    if sol is not None:
+                        return sol
                 warm = _kernel.predict(st, lo, hi, flip)
         return self._solve(lo, hi, warm, flip)
+
+    @cached_property
+    def _fast(self):
+        """A one-line mooring._batch.LineBatch for the warm solves (None where it does not apply)."""
+        from . import _batch
+        return _batch.LineBatch([self]) if _batch.batchable(self) else None
 
     def _solve(self, lo, hi, warm, flip) -> LineSolution:
         # The kernel works in coordinates relative to its node 0 (lo), so that round-off scales

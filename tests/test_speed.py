@@ -34,8 +34,15 @@ def _lines():
     ]
 
 
+def _python_path(line):
+    """The same line, its warm solves without the compiled fast path (CatenaryLine._fast)."""
+    plain = replace(line)
+    plain.__dict__["_fast"] = None                   # the cached property, pre-empted
+    return plain
+
+
 def test_batch_gives_the_public_solutions_over_a_motion():
-    cases = _lines()
+    cases = [(_python_path(line), a, b) for line, a, b in _lines()]
     batch = _batch.LineBatch([c[0] for c in cases])
     anchors = np.array([c[1] for c in cases])
     sols = [line.solve(a, b) for line, a, b in cases]
@@ -74,6 +81,20 @@ def test_batch_leaves_what_it_cannot_do_to_the_public_solver():
     assert _batch.batchable(line) and not _batch.batchable(mooring.SpringLine(stiffness=1.0, unstretched_length=1.0))
     current = replace(line, current=mooring.current.Current(velocity=(0.5, 0.0, 0.0)))
     assert not _batch.batchable(current)
+
+
+def test_the_public_warm_solve_takes_the_compiled_path_with_the_same_result():
+    for line, a, b in _lines():
+        plain = _python_path(line)
+        s_fast = s_plain = line.solve(a, b)
+        for k in range(1, 20):
+            f = b + [0.2 * np.sin(0.3 * k), 0.1 * k / 20, 0.05 * np.cos(0.4 * k)]
+            s_fast, s_plain = line.solve(a, f, initial=s_fast), plain.solve(a, f, initial=s_plain)
+            np.testing.assert_allclose(s_fast.fairlead_force, s_plain.fairlead_force, rtol=1e-12, atol=1e-9)
+            np.testing.assert_allclose(s_fast.stiffness, s_plain.stiffness, rtol=1e-10, atol=1e-6)
+            np.testing.assert_allclose(s_fast.state, s_plain.state, rtol=1e-12, atol=1e-9)
+            assert not s_fast.nodes.flags.writeable and s_fast.iterations == s_plain.iterations
+        assert line._fast is not None and plain._fast is None
 
 
 class _Public:
