@@ -28,6 +28,11 @@ Hard cases (issue 8), and what handles them:
   stiffness of such a line is the continuum's (``touchdown_stiffness``), within 0.2 % of MoorPy's
   there (validation/convergence.py); ``touchdown_tangent="discrete"`` keeps the FEM's own.
 
+Distributed loads (issue 10): a current's Morison drag on each element, by its direction and the current
+at its height, and a constant load per length (``current``, ``distributed_load``; mooring/current.py, the
+compiled mooring/_kernel_current.py, docs/current.md), with their derivatives in the Newton tangent and the
+stiffness; without them the kernel runs its still-water operations unchanged.
+
 Known limitation: the discrete forces themselves keep the lift-off steps in their slope. A load small
 enough to move the fairlead less than one lift-off spacing (about 7.5 cm on that line) meets the local
 discrete slope, not the continuum stiffness: a decay of a few mm of the 2000-ton crane has a surge
@@ -253,8 +258,8 @@ class CatenaryLine:
                         u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, load)
                 total += it
                 if status == _kernel.CONVERGED:
-                    if (load.shape[0] == 0 and grounded > 0.0 and lower_grounded and not upper_grounded and not flip and xf > 0.0
-                            and self.touchdown_tangent == "closed_form"):
+                    if (load.shape[0] == 0 and grounded > 0.0 and lower_grounded and not upper_grounded and not flip
+                            and xf > 0.0 and self.touchdown_tangent == "closed_form"):
                         stiffness = touchdown_stiffness(f_hi, ex, xf, L, self._ea_inv, w, mu, stiffness)
                     return self._solution(u, nodes, f_hi, f_lo, stiffness, state, grounded, total, flip)
         if load.shape[0] > 0:
