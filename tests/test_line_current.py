@@ -215,6 +215,19 @@ def test_fairlead_stiffness_with_current_matches_finite_differences(name):
     assert np.abs(plain.stiffness - sol.stiffness).max() > 1e-3 * np.abs(fd).max()
 
 
+@pytest.mark.parametrize("name", ["profile", "seabed_friction", "seabed_flipped"])
+def test_warm_start_after_a_move_gives_the_cold_solution(name):
+    line, a, b = CASES[name]
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    first = line.solve(a, b)
+    moved = b + ((1.5, -1.0, 0.5) if name != "seabed_flipped" else (1.5, -1.0, 0.0))   # the flipped one on the seabed
+    warm, cold = line.solve(a, moved, initial=first), line.solve(a, moved)
+    assert warm.iterations <= 4
+    scale = np.abs(cold.fairlead_force).max()
+    np.testing.assert_allclose(warm.fairlead_force, cold.fairlead_force, atol=1e-8 * scale)
+    np.testing.assert_allclose(warm.stiffness, cold.stiffness, atol=1e-6 * np.abs(cold.stiffness).max())
+
+
 def _residual(line, u, lo, hi):
     n = u.shape[0]
     zc, kc, onset, mu, ks, _ = line._contact_parameters
