@@ -49,11 +49,20 @@ def kochin_path(barge):
     return next((p for p in cands if p.is_file()), None)
 
 
-def drift_coefficients(ds, mass, restoring, *, extra_damping=None) -> tuple:
+def drift_coefficients(ds, mass, restoring, *, extra_damping=None, headings=None) -> tuple:
     """(omega (n,), headings (m,), D (n, m, 3)) of a Kochin database ``ds`` (:func:`cranes.bem.solve_kochin`)
-    for a body of 6x6 ``mass`` and ``restoring`` about the database's rotation centre (hull axes)."""
+    for a body of 6x6 ``mass`` and ``restoring`` about the database's rotation centre (hull axes).
+    ``headings``: indices of the database's wave directions to compute (default all; the rest are NaN)."""
     from . import bem
     from .rao import response
+
+    if headings is not None:
+        full = np.asarray(ds["wave_direction"].values, dtype=float)
+        idx = sorted(set(int(i) for i in headings))
+        w, _, d = drift_coefficients(ds.isel(wave_direction=idx), mass, restoring, extra_damping=extra_damping)
+        out = np.full((w.size, full.size, 3), np.nan)
+        out[:, idx] = d
+        return w, full, out
 
     w = np.asarray(ds["omega"].values, dtype=float)
     b = np.asarray(ds["wave_direction"].values, dtype=float)
@@ -116,6 +125,7 @@ class DriftLoad(Load):
         self.items = []
 
     def add(self, asm):
+        from . import bem
         from .rao import vessel_mass_matrix
 
         s, mbs = asm.scenario, asm.mbs
@@ -131,11 +141,13 @@ class DriftLoad(Load):
                                       f"another size; give waves.drift = 'none' or a database at this scale")
             mass = vessel_mass_matrix(barge, s.water_density)
             C = _restoring(asm, bi, barge, s)
+            ds = bem.load_database(src) if isinstance(src, (str, Path)) else src
+            need = needed_headings(ds["wave_direction"].values, c.heading - barge.heading)
             if isinstance(src, (str, Path)):
                 w, b, d = _cached_coefficients(str(Path(src).resolve()), Path(src).stat().st_mtime, mass.tobytes(),
-                                               C.tobytes())
+                                               C.tobytes(), need)
             else:
-                w, b, d = drift_coefficients(src, mass, C)
+                w, b, d = drift_coefficients(ds, mass, C, headings=need)
             T = drift_at(w, b, d, c.omega, c.heading - barge.heading)
             cs, sn = math.cos(barge.heading), math.sin(barge.heading)
             Tg = np.column_stack([cs * T[:, 0] - sn * T[:, 1], sn * T[:, 0] + cs * T[:, 1], T[:, 2]])
@@ -176,13 +188,29 @@ def _same_scale(path, barge) -> bool:
     return length is None or abs(barge.hull.length / float(length) - 1.0) < 1e-9
 
 
-@functools.lru_cache(maxsize=8)
-def _cached_coefficients(path, mtime, mass, restoring):
+def needed_headings(table, headings) -> tuple:
+    """Indices of the table's wave directions that :func:`drift_at` interpolates between for ``headings`` (rad,
+    hull frame; 0..180 deg tables mirrored)."""
+    b = np.mod(np.asarray(table, dtype=float), 2 * math.pi)
+    h = np.mod(np.asarray(headings, dtype=float), 2 * math.pi)
+    if b.max() - b.min() <= math.pi + 1e-6:
+        h = np.where(h > math.pi, 2 * math.pi - h, h)
+    order = np.argsort(b)
+    bs = b[order]
+    j = np.clip(np.searchsorted(bs, h, side="right") - 1, 0, bs.size - 1)
+    idx = {int(order[0]), int(order[-1])}         # both neighbours on each side (a node hit exactly, mirrored)
+    for k in (-1, 0, 1):
+        idx |= set(order[np.clip(j + k, 0, bs.size - 1)].tolist())
+    return tuple(sorted(int(i) for i in idx))
+
+
+@functools.lru_cache(maxsize=16)
+def _cached_coefficients(path, mtime, mass, restoring, headings):
     """drift_coefficients of a Kochin database file (the far-field post-processing takes seconds)."""
     from . import bem
 
     return drift_coefficients(bem.load_database(path), np.frombuffer(mass).reshape(6, 6),
-                              np.frombuffer(restoring).reshape(6, 6))
+                              np.frombuffer(restoring).reshape(6, 6), headings=headings)
 
 
 def _restoring(asm, bi, barge, scenario):

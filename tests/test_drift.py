@@ -95,3 +95,22 @@ def test_moored_barge_mean_offset_in_regular_waves():
     x = r.motion[0, r.time > 100.0 - 31.6, 0].mean() - e.motion[0, 0]
     assert drift.items[0]["mean"][0] > 0                      # pushed along the waves' direction
     assert x == pytest.approx(drift.items[0]["mean"][0] / k, rel=0.03)
+
+
+def test_drift_on_the_needed_headings_only_equals_the_full_table():
+    import cranes
+    from cranes.drift_load import drift_at, drift_coefficients, needed_headings
+    from cranes.rao import vessel_mass_matrix
+    from cranes.wave_load import SHIPPED_BEM
+
+    ds = bem.load_database(SHIPPED_BEM / "crane_1200_kochin.nc").isel(omega=[8, 9], wave_direction=[0, 3, 6, 9, 12])
+    sc = cranes.load_scenario_file(cranes.example_path("moored_1200"))
+    M = vessel_mass_matrix(sc.barges[0], 1000.0)
+    C = np.diag([0.0, 0.0, 1.7e4, 60.0, 900.0, 0.0])
+    w, b, d = drift_coefficients(ds, M, C)
+    h = np.array([0.0, 0.3])
+    need = needed_headings(b, h)
+    assert len(need) < b.size
+    w2, b2, d2 = drift_coefficients(ds, M, C, headings=need)
+    om = np.full(h.size, float(w.mean()))
+    assert np.allclose(drift_at(w, b, d, om, h), drift_at(w2, b2, d2, om, h), rtol=1e-12, atol=0)
