@@ -45,6 +45,29 @@ def one_run(path, advance, t_end, dt):
     return wall / steps * 1e6, t_end / wall, r.line_solve_seconds
 
 
+def sea_load_cost(path, advance, steps=3000):
+    """us per step of the sea's own loads (excitation and drift prepare(): phasor, products, Exudyn load updates),
+    timed in isolation on the built model (the rest of a step is the same machinery as in calm water)."""
+    from cranes.drift_load import DriftLoad
+    from cranes.wave_load import WaveExcitationLoad
+
+    sc = cranes.load_scenario_file(path)
+    if advance:
+        sc = cranes.advance_schedules(sc, advance)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = cranes.build(sc)
+        m.equilibrium()
+    asm = m._asm
+    asm.static = False
+    loads = [p for p in m._loads if isinstance(p, (WaveExcitationLoad, DriftLoad))]
+    t0 = time.perf_counter()
+    for k in range(steps):
+        for p in loads:
+            p.prepare(asm, 10.0 + 0.01 * k)
+    return (time.perf_counter() - t0) / steps * 1e6, [type(p).__name__ for p in loads]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5)
@@ -59,6 +82,7 @@ def main(argv=None):
     for _ in range(a.runs):
         res["calm"].append(one_run(SCEN / "uprighting.toml", a.advance, a.t_end, a.dt))
         res["waves"].append(one_run(SCEN / "uprighting_waves.toml", a.advance, a.t_end, a.dt))
+    costs = [sea_load_cost(SCEN / "uprighting_waves.toml", a.advance)[0] for _ in range(3)]
     load1 = os.getloadavg()[0]
     med = {k: statistics.median(x[0] for x in v) for k, v in res.items()}
     rtf = {k: statistics.median(x[1] for x in v) for k, v in res.items()}
@@ -77,7 +101,12 @@ def main(argv=None):
     for k in ("calm", "waves"):
         lines.append(f"| {k} | {med[k]:.0f} | {', '.join(f'{x[0]:.0f}' for x in res[k])} | {rtf[k]:.2f} |")
     lines += ["", f"Waves / calm per step: median of the medians {med['waves'] / med['calm']:.3f}; paired ratios "
-              f"{', '.join(f'{p:.3f}' for p in pairs)} (median {statistics.median(pairs):.3f}). Budget: 1.30.", ""]
+              f"{', '.join(f'{p:.3f}' for p in pairs)} (median {statistics.median(pairs):.3f}). Budget: 1.30.", "",
+              f"The sea's own loads (wave excitation and Newman drift of both barges, 400 components: their prepare() "
+              f"timed alone, 3 x 3000 calls): {', '.join(f'{c:.1f}' for c in costs)} us per step, "
+              f"{100 * statistics.median(costs) / med['calm']:.1f} % of the calm step. The rest of the difference is "
+              "the mooring lines: in calm water the barges hardly move and the catenary lines are re-solved only when "
+              "a fairlead has moved beyond the coupling's relinearisation distance; in waves they move every step.", ""]
     text = "\n".join(lines)
     Path(a.out).write_text(text + "\n")
     print(text)

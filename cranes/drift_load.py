@@ -116,12 +116,13 @@ def newman_force(amplitude, phase_at_body, omega, T, t) -> np.ndarray:
 class DriftLoad(Load):
     """Wave drift on every barge with a Kochin database (module docstring). ``mode``: "newman" or "mean"."""
 
-    def __init__(self, mode: str = "newman", kochin=None, components=None):
+    def __init__(self, mode: str = "newman", kochin=None, components=None, phasor=None):
         if mode not in ("newman", "mean"):
             raise CraneInputError(f"DriftLoad mode must be 'newman' or 'mean', got {mode!r}")
         self.mode = mode
         self.kochin = dict(kochin or {})
-        self.comp = components
+        self.comp = components if phasor is None else phasor.comp
+        self.phasor = phasor
         self.items = []
 
     def add(self, asm):
@@ -129,8 +130,12 @@ class DriftLoad(Load):
         from .rao import vessel_mass_matrix
 
         s, mbs = asm.scenario, asm.mbs
+        from .wave_load import Phasor
+
         if self.comp is None:
             self.comp = wv.components(s.waves, gravity=s.gravity)
+        if self.phasor is None:
+            self.phasor = Phasor(self.comp)
         c = self.comp
         for bi, (barge, info) in enumerate(zip(s.barges, asm.barges)):
             src = self.kochin.get(barge.name) or kochin_path(barge)
@@ -159,15 +164,19 @@ class DriftLoad(Load):
             lf = mbs.AddLoad(eii.LoadForceVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
             lt = mbs.AddLoad(eii.LoadTorqueVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
             self.items.append(dict(barge=bi, T=Tg, p=p, force=lf, torque=lt, table=(w, b, d),
-                                   mean=(c.amplitude ** 2) @ Tg))
+                                   mean=(c.amplitude ** 2) @ Tg, A=c.amplitude * np.exp(1j * p),
+                                   TT=np.ascontiguousarray(Tg.T)))
 
     def drift(self, t: float) -> list:
         """The drift force (3,) (Fx, Fy global, N; Mz, N m) of each barge with a Kochin database at ``t``."""
-        c = self.comp
-        r = wv.ramp(t, c.ramp) if c.ramp > 0 else (1.0 if t >= 0 else 0.0)
+        r, e = self.phasor.at(t)
         if self.mode == "mean":
             return [r * r * it["mean"] for it in self.items]
-        return [r * r * newman_force(c.amplitude, it["p"], c.omega, it["T"], t) for it in self.items]
+        out = []
+        for it in self.items:               # newman_force with the shared phasor: z = a e^{i p} e^{-i w t}
+            z = it["A"] * e
+            out.append(r * r * np.real((it["TT"] @ z) * np.conj(z.sum())))
+        return out
 
     def prepare(self, asm, t):
         mbs = asm.mbs

@@ -168,6 +168,32 @@ def excitation_amplitudes(coefs, comp: wv.WaveComponents, *, position, heading, 
     return x * (comp.amplitude * np.exp(1j * ph))[:, None]
 
 
+class Phasor:
+    """e^{-i omega_i t} of a sea's components and its ramp factor, computed once per time and shared by the
+    sea's loads (excitation and drift) within a step."""
+
+    def __init__(self, comp: wv.WaveComponents):
+        self.comp = comp
+        self._w = np.asarray(comp.omega, dtype=float)
+        self._t = None
+        self._e = None
+        self._r = 1.0
+
+    def at(self, t: float) -> tuple:
+        """(ramp factor, e^{-i omega t} (n,)) at ``t``."""
+        if t != self._t:
+            self._e = np.exp(-1j * self._w * t)
+            ramp = self.comp.ramp
+            if t < 0.0:
+                self._r = 0.0
+            elif ramp > 0.0 and t < ramp:
+                self._r = 0.5 * (1.0 - math.cos(math.pi * t / ramp))
+            else:
+                self._r = 1.0
+            self._t = t
+        return self._r, self._e
+
+
 class WaveExcitationLoad(Load):
     """First-order wave excitation of every barge (module docstring).
 
@@ -175,9 +201,10 @@ class WaveExcitationLoad(Load):
     :class:`cranes.waves.WaveComponents` (default those of the scenario's ``waves``).
     """
 
-    def __init__(self, databases=None, components=None):
+    def __init__(self, databases=None, components=None, phasor=None):
         self.databases = dict(databases or {})
-        self.comp = components
+        self.comp = components if phasor is None else phasor.comp
+        self.phasor = phasor
         self.items = []           # per barge: dict(C=(n, 6), force load, torque load)
         self._w = None
         self.left_out = {}
@@ -188,6 +215,8 @@ class WaveExcitationLoad(Load):
             if s.waves is None:
                 raise CraneInputError("WaveExcitationLoad needs a scenario with waves (or components)")
             self.comp = wv.components(s.waves, gravity=s.gravity)
+        if self.phasor is None:
+            self.phasor = Phasor(self.comp)
         self._w = np.asarray(self.comp.omega, dtype=float)
         mbs = asm.mbs
         for bi, (barge, info) in enumerate(zip(s.barges, asm.barges)):
@@ -213,8 +242,7 @@ class WaveExcitationLoad(Load):
 
     def excitation(self, t: float) -> list:
         """The excitation (6,) of each barge at time ``t`` (global axes, about O), N and N m."""
-        r = wv.ramp(t, self.comp.ramp) if self.comp.ramp > 0 else (1.0 if t >= 0 else 0.0)
-        e = np.exp(-1j * self._w * t)
+        r, e = self.phasor.at(t)
         return [r * (item["C"] @ e).real for item in self.items]
 
     def prepare(self, asm, t):
@@ -241,7 +269,8 @@ def sea_loads(scenario) -> list:
     if scenario is None:
         return out
     if scenario.waves is not None:
-        out.append(WaveExcitationLoad())
+        phasor = Phasor(wv.components(scenario.waves, gravity=scenario.gravity))
+        out.append(WaveExcitationLoad(phasor=phasor))
         mode = scenario.waves.drift
         if mode == "auto":
             from .drift_load import _same_scale, kochin_path
@@ -250,7 +279,7 @@ def sea_loads(scenario) -> list:
             mode = "newman" if any(ok) else "none"
         if mode != "none":
             from .drift_load import DriftLoad
-            out.append(DriftLoad(mode))
+            out.append(DriftLoad(mode, phasor=phasor))
     if scenario.current is not None and scenario.current.speed > 0:
         from .current_load import CurrentLoad
         out.append(CurrentLoad())

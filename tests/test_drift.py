@@ -94,6 +94,13 @@ def test_moored_barge_mean_offset_in_regular_waves():
         r = m.simulate(100.0, 0.04)
     x = r.motion[0, r.time > 100.0 - 31.6, 0].mean() - e.motion[0, 0]
     assert drift.items[0]["mean"][0] > 0                      # pushed along the waves' direction
+    # the load's Newman force (shared phasor) is newman_force's
+    from cranes.drift_load import newman_force
+
+    it, c = drift.items[0], drift.comp
+    newman = DriftLoad("newman", phasor=drift.phasor)
+    newman.items = drift.items
+    assert np.allclose(newman.drift(55.0)[0], newman_force(c.amplitude, it["p"], c.omega, it["T"], 55.0), rtol=1e-12)
     assert x == pytest.approx(drift.items[0]["mean"][0] / k, rel=0.03)
 
 
