@@ -73,6 +73,12 @@ SIDEWAYS_FRACTION = 1e-9
 It only removes the exact singularity of zero-tension grounded nodes; a prototype used 1e-3,
 which leaves the forces unchanged but biases the lateral fairlead stiffness by ~10 % on lines
 whose friction drives part of the grounded tension to zero (tests/test_fem.py checks 1e-4)."""
+CLOSED_FORM_LOAD_RATIO = 0.02
+"""Largest (drag per length at the current's top speed + constant load) / weight for which a line resting on
+the seabed reports the closed-form touchdown tangent (at its loaded fairlead force) rather than the FEM's own:
+on the 2000-ton crane's model line that tangent is then within 0.8 % of a 640-element line's (0.08-0.7 % at
+0.05-0.1 m/s), against the discrete tangent's 6 % saw-tooth at 20 elements; at a ratio of 0.065 (0.2 m/s) it is
+off by 2.5 % (docs/current.md)."""
 LOAD_RAMP_SOLVES = 40
 """Most kernel solves of the load continuation that backs up a loaded line's failed cold solve."""
 TOUCHDOWN_TANGENTS = ("closed_form", "discrete")
@@ -121,7 +127,8 @@ class CatenaryLine:
         FEM's fairlead force, smooth in the fairlead position; "discrete", the FEM's own consistent
         tangent, whose touchdown term jumps each time a node lifts off (a saw-tooth of about
         +-2 / N). Elsewhere (suspended lines, other contact) both are the FEM's consistent tangent.
-        A line loaded by a current or a distributed load always reports the FEM's own tangent.
+        A line loaded by a current or a distributed load keeps "closed_form" (at its loaded force)
+        while that load is below CLOSED_FORM_LOAD_RATIO of its weight, else reports the FEM's own.
     current : mooring.current.Current, optional
         A steady current: Morison drag on each element with the line type's ``cd_normal``,
         ``cd_tangential`` and drag diameter, by the element's direction and the current at its
@@ -258,8 +265,8 @@ class CatenaryLine:
                         u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, load)
                 total += it
                 if status == _kernel.CONVERGED:
-                    if (load.shape[0] == 0 and grounded > 0.0 and lower_grounded and not upper_grounded and not flip
-                            and xf > 0.0 and self.touchdown_tangent == "closed_form"):
+                    if (self._closed_form_applies and grounded > 0.0 and lower_grounded and not upper_grounded
+                            and not flip and xf > 0.0 and self.touchdown_tangent == "closed_form"):
                         stiffness = touchdown_stiffness(f_hi, ex, xf, L, self._ea_inv, w, mu, stiffness)
                     return self._solution(u, nodes, f_hi, f_lo, stiffness, state, grounded, total, flip)
         if load.shape[0] > 0:
@@ -311,6 +318,20 @@ class CatenaryLine:
         return LineSolution._own(nodes=nodes, tensions=lam, fairlead_force=f_hi, anchor_force=f_lo,
                                  stiffness=stiffness, grounded_length=grounded, iterations=iterations,
                                  state=state)
+
+    @cached_property
+    def _closed_form_applies(self) -> bool:
+        """Whether the still-water closed-form touchdown tangent may stand for this line's: no load, or
+        a current's drag per length (at its largest speed) plus the constant load below
+        CLOSED_FORM_LOAD_RATIO of the weight (docs/current.md)."""
+        load = self._load
+        if load.shape[0] == 0:
+            return True
+        m = int(load[9])
+        factor = max(abs(f) for f in load[10 + m:10 + 2 * m]) if m else 1.0
+        speed2 = float(load[3:6] @ load[3:6]) * factor * factor
+        ratio = ((load[6] + load[7]) * speed2 + float(np.linalg.norm(load[0:3]))) / self._weight
+        return ratio <= CLOSED_FORM_LOAD_RATIO
 
     @cached_property
     def _load(self) -> np.ndarray:

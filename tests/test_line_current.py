@@ -228,6 +228,39 @@ def test_warm_start_after_a_move_gives_the_cold_solution(name):
     np.testing.assert_allclose(warm.stiffness, cold.stiffness, atol=1e-6 * np.abs(cold.stiffness).max())
 
 
+# the 2000-ton crane's model-scale line DF01 (cranes data: 1:40, fresh water), resting on the seabed
+MODEL_LT = mooring.LineType(ea=4040.0, mass_per_length=0.304, diameter=0.00702)
+MODEL_ANCHOR = (7.100393916320276, -5.925393916320277, -3.2)
+MODEL_FAIRLEAD = (1.0, 0.175, -0.075)
+
+
+def _model_line(n, current):
+    return mooring.CatenaryLine(MODEL_LT, 9.55, n, mooring.Seabed(3.2), 1000.0, current=current)
+
+
+@pytest.mark.parametrize("speed, heading, tol", [(0.05, 0.0, 0.003), (0.1, 1.57, 0.01), (0.2, 0.0, 0.1)])
+def test_touchdown_tangent_in_a_current(speed, heading, tol):
+    # below CLOSED_FORM_LOAD_RATIO (0.1 m/s here) the closed-form touchdown tangent at the loaded force is
+    # reported, within 0.7 % of a 640-element line's (whose saw-tooth is 0.3 %); above it the FEM's own,
+    # whose saw-tooth at 20 elements is 6-7 %
+    cur = Current.from_heading(speed, heading)
+    a, b = np.array(MODEL_ANCHOR), np.array(MODEL_FAIRLEAD)
+    fine = _model_line(640, cur)
+    h = 0.02
+    smooth = np.column_stack([(fine.solve(a, b + h * e).fairlead_force - fine.solve(a, b - h * e).fairlead_force)
+                              / (2 * h) for e in np.eye(3)])
+    line = _model_line(20, cur)
+    sol = line.solve(a, b)
+    assert sol.grounded_length > 1.0
+    assert line._closed_form_applies == (speed <= 0.1)
+    assert np.abs(sol.stiffness - smooth).max() < tol * np.abs(smooth).max()
+    if speed <= 0.1:
+        # and it joins the still-water tangent continuously
+        calm = _model_line(20, None).solve(a, b).stiffness
+        slow = _model_line(20, Current.from_heading(0.01, heading)).solve(a, b).stiffness
+        assert np.abs(slow - calm).max() < 1e-3 * np.abs(calm).max()
+
+
 def _residual(line, u, lo, hi):
     n = u.shape[0]
     zc, kc, onset, mu, ks, _ = line._contact_parameters
