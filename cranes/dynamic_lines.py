@@ -43,7 +43,7 @@ Outputs
 """
 from __future__ import annotations
 
-import math
+import copy
 import time as _time
 import weakref
 
@@ -53,28 +53,28 @@ import exudyn.itemInterface as eii
 import mooring
 from mooring.moordyn_writer import CHAIN, DeckLine, write_deck
 
+from . import sanity
 from .loads import Load
-from .mooring_coupling import MooringCoupling, _solve3
 
-__all__ = ["DynamicLines", "IC_TOLERANCE", "with_dynamic_lines", "dynamic_line_names", "use_folder"]
+__all__ = ["DynamicLines", "IC_TOLERANCE", "with_dynamic_lines", "dynamic_line_names"]
 
 IC_TOLERANCE = 0.005
 """Largest relative difference of MoorDyn's initial fairlead tension from the Kim FEM's, before a warning."""
 
 
+def _shift(S, f):
+    """x with S x = f for the 3x3 connector stiffness S; None if S is (nearly) singular or x is huge
+    (a slack line without a usable tangent), as the quasi-static coupling decides."""
+    scale = float(np.max(np.abs(S)))
+    if scale == 0.0 or abs(np.linalg.det(S)) < 1e-12 * scale ** 3:
+        return None
+    x = np.linalg.solve(S, f)
+    return None if np.max(np.abs(x)) >= 1e3 else x
+
+
 def dynamic_line_names(scenario) -> tuple:
     """Names of the scenario's dynamic lines."""
     return tuple(ln.name for ln in scenario.lines if ln.model == "dynamic")
-
-
-def use_folder(model, folder):
-    """Write ``model``'s MoorDyn files (input, console, output) into ``folder`` (a run's output folder)
-    from its next run on, instead of a temporary folder; returns the folder's path."""
-    from pathlib import Path
-
-    provider = next(p for p in model._loads if isinstance(p, DynamicLines))
-    provider.folder = Path(folder)
-    return provider.folder
 
 
 def with_dynamic_lines(scenario, names=None, *, hydro=None):
@@ -142,7 +142,9 @@ class DynamicLines(Load):
                                    load=load, residual_load=False, stiffness=np.zeros((6, 6)), offset=np.zeros(6)))
 
     def setup(self, asm, loads):
-        self._qs = next((p for p in loads if isinstance(p, MooringCoupling)), None)
+        # the quasi-static coupling (cranes.mooring_coupling, a provider of the same layer: found, not imported)
+        self._qs = next((p for p in loads if p is not self and hasattr(p, "body_stiffness") and hasattr(p, "lines")),
+                        None)
         self._qs_hooks = {}
         if self.lines and self._qs is not None:
             # this provider reports every line (the recorder appends each provider's channels, so two
@@ -159,17 +161,24 @@ class DynamicLines(Load):
             own = type(qs).body_stiffness
 
             def body_stiffness(asm, barge, _qs=qs, _mine=self):
-                both = MooringCoupling()
+                both = copy.copy(_qs)
                 both.lines = list(_qs.lines) + list(_mine.lines)
                 return own(both, asm, barge)
             qs.body_stiffness = body_stiffness
 
     def nominal_stiffness(self, asm, barge):
-        """As the quasi-static lines' (the same formula, :meth:`MooringCoupling.nominal_stiffness`): the
+        """Surge, sway (N/m) and yaw (N m/rad) stiffness of the barge's dynamic lines at the nominal pose
+        (the quasi-static coupling's formula, sanity.horizontal_stiffness, with the FEM's tangent): the
         hull's damping ratios become coefficients with the stiffness of every line."""
-        qs = MooringCoupling()
-        qs.lines = self.lines
-        return qs.nominal_stiffness(asm, barge) if self.lines else np.zeros(6)
+        mine = [ln for ln in self.lines if asm.bodies[ln["body"]].barge == barge]
+        if not mine:
+            return np.zeros(6)
+        info = asm.barges[barge]
+        Rh = info.Rh
+        sols = [(ln, ln["spec"].line.solve(ln["anchor"], ln["p_nominal"])) for ln in mine]
+        K, _ = sanity.horizontal_stiffness((-Rh.T @ s.stiffness @ Rh, Rh.T @ s.fairlead_force,
+                                            Rh.T @ (ln["p_nominal"] - info.o_nominal)) for ln, s in sols)
+        return np.array([K[0, 0], K[1, 1], 0.0, 0.0, 0.0, K[2, 2]])
 
     # ------------------------------------------------------------------ state
     def _fairleads(self, asm):
@@ -240,10 +249,10 @@ class DynamicLines(Load):
         mbs = asm.mbs
         stiffness, offset = ln["stiffness"], ln["offset"]
         if self.predictor == "none" and not asm.static:
-            stiffness[:3, :3] = 0.0           # no tangent: _solve3 fails and the force goes on as a load
+            stiffness[:3, :3] = 0.0           # no tangent: _shift fails and the force goes on as a load
         else:
             np.negative(sol.stiffness, out=stiffness[:3, :3])
-        shift = _solve3(stiffness[:3, :3], force)
+        shift = _shift(stiffness[:3, :3], force)
         np.subtract(x0, ln["p_nominal"], out=offset[:3])
         residual = None
         if shift is not None:

@@ -17,7 +17,7 @@ pytest.importorskip("moordyn")
 
 import cranes                                                    # noqa: E402
 import mooring                                                   # noqa: E402
-from cranes.dynamic_lines import DynamicLines, dynamic_line_names, use_folder, with_dynamic_lines  # noqa: E402
+from cranes.dynamic_lines import DynamicLines, dynamic_line_names, with_dynamic_lines  # noqa: E402
 from cranes.scenario_file import ScenarioFileError, load_scenario_file  # noqa: E402
 from mooring.moordyn import parse_moordyn                        # noqa: E402
 from mooring.moordyn_engine import MoorDynEngine                 # noqa: E402
@@ -137,6 +137,7 @@ def test_coupled_crane_starts_in_equilibrium_and_records_every_line():
         warnings.simplefilter("error")                    # no IC mismatch warning
         r = m.simulate(2.0, 0.01)
     p = _provider(m)
+    assert type(p._qs).__name__ == "MooringCoupling"
     assert max(p.ic_differences) < 0.005
     assert r.line_names == ("DF01", "DF02", "DF03", "DF04") and r.fairlead_tension.shape == (4, 201)
     # at rest in equilibrium the dynamic lines stay there (MoorDyn's IC = the FEM's statics)
@@ -148,7 +149,8 @@ def test_coupled_crane_starts_in_equilibrium_and_records_every_line():
 def test_moordyn_files_go_to_the_run_folder(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     m = cranes.build(with_dynamic_lines(cranes.load_scenario("moored_2000")))
-    out = use_folder(m, tmp_path / "run" / "moordyn")
+    out = tmp_path / "run" / "moordyn"
+    _provider(m).folder = out                     # what a run with an output folder sets
     m.equilibrium()
     m.displace("crane_2000", surge=0.02)
     first = m.simulate(0.3, 0.01)

@@ -18,7 +18,7 @@ PACKAGE = Path(cranes.__file__).parent
 
 # layer of each module of the split: a module may import only modules of a lower layer
 LAYERS = {"model": 4, "timeloop": 3, "statics": 3, "hydrostatic_load": 2, "mooring_coupling": 2, "wires": 2,
-          "loads": 1, "assembly": 1}
+          "dynamic_lines": 2, "loads": 1, "assembly": 1}
 SPLIT = tuple(LAYERS)
 
 
@@ -153,7 +153,7 @@ def test_a_load_added_from_outside_gets_every_hook_and_changes_nothing():
     ref = plain.simulate(0.1, 0.01)
     spy = Spy()
     m = cranes.Model(sc, extra_loads=[spy])
-    assert spy.calls == [("add", 3), ("setup", 4)]
+    assert spy.calls == [("add", 3), ("setup", len(cranes.model.load_providers()) + 1)]
     eq = m.equilibrium()
     kinds = [c[0] for c in spy.calls[2:]]
     assert kinds[0] == "statics_begin" and spy.calls[2][1] is True
