@@ -197,6 +197,17 @@ def test_without_the_tangent_the_lag_is_a_negative_damper_of_closed_form_size():
         DynamicLines(predictor="explicit")
 
 
+def test_a_current_on_a_dynamic_line_is_refused():
+    from dataclasses import replace
+
+    from mooring.current import Current
+
+    sc = with_dynamic_lines(cranes.load_scenario("moored_2000"))
+    lines = (replace(sc.lines[0], line=replace(sc.lines[0].line, current=Current((0.1, 0.0, 0.0)))),) + sc.lines[1:]
+    with pytest.raises(cranes.CraneInputError, match="DF01.*current is not passed to MoorDyn"):
+        cranes.build(replace(sc, lines=lines))
+
+
 def test_dynamic_lines_only_on_catenary_lines():
     sc = cranes.load_scenario("moored_1200")
     with pytest.raises(cranes.CraneInputError, match="catenary"):
