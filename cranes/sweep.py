@@ -224,9 +224,10 @@ def run_case(task: CaseTask, keep_results: bool = False):
 
     The record holds ``id``, ``status`` ('ok' or 'failed'), ``error`` (one line, for a failure),
     ``outputs`` (:func:`case_outputs`), ``limits`` (:func:`evaluate_limits`), ``warnings`` (their
-    one-line texts), ``wall_seconds``, ``host`` and ``pid`` (who ran it).
+    one-line texts), ``wall_seconds``, ``cpu_seconds`` (the process's CPU time during the case), ``host``
+    and ``pid`` (who ran it).
     """
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     rec = {"id": task.id, "status": "ok", "error": ""}
     res = None
     with warnings.catch_warnings(record=True) as caught:
@@ -246,5 +247,6 @@ def run_case(task: CaseTask, keep_results: bool = False):
             seen.append(text)
     rec["warnings"] = seen
     rec["wall_seconds"] = time.perf_counter() - start
+    rec["cpu_seconds"] = time.process_time() - cpu        # the whole process's CPU time meanwhile
     rec["host"], rec["pid"] = socket.gethostname(), os.getpid()
     return rec, (res if keep_results else None)
