@@ -57,17 +57,18 @@ def profile_factor(load, z):
 
 
 @njit(cache=True)
-def element_drag(pa, pb, load, jd, pz):
-    """Drag force (3,) of the current on the element from node a at ``pa`` to node b at ``pb`` (m,
-    relative to node 0), N. Writes jd (3, 3) = dF/dd (d = pb - pa) and pz (3,) = dF/dz_a = dF/dz_b
-    through the profile (the midpoint height moves by half a node's rise).
+def element_drag(pa, pb, load, jd, pz, force):
+    """Drag force of the current on the element from node a at ``pa`` to node b at ``pb`` (m, relative
+    to node 0), N, written into ``force`` (3,) and returned. Writes jd (3, 3) = dF/dd (d = pb - pa) and
+    pz (3,) = dF/dz_a = dF/dz_b through the profile (the midpoint height moves by half a node's rise).
 
     F = c_n l |v_n| v_n + c_t l |a| a e, with l = |d|, e = d / l, a = v . e, v_n = v - a e:
     dF/dd = c_n (|v_n| (v_n e^T - e v_n^T - a P) - a v_n v_n^T / |v_n|) + c_t |a| (a I + 2 e v_n^T),
     dF/dv = c_n l (|v_n| P + v_n v_n^T / |v_n|) + 2 c_t l |a| e e^T, with P = I - e e^T.
+    Scalars only (no allocation: it runs per element and Newton iteration).
     """
-    force = np.zeros(3)
     for k in range(3):
+        force[k] = 0.0
         pz[k] = 0.0
         for m in range(3):
             jd[k, m] = 0.0
@@ -80,30 +81,29 @@ def element_drag(pa, pb, load, jd, pz):
     if length < 1e-300 or (cn == 0.0 and ct == 0.0):
         return force
     f, df = profile_factor(load, 0.5 * (pa[2] + pb[2]) + load[8])
-    e = np.empty(3)
-    e[0] = d0 / length
-    e[1] = d1 / length
-    e[2] = d2 / length
-    v = np.empty(3)
-    for k in range(3):
-        v[k] = load[3 + k] * f
-    a = v[0] * e[0] + v[1] * e[1] + v[2] * e[2]
-    vn = np.empty(3)
-    for k in range(3):
-        vn[k] = v[k] - a * e[k]
-    nvn = math.sqrt(vn[0] * vn[0] + vn[1] * vn[1] + vn[2] * vn[2])
+    e0, e1, e2 = d0 / length, d1 / length, d2 / length
+    v0, v1, v2 = load[3] * f, load[4] * f, load[5] * f
+    a = v0 * e0 + v1 * e1 + v2 * e2
+    n0, n1, n2 = v0 - a * e0, v1 - a * e1, v2 - a * e2
+    nvn = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
     aa = abs(a)
+    cnl = cn * length * nvn
+    ctl = ct * length * aa * a
+    force[0] = cnl * n0 + ctl * e0
+    force[1] = cnl * n1 + ctl * e1
+    force[2] = cnl * n2 + ctl * e2
     for k in range(3):
-        force[k] = cn * length * nvn * vn[k] + ct * length * aa * a * e[k]
-    for k in range(3):
+        ek = e0 if k == 0 else (e1 if k == 1 else e2)
+        nk = n0 if k == 0 else (n1 if k == 1 else n2)
         for m in range(3):
+            em = e0 if m == 0 else (e1 if m == 1 else e2)
+            nm = n0 if m == 0 else (n1 if m == 1 else n2)
             dkm = 1.0 if k == m else 0.0
-            pkm = dkm - e[k] * e[m]
-            outer = vn[k] * vn[m] / nvn if nvn > 0.0 else 0.0
-            jd[k, m] = cn * (nvn * (vn[k] * e[m] - e[k] * vn[m] - a * pkm) - a * outer) \
-                + ct * aa * (a * dkm + 2.0 * e[k] * vn[m])
+            pkm = dkm - ek * em
+            outer = nk * nm / nvn if nvn > 0.0 else 0.0
+            jd[k, m] = cn * (nvn * (nk * em - ek * nm - a * pkm) - a * outer) + ct * aa * (a * dkm + 2.0 * ek * nm)
             if df != 0.0:
-                jv = cn * length * (nvn * pkm + outer) + 2.0 * ct * length * aa * e[k] * e[m]
+                jv = cn * length * (nvn * pkm + outer) + 2.0 * ct * length * aa * ek * em
                 pz[k] += 0.5 * jv * load[3 + m] * df
     return force
 
@@ -153,8 +153,9 @@ def add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, jacobian):
         return
     jd = np.empty((3, 3))
     pz = np.empty(3)
+    force = np.empty(3)
     for e in range(n_el):
-        force = element_drag(x[e], x[e + 1], load, jd, pz)
+        element_drag(x[e], x[e + 1], load, jd, pz, force)
         for node in (e, e + 1):
             if node < 1 or node > n_el - 1:
                 continue
@@ -191,7 +192,7 @@ def end_loads(x_end, x_next, s0e, load):
     to the end's and its neighbour's positions (3, 3) each."""
     jd = np.empty((3, 3))
     pz = np.empty(3)
-    force = element_drag(x_end, x_next, load, jd, pz)       # d = x_next - x_end
+    force = element_drag(x_end, x_next, load, jd, pz, np.empty(3))       # d = x_next - x_end
     d_end = np.empty((3, 3))
     d_next = np.empty((3, 3))
     for k in range(3):

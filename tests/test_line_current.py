@@ -90,7 +90,7 @@ def test_against_moorpy_current_model(current):
     d = np.diff(nodes, axis=0)
     ours = sum(drag_per_length(di, current, LT) * np.linalg.norm(di) for di in d)
     load = mooring.CatenaryLine(LT, LENGTH, 10, current=Current(current))._load.copy()
-    kernel = sum(_kernel_current.element_drag(nodes[i], nodes[i + 1], load, np.empty((3, 3)), np.empty(3))
+    kernel = sum(_kernel_current.element_drag(nodes[i], nodes[i + 1], load, np.empty((3, 3)), np.empty(3), np.empty(3))
                  for i in range(len(d)))
     for total in (ours, kernel):
         assert np.abs(total - ref.fCurrent).max() < 1e-12 * np.abs(ref.fCurrent).max()
