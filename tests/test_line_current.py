@@ -109,6 +109,18 @@ def test_against_moorpy_current_model(current):
     assert np.abs(fem_total - ref.fCurrent).max() < 0.01 * np.abs(ref.fCurrent).max()
 
 
+def test_drag_solution_converges_as_n_minus_2():
+    # no closed form with direction-dependent drag: against a 1280-element solution (measured 1.5e-3, 3.7e-4,
+    # 9.3e-5, 2.3e-5 at 10..80 elements, rates 2.00; on the seabed the touchdown makes it about N^-1, as in
+    # still water)
+    cur = Current((1.0, 1.0, 0.0), profile=((-200.0, 0.3), (0.0, 1.0)))
+    ref = mooring.CatenaryLine(LT, LENGTH, 1280, current=cur).solve(ANCHOR, FAIRLEAD).fairlead_force
+    errors = [np.abs(mooring.CatenaryLine(LT, LENGTH, n, current=cur).solve(ANCHOR, FAIRLEAD).fairlead_force
+                     - ref).max() / np.linalg.norm(ref) for n in (10, 20, 40, 80)]
+    rates = [math.log2(errors[i] / errors[i + 1]) for i in range(3)]
+    assert all(1.9 < r < 2.1 for r in rates), (errors, rates)
+
+
 def test_end_forces_carry_weight_and_every_elements_drag():
     cur = Current((2.0, 1.0, 0.0), profile=((-200.0, 0.3), (0.0, 1.0)))
     line = mooring.CatenaryLine(LT, LENGTH, 30, current=cur, distributed_load=(0.0, 50.0, 0.0))
