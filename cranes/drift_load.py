@@ -175,10 +175,19 @@ class DriftLoad(Load):
         out = []
         for it in self.items:               # newman_force with the shared phasor: z = a e^{i p} e^{-i w t}
             z = it["A"] * e
-            out.append(r * r * np.real((it["TT"] @ z) * np.conj(z.sum())))
+            out.append(r * r * ((it["TT"] @ z) * z.sum().conjugate()).real)
         return out
 
+    def setup(self, asm, loads):
+        """Hand the Newman force to the wave excitation load's compiled step when they share the phasor."""
+        from .wave_load import WaveExcitationLoad
+
+        exc = next((p for p in loads if isinstance(p, WaveExcitationLoad)), None)
+        self.merged = exc is not None and exc.attach_drift(self)
+
     def prepare(self, asm, t):
+        if getattr(self, "merged", False):
+            return
         mbs = asm.mbs
         forces = [np.zeros(3) for _ in self.items] if asm.static else self.drift(t)
         for it, f in zip(self.items, forces):

@@ -34,6 +34,7 @@ from pathlib import Path
 
 import numpy as np
 import exudyn.itemInterface as eii
+from numba import njit
 
 from . import waves as wv
 from .errors import CraneInputError
@@ -168,9 +169,46 @@ def excitation_amplitudes(coefs, comp: wv.WaveComponents, *, position, heading, 
     return x * (comp.amplitude * np.exp(1j * ph))[:, None]
 
 
+@njit(cache=True)
+def _sea_forces(e, c_re, c_im, A, TT, rows, r, out):  # pragma: no cover (compiled)
+    """out[b] = r Re(C[b] e) (6 per barge; C = c_re + i c_im); then for each drift row d (barge rows[d]):
+    out[rows[d], (0, 1, 5)] += r^2 Re((TT[d] z) conj(sum z)), z = A[d] e (Newman, cranes.drift_load)."""
+    nb, n = c_re.shape[0], e.shape[0]
+    er, ei = e.real, e.imag
+    for b in range(nb):
+        for k in range(6):
+            acc = 0.0
+            for i in range(n):
+                acc += c_re[b, k, i] * er[i] - c_im[b, k, i] * ei[i]
+            out[b, k] = r * acc
+    for d in range(A.shape[0]):
+        zr_sum, zi_sum = 0.0, 0.0
+        a0r, a0i, a1r, a1i, a2r, a2i = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+        for i in range(n):
+            ar, ai = A[d, i].real, A[d, i].imag
+            zr = ar * er[i] - ai * ei[i]
+            zi = ar * ei[i] + ai * er[i]
+            zr_sum += zr
+            zi_sum += zi
+            a0r += TT[d, 0, i] * zr
+            a0i += TT[d, 0, i] * zi
+            a1r += TT[d, 1, i] * zr
+            a1i += TT[d, 1, i] * zi
+            a2r += TT[d, 2, i] * zr
+            a2i += TT[d, 2, i] * zi
+        g = r * r
+        b = rows[d]        # Re((x + iy)(zr - i zi)) = x zr + y zi
+        out[b, 0] += g * (a0r * zr_sum + a0i * zi_sum)
+        out[b, 1] += g * (a1r * zr_sum + a1i * zi_sum)
+        out[b, 5] += g * (a2r * zr_sum + a2i * zi_sum)
+
+
 class Phasor:
     """e^{-i omega_i t} of a sea's components and its ramp factor, computed once per time and shared by the
     sea's loads (excitation and drift) within a step."""
+
+    RESYNC = 1000
+    """Steps of incremental rotation e(t + h) = e(t) e^{-i omega h} between exact evaluations (round-off ~1e-13)."""
 
     def __init__(self, comp: wv.WaveComponents):
         self.comp = comp
@@ -178,11 +216,24 @@ class Phasor:
         self._t = None
         self._e = None
         self._r = 1.0
+        self._h = None
+        self._rot = None
+        self._count = 0
 
     def at(self, t: float) -> tuple:
-        """(ramp factor, e^{-i omega t} (n,)) at ``t``."""
+        """(ramp factor, e^{-i omega t} (n,)) at ``t`` (one complex product per component for a step of the
+        same size as the last one, an exact exponential otherwise and every RESYNC steps)."""
         if t != self._t:
-            self._e = np.exp(-1j * self._w * t)
+            h = None if self._t is None else t - self._t
+            if h is not None and self._h is not None and abs(h - self._h) <= 1e-12 * max(1.0, abs(t)) \
+                    and self._count < self.RESYNC:
+                np.multiply(self._e, self._rot, out=self._e)
+                self._count += 1
+            else:
+                self._e = np.exp(-1j * self._w * t)
+                if h is not None and h > 0:
+                    self._h, self._rot = h, np.exp(-1j * self._w * h)
+                self._count = 0
             ramp = self.comp.ramp
             if t < 0.0:
                 self._r = 0.0
@@ -208,6 +259,7 @@ class WaveExcitationLoad(Load):
         self.items = []           # per barge: dict(C=(n, 6), force load, torque load)
         self._w = None
         self.left_out = {}
+        self._drift = None        # an attached DriftLoad (Newman): its force goes through this load's kernel
 
     def add(self, asm):
         s = asm.scenario
@@ -238,20 +290,43 @@ class WaveExcitationLoad(Load):
             lf = mbs.AddLoad(eii.LoadForceVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
             lt = mbs.AddLoad(eii.LoadTorqueVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
             self.items.append(dict(C=np.ascontiguousarray(C.T), force=lf, torque=lt, barge=bi))
-        self._last = [np.zeros(6) for _ in self.items]
+        C3 = np.array([it["C"] for it in self.items]).reshape(len(self.items), 6, self._w.size)
+        self._c_re, self._c_im = np.ascontiguousarray(C3.real), np.ascontiguousarray(C3.imag)
+        self._exc = np.zeros((len(self.items), 6))
+        self._drift_arrays = (np.zeros((0, self._w.size), complex), np.zeros((0, 3, self._w.size)),
+                              np.zeros(0, dtype=np.int64))
+
+    def attach_drift(self, drift) -> bool:
+        """Let this load apply ``drift``'s Newman force in its own compiled step (same phasor, same markers):
+        one kernel call and one Exudyn update per barge and step for both. False if they do not share a phasor."""
+        if drift.phasor is not self.phasor or drift.mode != "newman":
+            return False
+        self._drift = drift
+        row_of = {it["barge"]: j for j, it in enumerate(self.items)}
+        n = self._w.size
+        self._drift_arrays = (np.array([it["A"] for it in drift.items], dtype=complex).reshape(len(drift.items), n),
+                              np.array([it["TT"] for it in drift.items], dtype=float).reshape(len(drift.items), 3, n),
+                              np.array([row_of[it["barge"]] for it in drift.items], dtype=np.int64))
+        return True
 
     def excitation(self, t: float) -> list:
         """The excitation (6,) of each barge at time ``t`` (global axes, about O), N and N m."""
         r, e = self.phasor.at(t)
+        # one (6 x n) product per barge: a stacked (6b x n) one crosses OpenBLAS's threading threshold and
+        # was 400x slower on a loaded 2-core machine (measured 505 us against 1.3 us)
         return [r * (item["C"] @ e).real for item in self.items]
 
     def prepare(self, asm, t):
         mbs = asm.mbs
-        forces = [np.zeros(6) for _ in self.items] if asm.static else self.excitation(t)
-        for item, f in zip(self.items, forces):
-            mbs.SetLoadParameter(item["force"], "loadVector", f[:3].tolist())
-            mbs.SetLoadParameter(item["torque"], "loadVector", f[3:].tolist())
-        self._last = forces
+        out = self._exc
+        if asm.static:
+            out[:] = 0.0
+        else:
+            r, e = self.phasor.at(t)
+            _sea_forces(e, self._c_re, self._c_im, *self._drift_arrays[:2], self._drift_arrays[2], r, out)
+        for item, f in zip(self.items, out.tolist()):
+            mbs.SetLoadParameter(item["force"], "loadVector", f[:3])
+            mbs.SetLoadParameter(item["torque"], "loadVector", f[3:])
 
     def statics_iteration(self, asm):
         self.prepare(asm, 0.0)
