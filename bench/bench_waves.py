@@ -95,11 +95,13 @@ def main(argv=None):
         "each, alternating in one process (models built and in equilibrium before the clock starts).", "",
         "Waves: uprighting_waves.toml (JONSWAP Hs 1.25 m, Tp 7 s full scale at 1:40; 400 components; first-order "
         "excitation and Newman slow drift on both barges).", "",
-        "| run | wall per step (us), median | runs (us) | real-time factor, median |",
-        "|---|---|---|---|",
+        "| run | wall per step (us), median | runs (us) | real-time factor, median | line solves per step (us), median |",
+        "|---|---|---|---|---|",
     ]
+    steps = round(a.t_end / a.dt)
     for k in ("calm", "waves"):
-        lines.append(f"| {k} | {med[k]:.0f} | {', '.join(f'{x[0]:.0f}' for x in res[k])} | {rtf[k]:.2f} |")
+        ls = statistics.median(x[2] for x in res[k]) / steps * 1e6
+        lines.append(f"| {k} | {med[k]:.0f} | {', '.join(f'{x[0]:.0f}' for x in res[k])} | {rtf[k]:.2f} | {ls:.0f} |")
     lines += ["", f"Waves / calm per step: median of the medians {med['waves'] / med['calm']:.3f}; paired ratios "
               f"{', '.join(f'{p:.3f}' for p in pairs)} (median {statistics.median(pairs):.3f}). Budget: 1.30.", "",
               f"The sea's own loads (wave excitation and Newman drift of both barges, 400 components: their prepare() "
