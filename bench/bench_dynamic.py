@@ -35,7 +35,7 @@ def one(scenario, t_end, dt):
     r = m.simulate(t_end, dt, record_interval=0.1)
     wall = time.perf_counter() - t0
     p = next(p for p in m._loads if isinstance(p, DynamicLines))
-    return wall, r, p.moordyn_seconds, p.ic_differences
+    return wall, r, p.moordyn_seconds, p.ic_differences, p.fem_solves
 
 
 def main(argv=None):
@@ -49,14 +49,15 @@ def main(argv=None):
     dyn = with_dynamic_lines(qs)
     names = dynamic_line_names(dyn)
     walls = {"quasi-static": [], "dynamic": []}
-    md_share, last = [], {}
+    md_share, last, fem_solves = [], {}, 0
     for _ in range(args.repeat):
         for label, sc in (("quasi-static", qs), ("dynamic", dyn)):
-            wall, r, md, ic = one(sc, args.t_end, args.dt)
+            wall, r, md, ic, solves = one(sc, args.t_end, args.dt)
             walls[label].append(wall)
             last[label] = (r, ic)
             if label == "dynamic":
                 md_share.append(md / wall)
+                fem_solves = solves
     med = {k: float(np.median(v)) for k, v in walls.items()}
     rtf = {k: args.t_end / v for k, v in med.items()}
     rq, rd = last["quasi-static"][0], last["dynamic"][0]
@@ -78,7 +79,9 @@ def main(argv=None):
         *(f"| {k} | {med[k]:.2f} | {rtf[k]:.1f} | {', '.join(f'{w:.2f}' for w in walls[k])} |" for k in walls), "",
         f"Dynamic / quasi-static wall time: **{med['dynamic'] / med['quasi-static']:.2f}x** "
         f"(real-time factor {rtf['quasi-static']:.1f} -> {rtf['dynamic']:.1f}). MoorDyn's share of the dynamic run's "
-        f"wall time: {100 * float(np.median(md_share)):.0f} %.", "",
+        f"wall time: {100 * float(np.median(md_share)):.0f} %. Kim FEM solves for the dynamic lines' tangent "
+        f"(re-solved after the fairlead moves 1e-3 of the line length): {fem_solves} in "
+        f"{round(args.t_end / args.dt)} steps x {len(names)} lines.", "",
         f"MoorDyn's initial fairlead tensions vs the Kim FEM: largest difference "
         f"{100 * max(last['dynamic'][1]):.3g} %. Largest |T_dynamic - T_quasi-static| over the run per line: "
         + ", ".join(f"{n} {d:.3g} N ({100 * d / p:.2g} % of its peak)" for n, d, p in zip(names, diff, peak)) + ".",

@@ -17,7 +17,9 @@ Start
 The exchange, per accepted step t_n -> t_n+1 (:meth:`DynamicLines.update`)
     1. MoorDyn advances from t_n to t_n+1 with each fairlead moving linearly from x_n to x_n+1 (the
        positions the multibody step accepted; MoorDyn sub-steps at its own dtM): force F_n+1;
-    2. the Kim FEM is solved at x_n+1 (warm start) for its 3x3 tangent K_n+1 = dF/dx;
+    2. the Kim FEM is solved at x_n+1 (warm start) for its 3x3 tangent K_n+1 = dF/dx, once the
+       fairlead has moved ``relinearisation`` (1e-3) of the line's length since the last solve
+       (otherwise the last tangent is kept: it only predicts the force's change within a step);
     3. the line's connector (the same ``RigidBodySpringDamper`` as a quasi-static line) is set to
        F(x) = F_n+1 + K_n+1 (x - x_n+1) for the next step.
     So inside the next step's Newton iterations the line's force follows the fairlead with the
@@ -44,6 +46,7 @@ Outputs
 from __future__ import annotations
 
 import copy
+import math
 import time as _time
 import weakref
 
@@ -62,14 +65,13 @@ IC_TOLERANCE = 0.005
 """Largest relative difference of MoorDyn's initial fairlead tension from the Kim FEM's, before a warning."""
 
 
-def _shift(S, f):
-    """x with S x = f for the 3x3 connector stiffness S; None if S is (nearly) singular or x is huge
-    (a slack line without a usable tangent), as the quasi-static coupling decides."""
+def _inverse(S):
+    """S^-1 for the 3x3 connector stiffness S; None if S is (nearly) singular (a slack line without a
+    usable tangent), as the quasi-static coupling decides."""
     scale = float(np.max(np.abs(S)))
     if scale == 0.0 or abs(np.linalg.det(S)) < 1e-12 * scale ** 3:
         return None
-    x = np.linalg.solve(S, f)
-    return None if np.max(np.abs(x)) >= 1e3 else x
+    return np.linalg.inv(S)
 
 
 def dynamic_line_names(scenario) -> tuple:
@@ -101,14 +103,19 @@ class DynamicLines(Load):
     ``lines``: one dict per dynamic line (``spec``, ``body``, ``local``, ``anchor``, ``solution`` (the
     FEM's), ``force`` (the applied force at ``x0``), ``x0``, Exudyn items).
     ``ic_differences``: per line, |T_MoorDyn - T_FEM| / T_FEM at the last start.
-    ``history``: dict of lists ``t``, ``dynamic`` and ``quasi_static`` tensions (per step, per line).
+    ``history``: dict of lists ``t``, ``dynamic`` and ``quasi_static`` tensions (per step, per line; the
+    latter at the last FEM solve, see ``relinearisation``); ``fem_solves``: FEM solves since the start.
     ``moordyn_seconds``, ``line_seconds``: wall time in MoorDyn and in the FEM since the last start.
     """
 
-    def __init__(self, folder=None, *, predictor: str = "quasi_static"):
+    def __init__(self, folder=None, *, predictor: str = "quasi_static", relinearisation: float = 1e-3):
         if predictor not in ("quasi_static", "none"):
             raise mooring.MooringInputError(f"predictor must be 'quasi_static' or 'none', got {predictor!r}")
         self.predictor = predictor     # "none": MoorDyn's force applied explicitly (the lagged scheme, for tests)
+        # during a run the FEM tangent is re-solved once the fairlead has moved this fraction of the line's
+        # length since the last solve (0: every step); the force is MoorDyn's at every step regardless
+        self.relinearisation = float(relinearisation)
+        self.fem_solves = 0
         self.folder = folder
         self.lines: list[dict] = []
         self.engine = None
@@ -208,6 +215,7 @@ class DynamicLines(Load):
         self._close()
         self.history = {"t": [], "dynamic": [], "quasi_static": []}
         self.moordyn_seconds = self.line_seconds = 0.0
+        self.fem_solves = 0
         self._problems = []
         self._t = 0.0
         if not self.lines:
@@ -245,27 +253,34 @@ class DynamicLines(Load):
                 self._problems.append(f"dynamic line {ln['spec'].name}: MoorDyn's initial fairlead tension "
                                       f"{t_md:.6g} N differs from the Kim FEM's {t_fem:.6g} N by {100 * d:.3g} % "
                                       f"(more than {100 * IC_TOLERANCE:g} %)")
-            ln["solution"], ln["x0"], ln["force"] = sol, x, f
+            ln["solution"], ln["x0"], ln["force"], ln["x_lin"] = sol, x, f, x
         self.ic_differences = tuple(diffs)
         self._xs = [np.array(x) for x in xs]
 
     # ------------------------------------------------------------------ per step
     def _set(self, asm, ln, x0, force, sol):
-        """The connector's force F(x) = force + K (x - x0), K the FEM's tangent at x0 (see mooring_coupling)."""
+        """The connector's force F(x) = force + K (x - x0), K the FEM's tangent of ``sol`` (see
+        mooring_coupling): its stiffness (and inverse) change only with the tangent, its offset every call."""
         mbs = asm.mbs
         stiffness, offset = ln["stiffness"], ln["offset"]
-        if self.predictor == "none" and not asm.static:
-            stiffness[:3, :3] = 0.0           # no tangent: _shift fails and the force goes on as a load
-        else:
-            np.negative(sol.stiffness, out=stiffness[:3, :3])
-        shift = _shift(stiffness[:3, :3], force)
+        explicit = self.predictor == "none" and not asm.static
+        if ln.get("tangent_of") is not sol or ln.get("explicit") != explicit:
+            if explicit:
+                stiffness[:3, :3] = 0.0       # no tangent: the force goes on as a load
+            else:
+                np.negative(sol.stiffness, out=stiffness[:3, :3])
+            ln["inverse"], ln["tangent_of"], ln["explicit"] = _inverse(stiffness[:3, :3]), sol, explicit
+            mbs.SetObjectParameter(ln["obj"], "stiffness", stiffness)
+        inv = ln["inverse"]
+        shift = None if inv is None else inv @ force
+        if shift is not None and np.max(np.abs(shift)) >= 1e3:
+            shift = None
         np.subtract(x0, ln["p_nominal"], out=offset[:3])
         residual = None
         if shift is not None:
-            offset[:3] += shift
+            offset[:3] += shift                   # -S (x - x0 - S^-1 F0) = F0 + K (x - x0)
         else:
             residual = force
-        mbs.SetObjectParameter(ln["obj"], "stiffness", stiffness)
         mbs.SetObjectParameter(ln["obj"], "offset", offset)
         if residual is not None or ln["residual_load"]:
             mbs.SetLoadParameter(ln["load"], "loadVector", (residual if residual is not None else np.zeros(3)).tolist())
@@ -288,14 +303,19 @@ class DynamicLines(Load):
             forces = None
         t0 = _time.perf_counter()
         for i, (ln, x) in enumerate(zip(self.lines, xs)):
-            sol = ln["spec"].line.solve(ln["anchor"], x, initial=ln["solution"])
+            sol = ln["solution"]
+            if forces is None or sol is None or ln.get("x_lin") is None or \
+                    np.linalg.norm(x - ln["x_lin"]) > self.relinearisation * ln["spec"].line.length:
+                sol = ln["spec"].line.solve(ln["anchor"], x, initial=sol)
+                ln["x_lin"] = x
+                self.fem_solves += 1
             f = sol.fairlead_force if forces is None else np.asarray(forces[i], dtype=float)
             ln["solution"], ln["x0"], ln["force"] = sol, x, f
             self._set(asm, ln, x, f, sol)
         self.line_seconds += _time.perf_counter() - t0
         if dynamic:
             self.history["t"].append(t)
-            self.history["dynamic"].append([float(np.linalg.norm(ln["force"])) for ln in self.lines])
+            self.history["dynamic"].append([math.sqrt(float(ln["force"] @ ln["force"])) for ln in self.lines])
             self.history["quasi_static"].append([ln["solution"].fairlead_tension for ln in self.lines])
 
     def statics_end(self, asm):
