@@ -197,6 +197,22 @@ def test_without_the_tangent_the_lag_is_a_negative_damper_of_closed_form_size():
         DynamicLines(predictor="explicit")
 
 
+def test_keeping_the_tangent_between_relinearisations_changes_nothing_visible():
+    """The FEM tangent only predicts the force's change within a step: re-solving it after 1e-3 of the
+    line length of fairlead travel (the default) instead of every step leaves the tensions as they were."""
+    hist = []
+    for relinearisation in (0.0, 1e-3):
+        m = cranes.build(with_dynamic_lines(cranes.load_scenario("moored_2000")))
+        p = _provider(m)
+        p.relinearisation = relinearisation
+        m.equilibrium()
+        m.displace("crane_2000", surge=0.05)
+        hist.append((m.simulate(3.0, 0.01).fairlead_tension, p.fem_solves))
+    (every, n_every), (kept, n_kept) = hist
+    assert n_every == 4 * 300 and n_kept < n_every / 10
+    assert np.sqrt(np.mean((kept - every) ** 2)) < 1e-5 * np.max(every)
+
+
 def test_a_current_on_a_dynamic_line_is_refused():
     from dataclasses import replace
 
