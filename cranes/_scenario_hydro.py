@@ -8,7 +8,7 @@
     the scenario file).
 ``[barges.hydrodynamics]``
     ``model = "simple" | "bem"``, ``database`` (a NetCDF file of ``cranesim hydro``, relative to the
-    scenario file), ``body``, ``viscous_linear``, ``viscous_quadratic``, ``viscous_damping_ratio``
+    scenario file), ``body``, ``interaction`` (bool), ``viscous_linear``, ``viscous_quadratic``, ``viscous_damping_ratio``
     (six values each; see :class:`cranes.Hydrodynamics`).
 """
 from __future__ import annotations
@@ -21,7 +21,7 @@ from .scenario import HYDRODYNAMICS, HYDROSTATICS, Hydrodynamics
 __all__ = ["HULL_KEYS", "hull_options", "hydrodynamics"]
 
 HULL_KEYS = ("shape", "hydrostatics")
-_HYDRO_KEYS = ("model", "database", "body", "viscous_linear", "viscous_quadratic", "viscous_damping_ratio")
+_HYDRO_KEYS = ("model", "database", "body", "interaction", "viscous_linear", "viscous_quadratic", "viscous_damping_ratio")
 
 
 def _shape(c, t, path, base: Path):
@@ -92,6 +92,10 @@ def hydrodynamics(c, t, path, base: Path):
         return None
     if "body" in t:
         kw["body"] = c.string(t, "body", path)
+    if "interaction" in t:
+        kw["interaction"] = c.boolean(t, "interaction", path)
+        if kw["interaction"] is None:
+            return None
     for k in ("viscous_linear", "viscous_quadratic", "viscous_damping_ratio"):
         if k in t:
             v = c.vector(t, k, path, 6, nonnegative=True)

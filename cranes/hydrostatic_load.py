@@ -199,6 +199,13 @@ def buoyancy_offset(r: Restoring, f_buoy: float, centre_of_buoyancy=(0.0, 0.0)) 
     return u0
 
 
+YAW_TOLERANCE = 1e-5
+"""rad: in a run, the restoring's frame is turned to the hull's yaw once the yaw has moved more than this
+since the last turn (statics and the start of a run: exactly). The frame is then at most 1e-5 rad off
+the hull's heading: the roll restoring mixes in at most 1e-5 of the pitch restoring (and vice versa),
+about c55 / c44 ~ 7 times that in relative terms for the paper's barges (7e-5); measured on the
+uprighting: see bench/results_cranes.md. 0 turns it every step."""
+
 STATED_FOLLOWS_YAW = False
 """Whether the "stated" restoring also turns with the hull's yaw (the geometric one always does)."""
 
@@ -273,17 +280,21 @@ class HydrostaticLoad(Load):
         return {f"barge {b.name!r} {dof}": T for b, item in zip(asm.scenario.barges, self.items)
                 for dof, T in zip(("heave", "roll", "pitch"), item.data.natural_periods())}
 
-    def _follow_yaw(self, asm):
+    def _follow_yaw(self, asm, tolerance: float = 0.0):
         """Turn each following item's ground frame to the hull's current yaw (the restoring acts about
-        the hull's own roll and pitch axes; yaw has no restoring)."""
-        from .hydrostatics import yaw_and_tilt
-
-        for b, item in enumerate(self.items):
-            if not item.follow:
-                continue
-            _, R = asm.hull_pose(b)
-            yaw = yaw_and_tilt(R)[0]
-            if yaw != item.yaw:
+        the hull's own roll and pitch axes; yaw has no restoring) where it moved by more than
+        ``tolerance`` (rad) since the frame was last set."""
+        follow = [(b, item) for b, item in enumerate(self.items) if item.follow]
+        if not follow:
+            return
+        q = asm.mbs.systemData.GetODE2Coordinates()
+        for b, item in follow:
+            body = asm.barges[b].body
+            i = asm.q_start[body]
+            e0, e1, e2, e3 = (q[i + 3:i + 7] + asm.q_ref[body][3:7]).tolist()
+            # yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (cranes.hydrostatics.yaw_and_tilt) from the Euler parameters
+            yaw = math.atan2(2.0 * (e1 * e2 + e0 * e3), e0 * e0 + e1 * e1 - e2 * e2 - e3 * e3)
+            if abs(yaw - item.yaw) > tolerance:
                 c, s_ = math.cos(yaw), math.sin(yaw)
                 Rz = np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]])
                 asm.mbs.SetMarkerParameter(item.marker, "localHT", HomogeneousTransformation(Rz, item.o_nominal.tolist()))
@@ -293,7 +304,7 @@ class HydrostaticLoad(Load):
         self._follow_yaw(asm)
 
     def update(self, asm, t=0.0):
-        self._follow_yaw(asm)
+        self._follow_yaw(asm, 0.0 if asm.static else YAW_TOLERANCE)
 
     def statics_begin(self, asm):
         for item in self.items:

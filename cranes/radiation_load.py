@@ -37,38 +37,57 @@ DOFS = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
 
 
 class BargeDatabase:
-    """One barge's hydrodynamic coefficients (cranes.bem.HydroCoefficients), its radiation fit and its A_inf."""
+    """The hydrodynamic coefficients (cranes.bem.HydroCoefficients) of one barge, or of barges solved
+    together, with their radiation fit and A_inf (6 k x 6 k for k bodies, interaction terms included).
 
-    def __init__(self, coefs, fit, path):
-        self.coefs, self.fit, self.path = coefs, fit, path
+    ``global_axes``: the modes are in global axes (a database of barges solved together at their poses,
+    ``cranesim hydro --together``), else in the barge's own (heading) frame. ``bodies``: the body names
+    in the order of the modes."""
+
+    def __init__(self, coefs, fit, path, global_axes=False, bodies=(None,), centres=None):
+        self.coefs, self.fit, self.path, self.global_axes = coefs, fit, path, global_axes
+        self.bodies, self.centres = tuple(bodies), centres
         a_inf = coefs.added_mass_infinite
         self.added_mass_infinite = 0.5 * (a_inf + a_inf.T)
 
 
 @functools.lru_cache(maxsize=16)
-def _load(path: str, mtime: float, body: str | None):
+def _names(path: str, mtime: float) -> tuple:
+    """(dof names, rotation centres by body) of a database, without fitting it."""
+    import json
+
+    from . import bem
+
+    ds = bem.load_database(path)
+    return tuple(str(d) for d in ds["radiating_dof"].values), json.loads(ds.attrs.get("rotation_centers", "{}"))
+
+
+@functools.lru_cache(maxsize=16)
+def _load(path: str, mtime: float, bodies: tuple):
     from . import bem, radiation        # bem imports capytaine (the "hydro" extra)
 
     ds = bem.load_database(path)
     coefs = bem.coefficients(ds)
     names = list(coefs.dofs)
-    if names != list(DOFS):
-        prefix = f"{body}__" if body else None
-        keep = [i for i, n in enumerate(names) if prefix and n.startswith(prefix)]
-        if len(keep) != 6:
-            bodies = sorted({n.split("__")[0] for n in names if "__" in n})
-            raise CraneInputError(f"BEM database {path!r} holds the bodies {bodies!r}: hydrodynamics.body={body!r} "
-                                  "must name one of them (solving the barges together is read per body: "
-                                  "their interaction terms are not used)")
-        coefs = _select(coefs, keep)
+    together = names != list(DOFS)
+    if together:
+        keep = []
+        for body in bodies:
+            idx = [names.index(f"{body}__{d}") for d in DOFS if f"{body}__{d}" in names]
+            if len(idx) != 6:
+                held = sorted({n.split("__")[0] for n in names if "__" in n})
+                raise CraneInputError(f"BEM database {path!r} holds the bodies {held!r}: hydrodynamics.body={body!r} "
+                                      "must name one of them")
+            keep += idx
+        coefs = _select(coefs, keep, tuple(f"{b}__{d}" for b in bodies for d in DOFS))
     if coefs.added_mass_infinite is None:
         raise CraneInputError(f"BEM database {path!r} has no infinite-frequency added mass: solve it with "
                               "cranesim hydro (infinite_frequency=True)")
     fit = radiation.fit_radiation(coefs)
-    return coefs, fit
+    return coefs, fit, together
 
 
-def _select(coefs, keep):
+def _select(coefs, keep, dofs):
     from dataclasses import replace
 
     ix = np.ix_(keep, keep)
@@ -76,35 +95,72 @@ def _select(coefs, keep):
                    added_mass_infinite=None if coefs.added_mass_infinite is None
                    else coefs.added_mass_infinite[ix],
                    excitation=None if coefs.excitation is None else coefs.excitation[:, :, keep],
-                   dofs=DOFS)
+                   dofs=dofs)
 
 
-def barge_database(barge, scenario) -> BargeDatabase:
-    """The database of a "bem" barge, checked against the scenario (depth, density, gravity)."""
-    hd = barge.hydrodynamics
-    path = Path(hd.database)
+def _checked_path(barge) -> Path:
+    path = Path(barge.hydrodynamics.database)
     if not path.is_file():
         raise CraneInputError(f"barge {barge.name!r}: hydrodynamics.database={str(path)!r} not found")
-    coefs, fit = _load(str(path.resolve()), os.path.getmtime(path), hd.body or barge.name)
+    return path
+
+
+def barge_database(barges, scenario) -> BargeDatabase:
+    """The database of "bem" barges (one barge, or the barges of one database solved together), checked
+    against the scenario (density, gravity; the bodies' positions for a database solved together)."""
+    if not isinstance(barges, (list, tuple)):
+        barges = (barges,)
+    path = _checked_path(barges[0])
+    names = tuple(b.hydrodynamics.body or b.name for b in barges)
+    dofs, centres = _names(str(path.resolve()), os.path.getmtime(path))
+    together = list(dofs) != list(DOFS)
+    if together:
+        for b, name in zip(barges, names):
+            c = centres.get(name)
+            if c is not None and math.hypot(c[0] - b.position[0], c[1] - b.position[1]) > 1e-3 * b.hull.length:
+                raise CraneInputError(f"barge {b.name!r} is at {tuple(b.position)!r} m but the BEM database "
+                                      f"{str(path)!r} solved body {name!r} at ({c[0]!r}, {c[1]!r}) m: solve it again "
+                                      "at the scenario's poses (cranesim hydro --together)")
+    coefs, fit, _ = _load(str(path.resolve()), os.path.getmtime(path), names)
     for what, got, want in (("water density", coefs.water_density, scenario.water_density),
                             ("gravity", coefs.gravity, scenario.gravity)):
         if not math.isclose(got, want, rel_tol=1e-6):
-            raise CraneInputError(f"barge {barge.name!r}: the BEM database {str(path)!r} was solved for {what} "
+            raise CraneInputError(f"barge {barges[0].name!r}: the BEM database {str(path)!r} was solved for {what} "
                                   f"{got!r}, the scenario has {want!r}")
-    return BargeDatabase(coefs, fit, path)
+    return BargeDatabase(coefs, fit, path, global_axes=together, bodies=names, centres=centres if together else None)
 
 
 class _Item:
-    __slots__ = ("barge", "obj", "theta", "idx", "db", "x", "u", "t", "disc", "h", "zero")
+    """One database's barges: one ObjectGenericODE2 on their nodes (k barges: 6 k modes, 7 k coordinates)."""
 
-    def __init__(self, barge, obj, theta, idx, db):
-        self.barge, self.obj, self.theta, self.idx, self.db = barge, obj, theta, idx, db
+    __slots__ = ("barges", "obj", "theta", "idx", "db", "x", "u", "t", "disc", "h", "zero", "extra")
+
+    def __init__(self, barges, obj, theta, db):
+        self.barges, self.obj, self.theta, self.db = tuple(barges), obj, theta, db
+        k = len(self.barges)
+        self.idx = None
         self.x = np.zeros(db.fit.n_states)
-        self.u = np.zeros(6)
+        self.u = np.zeros(6 * k)
         self.t = 0.0
         self.disc = {}
         self.h = None
-        self.zero = np.zeros(7)
+        self.zero = np.zeros(7 * k)
+        self.extra = np.zeros((7 * k, 7 * k))       # constant damping of other loads on this object (viscous)
+
+
+def _groups(scenario):
+    """Lists of barge indices that share one database solved together; every other "bem" barge alone."""
+    groups, together = [], {}
+    for b, barge in enumerate(scenario.barges):
+        if barge.hydrodynamics.model != "bem":
+            continue
+        path = _checked_path(barge)
+        names, _ = _names(str(path.resolve()), os.path.getmtime(path))
+        if list(names) == list(DOFS) or not barge.hydrodynamics.interaction:
+            groups.append([b])
+        else:
+            together.setdefault(str(path.resolve()), []).append(b)
+    return groups + list(together.values())
 
 
 class RadiationLoad(Load):
@@ -115,49 +171,74 @@ class RadiationLoad(Load):
 
     def add(self, asm):
         s, mbs = asm.scenario, asm.mbs
-        for b, (barge, info) in enumerate(zip(s.barges, asm.barges)):
-            if barge.hydrodynamics.model != "bem":
-                continue
-            db = barge_database(barge, s)
-            body = asm.bodies[info.body]
-            ep0 = np.asarray(mbs.GetNodeParameter(body.node, "referenceCoordinates"), dtype=float)[3:7]
-            theta = mode_map(ep0, info.Rh, info.Rh @ info.o_local)
+        for group in _groups(s):
+            db = barge_database([s.barges[b] for b in group], s)
+            k = len(group)
+            theta = np.zeros((6 * k, 7 * k))
+            nodes = []
+            for j, b in enumerate(group):
+                info = asm.barges[b]
+                node = asm.bodies[info.body].node
+                ep0 = np.asarray(mbs.GetNodeParameter(node, "referenceCoordinates"), dtype=float)[3:7]
+                frame = np.eye(3) if db.global_axes else info.Rh
+                theta[6 * j:6 * j + 6, 7 * j:7 * j + 7] = mode_map(ep0, frame, info.Rh @ info.o_local)
+                nodes.append(node)
             mass = theta.T @ db.added_mass_infinite @ theta
-            zeros = np.zeros((7, 7))
-            obj = mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=[body.node], massMatrix=mass, stiffnessMatrix=zeros,
-                                                      dampingMatrix=zeros, forceVector=np.zeros(7)))
-            self.items.append(_Item(b, obj, theta, None, db))
+            zeros = np.zeros((7 * k, 7 * k))
+            obj = mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=nodes, massMatrix=mass, stiffnessMatrix=zeros,
+                                                      dampingMatrix=zeros, forceVector=np.zeros(7 * k)))
+            self.items.append(_Item(group, obj, theta, db))
 
     def setup(self, asm, loads):
         for item in self.items:
-            start = asm.mbs.GetNodeODE2Index(asm.bodies[asm.barges[item.barge].body].node)
-            item.idx = np.arange(start, start + 7)
+            item.idx = np.concatenate([np.arange(s0, s0 + 7) for s0 in (
+                asm.mbs.GetNodeODE2Index(asm.bodies[asm.barges[b].body].node) for b in item.barges)])
+
+    def _find(self, barge: int):
+        for item in self.items:
+            if barge in item.barges:
+                j = item.barges.index(barge)
+                return item, slice(6 * j, 6 * j + 6), slice(7 * j, 7 * j + 7)
+        return None, None, None
 
     def added_mass_infinite(self, barge: int) -> np.ndarray | None:
-        for item in self.items:
-            if item.barge == barge:
-                return item.db.added_mass_infinite
-        return None
+        """The 6 x 6 A_inf of ``barge`` (its own block, in its database's axes); None without BEM."""
+        item, m, _ = self._find(barge)
+        return None if item is None else item.db.added_mass_infinite[m, m]
+
+    def add_damping(self, barge: int, damping) -> bool:
+        """Add a constant 7 x 7 damping matrix on the barge node's coordinates to ``barge``'s object (one
+        object instead of two: the viscous load's linear term). False where the barge has no BEM
+        hydrodynamics."""
+        item, _, q = self._find(barge)
+        if item is None:
+            return False
+        item.extra[q, q] += np.asarray(damping, dtype=float)
+        item.disc.clear()
+        item.h = None
+        return True
 
     def database(self, barge: int):
-        for item in self.items:
-            if item.barge == barge:
-                return item.db
-        return None
+        item, _, _ = self._find(barge)
+        return None if item is None else item.db
 
     def _velocity(self, asm, item):
         return item.theta @ asm.mbs.systemData.GetODE2Coordinates_t()[item.idx]
 
     def _step(self, item, h):
+        """(discretisation, theta^T c phi, theta^T c g0, theta^T c g1 theta + extra) for the step h (cached)."""
         key = round(h, 12)
-        disc = item.disc.get(key)
-        if disc is None:
+        got = item.disc.get(key)
+        if got is None:
             from .radiation import discretise
 
             if len(item.disc) > 8:
                 item.disc.clear()
-            disc = item.disc[key] = discretise(item.db.fit, h)
-        return disc
+            d = discretise(item.db.fit, h)
+            th = item.theta
+            got = item.disc[key] = (d, th.T @ (d.c @ d.phi), th.T @ (d.c @ d.g0),
+                                    th.T @ d.damping_step @ th + item.extra)
+        return got
 
     def start(self, asm):
         for item in self.items:
@@ -172,37 +253,38 @@ class RadiationLoad(Load):
             h = t - item.t
             if h <= 0.0:
                 continue
-            disc = self._step(item, h)
-            if item.h != disc.dt:
-                mbs.SetObjectParameter(item.obj, "dampingMatrix", item.theta.T @ disc.damping_step @ item.theta)
-                item.h = disc.dt
-            known = -(disc.c @ (disc.phi @ item.x + disc.g0 @ item.u))
-            mbs.SetObjectParameter(item.obj, "forceVector", item.theta.T @ known)
+            d, cphi, cg0, damping = self._step(item, h)
+            if item.h != d.dt:
+                mbs.SetObjectParameter(item.obj, "dampingMatrix", damping)
+                item.h = d.dt
+            # the known part of the memory force at the step's end, as generalized forces on the nodes
+            mbs.SetObjectParameter(item.obj, "forceVector", -(cphi @ item.x + cg0 @ item.u))
 
     def update(self, asm, t=0.0):
-        if asm.static:
+        if asm.static or not self.items:
             return
+        qt = asm.mbs.systemData.GetODE2Coordinates_t()
         for item in self.items:
-            u1 = self._velocity(asm, item)
+            u1 = item.theta @ qt[item.idx]
             h = t - item.t
             if h > 0.0:
-                disc = self._step(item, h)
-                item.x = disc.phi @ item.x + disc.g0 @ item.u + disc.g1 @ u1
+                d = self._step(item, h)[0]
+                item.x = d.phi @ item.x + d.g0 @ item.u + d.g1 @ u1
                 item.t = t
             item.u = u1
 
     def memory_force(self, barge: int) -> np.ndarray:
-        """The current radiation memory force -c x_r on ``barge`` (heading frame, at the database's
+        """The current radiation memory force -c x_r on ``barge`` (its database's axes, at the database's
         reference point), N and N m; zeros for a barge without BEM hydrodynamics."""
-        for item in self.items:
-            if item.barge == barge:
-                return -(item.db.fit.c @ item.x)
-        return np.zeros(6)
+        item, m, _ = self._find(barge)
+        if item is None:
+            return np.zeros(6)
+        return -(item.db.fit.c @ item.x)[m]
 
     def statics_begin(self, asm):
         for item in self.items:
             asm.mbs.SetObjectParameter(item.obj, "forceVector", item.zero)
-            asm.mbs.SetObjectParameter(item.obj, "dampingMatrix", np.zeros((7, 7)))
+            asm.mbs.SetObjectParameter(item.obj, "dampingMatrix", np.zeros_like(item.extra))
             item.h = None
 
     def statics_iteration(self, asm):

@@ -174,6 +174,13 @@ class Hydrodynamics:
         with "bem". A relative path in a scenario file is relative to that file.
     body : str, optional
         The body's name in the database; default the barge's name, or the only body.
+    interaction : bool
+        For a database of barges solved together (``cranesim hydro --together``): True couples the
+        barges that share it through the interaction terms of A_inf and of the radiation memory (one
+        state-space fit of all their modes: its cross-body kernels carry the wave travel time between
+        the hulls and need high orders; fitting two barges can take minutes and hundreds of states);
+        False (default) takes each barge's own 6 x 6 terms (computed in the other hulls' presence) and
+        leaves the interaction out.
     viscous_linear : (6,) float
         Linear viscous damping per mode about the database's reference point (on the free surface above
         the keel origin), heading frame: N s/m (surge, sway, heave), N m s/rad (roll, pitch, yaw).
@@ -188,6 +195,7 @@ class Hydrodynamics:
     model: str = "simple"
     database: str | None = None
     body: str | None = None
+    interaction: bool = False
     viscous_linear: tuple = (0.0,) * 6
     viscous_quadratic: tuple = (0.0,) * 6
     viscous_damping_ratio: tuple | None = None
@@ -199,6 +207,8 @@ class Hydrodynamics:
             raise CraneInputError(f"hydrodynamics.database is required with model='bem', got {self.database!r}")
         if self.database is not None:
             object.__setattr__(self, "database", str(self.database))
+        if not isinstance(self.interaction, bool):
+            raise CraneInputError(f"hydrodynamics.interaction must be true or false, got {self.interaction!r}")
         object.__setattr__(self, "viscous_linear", _six("hydrodynamics.viscous_linear", self.viscous_linear))
         object.__setattr__(self, "viscous_quadratic", _six("hydrodynamics.viscous_quadratic", self.viscous_quadratic))
         if self.viscous_damping_ratio is not None:

@@ -198,6 +198,8 @@ def scenario_to_toml(scenario: Scenario, *, run=None, outputs=None, header: str 
                 out.append(_kv("database", str(Path(hd.database).resolve())))
             if hd.body is not None:
                 out.append(_kv("body", hd.body))
+            if hd.interaction:
+                out.append(_kv("interaction", True))
             for k in ("viscous_linear", "viscous_quadratic", "viscous_damping_ratio"):
                 if getattr(hd, k) is not None:
                     out.append(_kv(k, [float(x) for x in getattr(hd, k)]))

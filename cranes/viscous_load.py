@@ -8,9 +8,11 @@ linear term as ``viscous_damping_ratio``: fractions of 2 sqrt(k (m + a_inf)) of 
 hydrostatic restoring for heave, roll, pitch and the other loads' nominal stiffness, e.g. the
 mooring's, for surge, sway and yaw).
 
-In the implicit step the quadratic term is linearised about the velocity u_n of the last accepted
-step, -b2 |u_n| u_n - 2 b2 |u_n| (u - u_n): a damping matrix 2 b2 |u_n| plus the known force
-b2 |u_n| u_n, both on one ``ObjectGenericODE2`` per barge (mapped onto the barge node by
+The linear term is a constant damping matrix on the radiation load's object of the barge
+(:meth:`cranes.radiation_load.RadiationLoad.add_damping`: no object of its own). In the implicit
+step the quadratic term is linearised about the velocity u_n of the last accepted step,
+-b2 |u_n| u_n - 2 b2 |u_n| (u - u_n): a damping matrix 2 b2 |u_n| plus the known force b2 |u_n| u_n,
+on one ``ObjectGenericODE2`` per barge with a quadratic term (mapped onto the barge node by
 :mod:`cranes.body_map`). The tangent is the quadratic term's own (not a lagged force).
 """
 from __future__ import annotations
@@ -56,13 +58,17 @@ class ViscousLoad(Load):
         for b, (barge, info) in enumerate(zip(s.barges, asm.barges)):
             if barge.hydrodynamics.model != "bem":
                 continue
+            b2 = np.array(barge.hydrodynamics.viscous_quadratic, dtype=float)
+            if not np.any(b2 > 0.0):
+                self.items.append(_Item(b, None, None, b2))
+                continue
             body = asm.bodies[info.body]
             ep0 = np.asarray(mbs.GetNodeParameter(body.node, "referenceCoordinates"), dtype=float)[3:7]
             theta = mode_map(ep0, info.Rh, info.Rh @ info.o_local)
             zeros = np.zeros((7, 7))
             obj = mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=[body.node], massMatrix=zeros, stiffnessMatrix=zeros,
                                                       dampingMatrix=zeros, forceVector=np.zeros(7)))
-            self.items.append(_Item(b, obj, theta, np.array(barge.hydrodynamics.viscous_quadratic, dtype=float)))
+            self.items.append(_Item(b, obj, theta, b2))
 
     def setup(self, asm, loads):
         """The linear coefficients (damping ratios need the mass with A_inf and the others' stiffness)."""
@@ -85,6 +91,11 @@ class ViscousLoad(Load):
                 c = hydro_load.hydrostatics(item.barge).restoring
                 others[2:5] += c
             item.b1 = linear_coefficients(barge.hydrodynamics, mass6, others)
+            theta = mode_map(np.asarray(asm.mbs.GetNodeParameter(asm.bodies[info.body].node, "referenceCoordinates"),
+                                        dtype=float)[3:7], info.Rh, info.Rh @ info.o_local)
+            if np.any(item.b1 != 0.0) and (radiation is None or not radiation.add_damping(
+                    item.barge, theta.T @ np.diag(item.b1) @ theta)):
+                raise RuntimeError(f"barge {barge.name!r}: viscous damping without the radiation load's object")
             self._set(asm, item, np.zeros(6))
 
     def coefficients(self, barge: int) -> tuple:
@@ -95,8 +106,10 @@ class ViscousLoad(Load):
         return np.zeros(6), np.zeros(6)
 
     def _set(self, asm, item, u):
+        if item.obj is None:
+            return
         au = np.abs(u)
-        d = np.diag(item.b1 + 2.0 * item.b2 * au)
+        d = np.diag(2.0 * item.b2 * au)
         asm.mbs.SetObjectParameter(item.obj, "dampingMatrix", item.theta.T @ d @ item.theta)
         asm.mbs.SetObjectParameter(item.obj, "forceVector", item.theta.T @ (item.b2 * au * u))
 
@@ -105,6 +118,8 @@ class ViscousLoad(Load):
 
     def start(self, asm):
         for item in self.items:
+            if item.obj is None:
+                continue
             item.u = self._velocity(asm, item)
             self._set(asm, item, item.u if item.quadratic else np.zeros(6))
 

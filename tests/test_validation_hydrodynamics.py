@@ -128,7 +128,7 @@ def test_radiation_fit_reconstructs_the_database_within_5_percent(result):
 def test_status_is_ok_only_when_every_check_passes(result):
     s = hd.status(result)
     assert not s.passed and s.label == "checks failed"
-    assert s.summary.startswith("10/14 checks passed") and "crane_2000 mesh convergence A_inf 2.09 % > 2 %" in s.summary
+    assert s.summary.startswith("11/15 checks passed") and "crane_2000 mesh convergence A_inf 2.09 % > 2 %" in s.summary
     all_pass = dataclasses.replace(result, checks=tuple(dataclasses.replace(c, passed=True) for c in result.checks))
     assert hd.status(all_pass).passed and hd.status(all_pass).label == "ok"
     one_fails = list(all_pass.checks)
@@ -147,9 +147,10 @@ def test_report_and_tables(result, tmp_path):
         if f.suffix == ".png":
             assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     data = json.loads((tmp_path / "hydrodynamics.json").read_text())
-    assert len(data["checks"]) == 14 and data["hulls"][0]["crane"] == "crane_1200"
+    assert len(data["checks"]) == 15 and data["hulls"][0]["crane"] == "crane_1200"
     titles = [t.title for t in hd.tables(result)]
-    assert len(titles) == 4 and "Hydrostatics" in titles[0] and "convergence" in titles[1]
+    assert len(titles) == 5 and "Hydrostatics" in titles[0] and "convergence" in titles[1]
+    assert "Hulme" in titles[3]
     assert "fit" in titles[2]
     hydro = hd.tables(result)[0]
     assert hydro.rows[-1][0].startswith("KG implied") and len(hydro.columns) == 5
@@ -166,3 +167,15 @@ def test_bad_config_names_the_parameter(kw, word):
 def test_heading_off_the_grid_is_refused():
     with pytest.raises(StudyConfigError, match=r"headings_deg: 10\.0"):
         hd.run(hd.Config(cranes=("crane_1200",), headings_deg=(10.0,)))
+
+
+def test_bem_adapter_is_within_three_percent_of_hulme(result):
+    """The shipped hulme_check.toml (make_hulme_check.py, 1600 panels): every ka from 0.1 to 3.0 within
+    3 % of Hulme (1982) in both A33 and B33; the errors are recomputed from the reference file."""
+    check = next(c for c in result.checks if c.crane == "hemisphere")
+    assert check.passed and check.value <= 0.03
+    h = result.hulme
+    assert len(h["ka"]) == 17 and h["ka"][0] == 0.1 and h["ka"][-1] == 3.0
+    assert max(map(abs, h["added_mass_error"])) < 0.03 and max(map(abs, h["damping_error"])) < 0.03
+    t = next(t for t in hd.tables(result) if "Hulme" in t.title)
+    assert len(t.rows) == 17

@@ -142,6 +142,27 @@ class Result:
     checks: tuple
     checked_omegas: tuple
     band_rad_s: float
+    hulme: dict = None              # validation/data/bem/hulme_check.toml (the BEM adapter vs Hulme 1982)
+
+
+HULME_TOLERANCE = 0.03
+"""Issue 9: the BEM adapter within 3 % of a published result it did not write (Hulme 1982's hemisphere)."""
+
+
+def _hulme(config) -> tuple:
+    """(the shipped hulme_check.toml as a dict, its Check): A33, B33 of a hemisphere vs Hulme (1982)."""
+    from cranes.data import _read
+
+    d = _read(Path(config.database_dir) / "hulme_check.toml")
+    ref = _read(Path(config.database_dir).parent / "hulme_1982_hemisphere.toml")
+    table = dict(zip(ref["ka"], zip(ref["added_mass"], ref["damping"])))
+    # the errors from the stored values and the reference file (not the file's own error columns)
+    ea = [a / table[ka][0] - 1.0 for ka, a in zip(d["ka"], d["added_mass_bem"])]
+    eb = [b / table[ka][1] - 1.0 for ka, b in zip(d["ka"], d["damping_bem"])]
+    worst = max(max(map(abs, ea)), max(map(abs, eb)))
+    d = dict(d, added_mass_error=ea, damping_error=eb)
+    return d, Check("hemisphere", "BEM heave A33, B33 vs Hulme (1982), ka 0.1-3.0", worst, HULME_TOLERANCE,
+                    worst <= HULME_TOLERANCE, f"{d['panels']} panels, Capytaine {d['capytaine']} (hulme_check.toml)")
 
 
 def _convergence(path: Path) -> dict:
@@ -248,8 +269,10 @@ def run(config: Config = Config()) -> Result:
         h, ch = _hull_result(crane, config, conv)
         hulls.append(h)
         checks += ch
+    hulme, check = _hulme(config)
+    checks.append(check)
     return Result(config=config, hulls=tuple(hulls), checks=tuple(checks),
-                  checked_omegas=tuple(conv["checked_omegas"]), band_rad_s=8.0)
+                  checked_omegas=tuple(conv["checked_omegas"]), band_rad_s=8.0, hulme=hulme)
 
 
 def status(result: Result) -> Status:
@@ -301,6 +324,17 @@ def tables(result: Result) -> list[Table]:
                      f"and |B| (issue 9 section 4: 5 %). Each term gets the lowest order meeting that bound and "
                      f"passivity (cranes.radiation); couplings use the symmetric part. States: "
                      + ", ".join(f"{h.crane} {h.fit_states}" for h in result.hulls) + "."))
+    if result.hulme:
+        h = result.hulme
+        out.append(Table("BEM verification: heave of a floating hemisphere vs Hulme (1982)",
+                         ("ka", "A33 BEM", "A33 Hulme", "error", "B33 BEM", "B33 Hulme", "error"),
+                         tuple((ka, a, ar, f"{100 * ea:+.2f} %", b, br, f"{100 * eb:+.2f} %") for ka, a, ar, ea, b, br, eb
+                               in zip(h["ka"], h["added_mass_bem"], h["added_mass_hulme"], h["added_mass_error"],
+                                      h["damping_bem"], h["damping_hulme"], h["damping_error"])),
+                         f"{h['panels']}-panel hemisphere of radius 1 m in deep water, cranes.bem (Capytaine "
+                         f"{h['capytaine']}); A33 / (rho 2/3 pi a^3), B33 / (rho 2/3 pi a^3 omega). Reference: "
+                         f"{h['source']} (validation/data/hulme_1982_hemisphere.toml). Regenerate: python "
+                         "validation/data/bem/make_hulme_check.py. Limit 3 % (issue 9)."))
     out.append(Table("Checks", ("hull", "check", "value", "limit", "passed", "detail"),
                      tuple((c.crane, c.name, c.value, c.limit, c.passed, c.detail) for c in result.checks),
                      "Limits fixed from the issue and closed forms before the numbers were read (module docstring)."))
