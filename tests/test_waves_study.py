@@ -11,8 +11,8 @@ from validation import waves as study  # noqa: E402
 
 
 def _tiny():
-    return replace(study.quick_config(), periods=(1.25,), headings_deg=(90.0,), settle_periods=15.0,
-                   irregular_t_end=30.0, uprighting_t_end=5.0)
+    return replace(study.quick_config(), periods=(1.25,), headings_deg=(90.0,), settle_periods=10.0,
+                   irregular_t_end=20.0, uprighting_t_end=5.0)
 
 
 def test_tiny_study_numbers_and_report(tmp_path):

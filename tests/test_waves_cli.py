@@ -1,0 +1,35 @@
+"""cranesim run with waves: the statistics table, waves.csv and waves.png (a short irregular-sea uprighting)."""
+import csv
+
+import numpy as np
+import pytest
+
+pytest.importorskip("capytaine")
+
+from cranes import cli, waves  # noqa: E402
+from cranes.scenario_file import load_scenario_file  # noqa: E402
+
+EXAMPLE = "validation/data/scenarios/uprighting_waves.toml"
+
+
+def test_run_in_waves_prints_statistics_and_writes_elevation(tmp_path, capsys):
+    code = cli.main(["run", EXAMPLE, "--t-end", "2", "--dt", "0.02", "--out", str(tmp_path), "--no-replay"])
+    assert code == 0
+    out = capsys.readouterr().out
+    assert "tension (N)" in out and "line MF01" in out and "wire wire_2000" in out and "largest motion" in out
+    with open(tmp_path / "waves.csv") as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == ["time_s", "elevation_origin_m", "elevation_crane_1200_m", "elevation_crane_2000_m"]
+    data = np.array(rows[1:], dtype=float)
+    sc = load_scenario_file(EXAMPLE)
+    comp = waves.components(sc.waves)
+    assert np.allclose(data[:, 2], waves.elevation(comp, sc.barges[0].position[0], sc.barges[0].position[1], data[:, 0]),
+                       atol=1e-9)
+    assert (tmp_path / "waves.png").is_file()
+    # the statistics are those of the written tensions
+    with open(tmp_path / "wires.csv") as f:
+        wrows = list(csv.reader(f))
+    col = wrows[0].index(next(c for c in wrows[0] if c.startswith("wire_2000")))
+    w = np.array([r[col] for r in wrows[1:]], dtype=float)
+    line = next(ln for ln in out.splitlines() if ln.startswith("wire wire_2000"))
+    assert float(line.split()[2]) == pytest.approx(w.max(), rel=1e-4)
