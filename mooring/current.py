@@ -31,7 +31,7 @@ import numpy as np
 
 from . import catenary as _catenary
 from ._kernel_current import HEADER
-from .types import LineType, MooringInputError, check_finite, check_point
+from .types import ConvergenceError, LineType, MooringInputError, check_finite, check_point
 
 __all__ = ["Current", "drag_per_length", "pack_load", "uniform_load_catenary", "with_current"]
 
@@ -210,3 +210,57 @@ def with_current(system, current: Current | None, *, distributed_load=None):
             sl = dataclasses.replace(sl, model=dataclasses.replace(sl.model, **changes))
         lines[name] = sl
     return dataclasses.replace(system, lines=lines)
+
+
+def loaded_start(line, lo, hi, z_origin, s0, sweeps: int = 4):
+    """Start of a suspended line under a current and a constant load: the elastic catenary in the rotated
+    frame of weight plus the constant load plus the current's mean drag per length on the last shape
+    (MoorPy's model of a current, a few fixed-point sweeps from the still-water shape). Relative to node 0
+    (``lo``, at height ``z_origin``); None where a catenary fails."""
+    load = line._load
+    ea = math.inf if line._ea_inv == 0.0 else float(line.line_type.ea)
+    L = float(line.length)
+    s_nodes = np.concatenate([[0.0], np.cumsum(s0)])
+    q = load[0:3] + (0.0, 0.0, -line.weight)
+    u = line._plain_cold_start(lo, hi, z_origin, s0)
+    n_el = s0.shape[0]
+    chord = hi - lo
+    for _ in range(sweeps):
+        nodes = np.vstack([lo, u[1:].reshape(-1, 4)[:, :3] if n_el > 1 else np.empty((0, 3)), hi])
+        g = q + _mean_drag(line, nodes, z_origin) / L
+        total = float(np.linalg.norm(g))
+        up = -g / total
+        zf = float(chord @ up)
+        horizontal = chord - zf * up
+        xf = float(np.linalg.norm(horizontal))
+        ex = horizontal / xf if xf > 0.0 else np.zeros(3)
+        try:
+            cat = _catenary.solve(xf, zf, L, ea, total, friction=0.0, seabed=False)
+        except (ConvergenceError, MooringInputError):
+            return None
+        x, z, _ = cat.profile(s_nodes)
+        _, _, t_mid = cat.profile(s_nodes[:-1] + s0 / 2.0)
+        nodes = lo + np.outer(x, ex) + np.outer(z, up)
+        u = np.empty(4 * n_el - 3)
+        u[0::4] = np.maximum(t_mid, 0.0)
+        for i in range(1, n_el):
+            u[4 * i - 3:4 * i] = nodes[i]
+    return u
+
+
+def _mean_drag(line, nodes, z_origin):
+    """Total drag of the line's current on the polygon ``nodes`` (relative, (N+1, 3)), N (numpy, for the start)."""
+    load = line._load
+    if load[6] == 0.0 and load[7] == 0.0:
+        return np.zeros(3)
+    d = np.diff(nodes, axis=0)
+    length = np.linalg.norm(d, axis=1)
+    e = d / np.maximum(length, 1e-300)[:, None]
+    m = int(load[9])
+    zmid = 0.5 * (nodes[1:, 2] + nodes[:-1, 2]) + z_origin
+    factor = np.interp(zmid, load[10:10 + m], load[10 + m:10 + 2 * m]) if m else np.ones_like(zmid)
+    v = factor[:, None] * load[3:6]
+    a = np.einsum("ij,ij->i", v, e)
+    vn = v - a[:, None] * e
+    f = (load[6] * length * np.linalg.norm(vn, axis=1))[:, None] * vn + (load[7] * length * np.abs(a) * a)[:, None] * e
+    return f.sum(axis=0)

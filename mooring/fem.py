@@ -49,7 +49,7 @@ import numpy as np
 
 from . import _kernel
 from . import catenary as _catenary
-from .current import Current, check_load, pack_load
+from .current import Current, check_load, loaded_start, pack_load
 from .types import (STRAIN_WARNING, ConvergenceError, LineSolution, LineType, MooringInputError,
                     MooringWarning, Seabed, as_point, check_finite)
 
@@ -270,7 +270,7 @@ class CatenaryLine:
                         stiffness = touchdown_stiffness(f_hi, ex, xf, L, self._ea_inv, w, mu, stiffness)
                     return self._solution(u, nodes, f_hi, f_lo, stiffness, state, grounded, total, flip)
         if load.shape[0] > 0:
-            out, spent = self._load_ramp(self._cold_start(origin, rel_hi, lo[2], s0), load, args,
+            out, spent = self._load_ramp(self._plain_cold_start(origin, rel_hi, lo[2], s0), load, args,
                                          (flip, lower_grounded, upper_grounded, lo, hi))
             total += spent
             status, it, norm = out[0], out[1], out[2]
@@ -416,6 +416,16 @@ class CatenaryLine:
         return self.seabed is not None and lo[2] <= self._seabed_limits[1]
 
     def _cold_start(self, lo, hi, z_origin, s0):
+        """Initial unknowns: the still-water start (_plain_cold_start), or for a suspended line under a
+        current or load its catenary in the rotated frame of weight plus the mean load
+        (mooring.current.loaded_start)."""
+        if self._load.shape[0] > 0 and self.seabed is None:
+            u = loaded_start(self, lo, hi, z_origin, s0)
+            if u is not None:
+                return u
+        return self._plain_cold_start(lo, hi, z_origin, s0)
+
+    def _plain_cold_start(self, lo, hi, z_origin, s0):
         """Initial shape and tensions from the closed-form catenary (grounded nodes on the seabed),
         in coordinates relative to a point at height ``z_origin`` (m, global)."""
         n_el = s0.shape[0]

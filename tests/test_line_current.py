@@ -132,20 +132,37 @@ def test_end_forces_carry_weight_and_every_elements_drag():
     np.testing.assert_allclose(sol.fairlead_force + sol.anchor_force, total, atol=1e-8 * np.abs(total).max())
 
 
-def test_drag_far_above_the_weight_converges_by_load_continuation():
-    # drag ~ 23 times the weight: the cold start (the unloaded catenary) is far off and the plain
-    # Newton fails from it; the load ramp gets there, and a warm re-solve confirms the equilibrium
+def test_drag_far_above_the_weight_converges_by_load_continuation(monkeypatch):
+    # drag ~ 23 times the weight of a line over a seabed: Newton from the still-water catenary fails; the
+    # load ramp gets there, and a warm re-solve confirms the equilibrium
     lt = mooring.LineType(ea=3.0e7, submerged_weight=20.0, diameter=0.3)
     cur = Current.from_heading(2.5, 1.6)
-    line = mooring.CatenaryLine(lt, 150.0, 40, current=cur)
-    a, b = (0.0, 0.0, -100.0), (10.0, 0.0, 0.0)
+    line = mooring.CatenaryLine(lt, 900.0, 40, mooring.Seabed(320, friction=0.5), current=cur)
+    a, b = (0.0, 0.0, -320.0), (800.0, 30.0, -10.0)
+    ramps = []
+    original = mooring.CatenaryLine._load_ramp
+    monkeypatch.setattr(mooring.CatenaryLine, "_load_ramp",
+                        lambda self, *args: ramps.append(1) or original(self, *args))
     sol = line.solve(a, b)
-    assert sol.iterations > 100                                     # it did need the ramp
+    assert ramps                                                    # it did need the ramp
     again = line.solve(a, b, initial=sol)
     assert again.iterations == 0 and np.array_equal(again.fairlead_force, sol.fairlead_force)
+    assert sol.grounded_length == 0.0                               # lifted off the seabed: all of it drags
     d = np.diff(sol.nodes, axis=0)
-    total = sum(drag_per_length(di, cur.velocity, lt) * np.linalg.norm(di) for di in d) + (0.0, 0.0, -20.0 * 150.0)
+    total = sum(drag_per_length(di, cur.velocity, lt) * np.linalg.norm(di) for di in d) + (0.0, 0.0, -20.0 * 900.0)
     np.testing.assert_allclose(sol.fairlead_force + sol.anchor_force, total, atol=1e-8 * np.abs(total).max())
+
+
+def test_a_suspended_line_under_load_starts_from_its_rotated_catenary():
+    # the start in the rotated frame of weight + load (+ mean drag): the exact shape for a constant load, a
+    # close one for drag 20 times the weight
+    load = mooring.CatenaryLine(LT, LENGTH, 40, distributed_load=(150.0, -300.0, 100.0)).solve(ANCHOR, FAIRLEAD)
+    assert load.iterations <= 2
+    lt = mooring.LineType(ea=1.0e8, submerged_weight=50.0, diameter=0.2)
+    for heading in (0.0, 1.2, 2.5):
+        drag = mooring.CatenaryLine(lt, 900.0, 40, current=Current.from_heading(4.0, heading)).solve(
+            (0.0, 0.0, -320.0), (800.0, 30.0, -10.0))
+        assert drag.iterations <= 6                                 # 29 and 56 from the still-water catenary
 
 
 def test_nodes_resting_on_the_seabed_shed_their_drag_to_it():
