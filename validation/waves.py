@@ -174,8 +174,8 @@ def _irregular(config):
     m = cranes.build(sc)
     m.equilibrium()
     r = m.simulate(config.irregular_t_end, config.dt, record_interval=dt)
-    keep = r.time >= 20.0
-    nseg = min(512, int(keep.sum()) // 2)
+    keep = r.time >= min(20.0, 0.3 * config.irregular_t_end)      # past the ramp and the start's transient
+    nseg = max(16, min(512, int(keep.sum()) // 2))
     ratios, spectra = {}, {"omega": None}
     R = rao.model_rao(m, config.crane, 0.0, np.maximum(w, 1e-3), radiation="fit").amplitude()
     for j in (0, 2, 4):
