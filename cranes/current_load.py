@@ -44,6 +44,13 @@ class CurrentLoad(Load):
     def __init__(self):
         self.items = []
 
+    @classmethod
+    def for_scenario(cls, scenario):
+        """The hull drag of ``scenario``'s current, or None without one."""
+        if scenario is None or scenario.current is None or scenario.current.speed == 0.0:
+            return None
+        return cls()
+
     def add(self, asm):
         s, mbs = asm.scenario, asm.mbs
         cur = s.current

@@ -32,6 +32,8 @@ import exudyn.itemInterface as eii
 from . import waves as wv
 from .errors import CraneInputError
 from .loads import Load
+from .rao import SHIPPED_BEM, database_length
+from .waves import Phasor
 
 __all__ = ["DriftLoad", "kochin_path", "drift_coefficients", "drift_at", "newman_force", "DRIFT_MODES"]
 
@@ -41,8 +43,6 @@ _MIRROR = np.array([1.0, -1.0, -1.0])      # surge, sway, yaw under the port-sta
 
 def kochin_path(barge):
     """The Kochin database of ``barge`` (module docstring), or None."""
-    from .wave_load import SHIPPED_BEM
-
     db = getattr(getattr(barge, "hydrodynamics", None), "database", None)
     cands = [Path(db).with_name(Path(db).stem + "_kochin.nc")] if db else []
     cands.append(SHIPPED_BEM / f"{barge.name}_kochin.nc")
@@ -125,18 +125,24 @@ class DriftLoad(Load):
         self.phasor = phasor
         self.items = []
 
+    @classmethod
+    def for_scenario(cls, scenario):
+        """The drift load of ``scenario``'s waves (``waves.drift``; "auto": Newman where a barge has a Kochin
+        database of its size), or None."""
+        if scenario is None or scenario.waves is None or scenario.waves.drift == "none":
+            return None
+        mode = scenario.waves.drift
+        if mode == "auto":
+            ok = [p is not None and _same_scale(p, b) for p, b in ((kochin_path(b), b) for b in scenario.barges)]
+            if not any(ok):
+                return None
+            mode = "newman"
+        return cls(mode)
+
     def add(self, asm):
-        from . import bem
-        from .rao import vessel_mass_matrix
-
+        """The barges with a Kochin database get their markers and loads (coefficients: :meth:`setup`)."""
         s, mbs = asm.scenario, asm.mbs
-        from .wave_load import Phasor
-
-        if self.comp is None:
-            self.comp = wv.components(s.waves, gravity=s.gravity)
-        if self.phasor is None:
-            self.phasor = Phasor(self.comp)
-        c = self.comp
+        self._sources = []
         for bi, (barge, info) in enumerate(zip(s.barges, asm.barges)):
             src = self.kochin.get(barge.name) or kochin_path(barge)
             if src is None:
@@ -144,8 +150,34 @@ class DriftLoad(Load):
             if isinstance(src, (str, Path)) and not _same_scale(src, barge):
                 raise CraneInputError(f"barge {barge.name!r}: its Kochin database {str(src)!r} is for a hull of "
                                       f"another size; give waves.drift = 'none' or a database at this scale")
+            o_hull = np.array([0.0, 0.0, barge.hull.draft])
+            mk = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.bodies[info.body].obj,
+                                                   localPosition=(o_hull - info.com).tolist()))
+            lf = mbs.AddLoad(eii.LoadForceVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
+            lt = mbs.AddLoad(eii.LoadTorqueVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
+            self._sources.append((bi, src, lf, lt))
+
+    def setup(self, asm, loads):
+        """The drift coefficients of each barge (the free-floating RAO needs the hydrostatic load's restoring),
+        then the Newman force handed to the wave excitation load's compiled step (sharing its phasor)."""
+        from . import bem
+        from .rao import vessel_mass_matrix
+
+        s = asm.scenario
+        exc = next((p for p in loads if hasattr(p, "attach_drift")), None)      # cranes.wave_load, by duck typing
+        if self.phasor is None and exc is not None and self.comp is None:
+            self.phasor = exc.phasor
+        if self.comp is None:
+            self.comp = self.phasor.comp if self.phasor is not None else wv.components(s.waves, gravity=s.gravity)
+        if self.phasor is None:
+            self.phasor = Phasor(self.comp)
+        hydro = next((p for p in loads if hasattr(p, "hydrostatics") and hasattr(p, "items")), None)
+        c = self.comp
+        self.items = []
+        for bi, src, lf, lt in self._sources:
+            barge, info = s.barges[bi], asm.barges[bi]
             mass = vessel_mass_matrix(barge, s.water_density)
-            C = _restoring(asm, bi, barge, s)
+            C = _restoring(hydro, bi)
             ds = bem.load_database(src) if isinstance(src, (str, Path)) else src
             need = needed_headings(ds["wave_direction"].values, c.heading - barge.heading)
             if isinstance(src, (str, Path)):
@@ -156,16 +188,12 @@ class DriftLoad(Load):
             T = drift_at(w, b, d, c.omega, c.heading - barge.heading)
             cs, sn = math.cos(barge.heading), math.sin(barge.heading)
             Tg = np.column_stack([cs * T[:, 0] - sn * T[:, 1], sn * T[:, 0] + cs * T[:, 1], T[:, 2]])
-            o_hull = np.array([0.0, 0.0, barge.hull.draft])
-            o_g = info.origin + info.Rh @ o_hull
+            o_g = info.origin + info.Rh @ np.array([0.0, 0.0, barge.hull.draft])
             p = c.k * (o_g[0] * np.cos(c.heading) + o_g[1] * np.sin(c.heading)) + c.phase
-            mk = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.bodies[info.body].obj,
-                                                   localPosition=(o_hull - info.com).tolist()))
-            lf = mbs.AddLoad(eii.LoadForceVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
-            lt = mbs.AddLoad(eii.LoadTorqueVector(markerNumber=mk, loadVector=[0.0, 0.0, 0.0]))
             self.items.append(dict(barge=bi, T=Tg, p=p, force=lf, torque=lt, table=(w, b, d),
                                    mean=(c.amplitude ** 2) @ Tg, A=c.amplitude * np.exp(1j * p),
                                    TT=np.ascontiguousarray(Tg.T)))
+        self.merged = exc is not None and exc.attach_drift(self)
 
     def drift(self, t: float) -> list:
         """The drift force (3,) (Fx, Fy global, N; Mz, N m) of each barge with a Kochin database at ``t``."""
@@ -177,13 +205,6 @@ class DriftLoad(Load):
             z = it["A"] * e
             out.append(r * r * ((it["TT"] @ z) * z.sum().conjugate()).real)
         return out
-
-    def setup(self, asm, loads):
-        """Hand the Newman force to the wave excitation load's compiled step when they share the phasor."""
-        from .wave_load import WaveExcitationLoad
-
-        exc = next((p for p in loads if isinstance(p, WaveExcitationLoad)), None)
-        self.merged = exc is not None and exc.attach_drift(self)
 
     def prepare(self, asm, t):
         if getattr(self, "merged", False):
@@ -200,7 +221,6 @@ class DriftLoad(Load):
 
 def _same_scale(path, barge) -> bool:
     from . import bem
-    from .wave_load import database_length
 
     length = database_length(bem.load_database(path), barge.name)
     return length is None or abs(barge.hull.length / float(length) - 1.0) < 1e-9
@@ -231,10 +251,10 @@ def _cached_coefficients(path, mtime, mass, restoring, headings):
                               np.frombuffer(restoring).reshape(6, 6), headings=headings)
 
 
-def _restoring(asm, bi, barge, scenario):
+def _restoring(hydro, bi):
     """The hydrostatic restoring (6x6, hull axes about O) the hydrostatic load built for barge ``bi``."""
-    from .hydrostatic_load import restoring_of
-
-    r = restoring_of(barge, scenario.water_density, scenario.gravity, asm.barges[bi].mass)
-    m = getattr(r, "matrix", None)
-    return np.asarray(m, dtype=float) if m is not None else np.diag([0.0, 0.0, r.c33, r.c44, r.c55, 0.0])
+    if hydro is None:
+        raise CraneInputError("the wave drift needs the hydrostatic load's restoring (no HydrostaticLoad among the loads)")
+    data = hydro.hydrostatics(bi)
+    m = getattr(data, "restoring_matrix", None)
+    return np.asarray(m, dtype=float) if m is not None else np.diag([0.0, 0.0, *data.restoring, 0.0])

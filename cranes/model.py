@@ -27,8 +27,9 @@ from .assembly import Assembly, vessel_mass_properties as _vessel_mass_propertie
 from .hydrostatic_load import BargeHydrostatics, HydrostaticLoad
 from .dynamic_lines import DynamicLines
 from .mooring_coupling import MooringCoupling, _solve3  # noqa: F401 (tests)
-from .wave_load import sea_loads
-from .current_load import lines_in_current
+from .current_load import CurrentLoad, lines_in_current
+from .drift_load import DriftLoad
+from .wave_load import WaveExcitationLoad
 from .radiation_load import RadiationLoad
 from .viscous_load import ViscousLoad
 from .results import Results
@@ -41,8 +42,9 @@ __all__ = ["Model", "build", "Equilibrium", "BargeHydrostatics", "Mode", "load_p
 
 def load_providers(scenario=None) -> list:
     """The load providers of a model, in the order their items are added and their hooks called (the sea's
-    loads, :func:`cranes.wave_load.sea_loads`, only when ``scenario`` has waves or a current)."""
-    return [Wires(), HydrostaticLoad(), MooringCoupling(), DynamicLines(), RadiationLoad(), ViscousLoad()] + sea_loads(scenario)
+    loads, wave excitation, drift and hull drag, only when ``scenario`` has waves or a current)."""
+    return [Wires(), HydrostaticLoad(), MooringCoupling(), DynamicLines(), RadiationLoad(), ViscousLoad()] + [
+        p for p in (c.for_scenario(scenario) for c in (WaveExcitationLoad, DriftLoad, CurrentLoad)) if p is not None]
 
 
 class Model:

@@ -18,13 +18,147 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
+from . import waves as wv
 from .errors import CraneInputError
 
-__all__ = ["Rao", "skew", "rigid_mass_matrix", "point_mass_matrix", "vessel_mass_matrix", "response",
+__all__ = ["SHIPPED_BEM", "barge_database", "database_length", "barge_coefficients", "excitation_at",
+           "excitation_amplitudes", "Rao", "skew", "rigid_mass_matrix", "point_mass_matrix", "vessel_mass_matrix", "response",
            "at_point", "model_rao", "heading_rotation"]
+
+# ------------------------------------------------------------------ the excitation X of a barge's database
+# (used by cranes.wave_load and here)
+
+SHIPPED_BEM = Path(__file__).resolve().parent.parent / "validation" / "data" / "bem"
+_MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+
+
+def barge_database(barge, given=None):
+    """The database (an xarray Dataset) of ``barge``: ``given`` (a path or Dataset), else its
+    ``hydrodynamics.database``, else the shipped one of that name; CraneInputError naming the barge."""
+    from . import bem
+
+    if given is not None and not isinstance(given, (str, Path)):
+        return given
+    path = given or getattr(getattr(barge, "hydrodynamics", None), "database", None)
+    if path is None:
+        shipped = SHIPPED_BEM / f"{barge.name}.nc"
+        if not shipped.is_file():
+            raise CraneInputError(f"barge {barge.name!r} has no BEM database for its wave excitation: give "
+                                  f"hydrodynamics.database (cranesim hydro writes one)")
+        path = shipped
+    return bem.load_database(path)
+
+
+def database_length(ds, name=None):
+    """The hull length the database was solved for (from its inputs; None for a mesh hull)."""
+    import json
+
+    try:
+        bodies = json.loads(ds.attrs["inputs"])["bodies"]
+    except (KeyError, ValueError, TypeError):
+        return None
+    body = next((b for b in bodies if b.get("name") == name), bodies[0] if len(bodies) == 1 else None)
+    return None if body is None else body.get("hull", {}).get("length")
+
+
+def barge_coefficients(barge, scenario, given=None):
+    """The HydroCoefficients of ``barge``'s database, Froude-scaled to the barge when the database holds the
+    same hull at another scale (length ratio s from the hull lengths, density ratio r): omega / sqrt(s),
+    forces per metre of amplitude r s^2, moments r s^3, added mass r s^3 / r s^5, damping r s^2.5 / r s^4.5."""
+    from dataclasses import replace
+
+    from . import bem
+
+    ds = barge_database(barge, given)
+    coefs = bem.coefficients(ds)
+    length = database_length(ds, barge.name)
+    s = 1.0 if length is None else barge.hull.length / float(length)
+    r = scenario.water_density / coefs.water_density
+    if abs(s - 1.0) < 1e-9 and abs(r - 1.0) < 1e-12:
+        return coefs
+    n = len(coefs.dofs)
+    rot = np.array([1.0 if (i % 6) < 3 else 0.0 for i in range(n)])
+    ex = np.where(rot > 0, s ** 2, s ** 3)                  # force or moment per metre of amplitude
+    mm = np.outer(np.where(rot > 0, 1.0, s), np.where(rot > 0, 1.0, s)) * s ** 3
+    scale = lambda a, f: None if a is None else np.asarray(a) * f
+    return replace(coefs, omega=coefs.omega / math.sqrt(s), excitation=scale(coefs.excitation, r * ex),
+                   added_mass=scale(coefs.added_mass, r * mm), damping=scale(coefs.damping, r * mm / math.sqrt(s)),
+                   added_mass_infinite=scale(coefs.added_mass_infinite, r * mm), water_depth=coefs.water_depth * s,
+                   water_density=scenario.water_density)
+
+
+def _body_dofs(coefs, name):
+    """(indices of the barge's 6 dofs in the database, multibody?)."""
+    names = list(coefs.dofs)
+    if all("__" not in d for d in names):
+        return np.arange(6), False
+    want = [f"{name}__{d}" for d in ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")]
+    missing = [d for d in want if d not in names]
+    if missing:
+        raise CraneInputError(f"the BEM database has no dofs {missing!r} for barge {name!r} (its dofs: {names!r})")
+    return np.array([names.index(d) for d in want]), True
+
+
+def _heading_table(coefs, idx, mirror):
+    """(headings (m,) increasing over a full turn plus wrap, X (n_omega, m, 6))."""
+    b = np.mod(np.asarray(coefs.headings, dtype=float), 2 * math.pi)
+    x = np.asarray(coefs.excitation)[:, :, idx]
+    order = np.argsort(b)
+    b, x = b[order], x[:, order]
+    full = b.size > 1 and (b[-1] - b[0]) > math.pi + 1e-6
+    if mirror and not full:
+        if b[0] > 1e-9 or abs(b[-1] - math.pi) > 1e-6:
+            raise CraneInputError(f"a single-body database needs wave directions from 0 to 180 deg (mirrored), "
+                                  f"got {np.degrees(b).round(3).tolist()!r} deg")
+        b2 = 2 * math.pi - b[-2:0:-1]
+        x2 = x[:, -2:0:-1] * _MIRROR
+        b, x = np.concatenate([b, b2]), np.concatenate([x, x2], axis=1)
+    if b.size == 1:
+        return np.array([0.0, 2 * math.pi]), np.concatenate([x, x], axis=1)
+    return np.concatenate([b, [b[0] + 2 * math.pi]]), np.concatenate([x, x[:, :1]], axis=1)
+
+
+def excitation_at(coefs, omega, heading, *, body=None, mirror=True) -> np.ndarray:
+    """X (n, 6) complex at frequencies ``omega`` (n,) and wave directions ``heading`` (n,) (rad, in the
+    database's frame), linear in both; zero above the database's frequencies, the lowest one's below."""
+    if coefs.excitation is None:
+        raise CraneInputError("the BEM database has no excitation_force (it was solved without diffraction)")
+    idx, multi = _body_dofs(coefs, body) if body is not None else (np.arange(6), False)
+    b, x = _heading_table(coefs, idx, mirror and not multi)
+    w = np.asarray(coefs.omega, dtype=float)
+    om = np.atleast_1d(np.asarray(omega, dtype=float))
+    hd = np.mod(np.broadcast_to(np.asarray(heading, dtype=float), om.shape), 2 * math.pi)
+    jw = np.clip(np.searchsorted(w, om) - 1, 0, w.size - 2)
+    fw = np.clip((om - w[jw]) / (w[jw + 1] - w[jw]), 0.0, 1.0)
+    jb = np.clip(np.searchsorted(b, hd, side="right") - 1, 0, b.size - 2)
+    fb = (hd - b[jb]) / (b[jb + 1] - b[jb])
+    out = ((1 - fw)[:, None] * ((1 - fb)[:, None] * x[jw, jb] + fb[:, None] * x[jw, jb + 1])
+           + fw[:, None] * ((1 - fb)[:, None] * x[jw + 1, jb] + fb[:, None] * x[jw + 1, jb + 1]))
+    out[om > w[-1] * (1 + 1e-12)] = 0.0
+    return out
+
+
+def excitation_amplitudes(coefs, comp: wv.WaveComponents, *, position, heading, body=None) -> np.ndarray:
+    """C (n, 6) complex: each component's excitation about O in global axes (module docstring).
+
+    ``position`` (x, y) of O and ``heading`` psi of the barge (single-body database), m and rad.
+    """
+    _, multi = _body_dofs(coefs, body) if body is not None else (None, False)
+    if multi:
+        x = excitation_at(coefs, comp.omega, comp.heading, body=body)
+        return x * np.exp(1j * comp.phase)[:, None] * comp.amplitude[:, None]
+    x = excitation_at(coefs, comp.omega, comp.heading - heading, body=body)
+    c, s = math.cos(heading), math.sin(heading)
+    R = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    x = np.concatenate([x[:, :3] @ R.T, x[:, 3:] @ R.T], axis=1)
+    ph = comp.k * (position[0] * np.cos(comp.heading) + position[1] * np.sin(comp.heading)) + comp.phase
+    return x * (comp.amplitude * np.exp(1j * ph))[:, None]
+
+
 
 
 def skew(r) -> np.ndarray:
@@ -136,8 +270,9 @@ class Rao:
         return np.abs(np.concatenate([self.com, self.xi[:, 3:]], axis=1))
 
 
-def _loads_of(model, cls):
-    return next((p for p in model._loads if isinstance(p, cls)), None)
+def _loads_of(model, name):
+    """The model's load provider of class ``name`` (by name: this helper imports no load module)."""
+    return next((p for p in model._loads if type(p).__name__ == name), None)
 
 
 def model_rao(model, barge: str, heading: float, omega, *, database=None, radiation: str = "table") -> Rao:
@@ -152,9 +287,6 @@ def model_rao(model, barge: str, heading: float, omega, *, database=None, radiat
     ``database``: where X comes from (path or Dataset; default as :mod:`cranes.wave_load` chooses it).
     The restoring is the model's hydrostatic matrix (couplings included) and the mooring's tangent.
     """
-    from . import waves as wv
-    from .wave_load import barge_coefficients, excitation_amplitudes
-
     if radiation not in ("table", "fit"):
         raise CraneInputError(f"radiation must be 'table' or 'fit', got {radiation!r}")
     sc = model.scenario
@@ -174,11 +306,8 @@ def model_rao(model, barge: str, heading: float, omega, *, database=None, radiat
         M = vessel_mass_matrix(b, sc.water_density, added_mass=info.added_mass)
         A, B = np.zeros((6, 6)), np.diag(hs.damping)
     else:
-        from .radiation_load import RadiationLoad
-        from .viscous_load import ViscousLoad
-
         M = vessel_mass_matrix(b, sc.water_density)
-        db = _loads_of(model, RadiationLoad).database(bi)
+        db = _loads_of(model, "RadiationLoad").database(bi)
         if radiation == "fit":
             from .radiation import fitted
 
@@ -190,7 +319,7 @@ def model_rao(model, barge: str, heading: float, omega, *, database=None, radiat
                                        axis=-1).reshape(w.size, 6, 6)
             A, B = sel(c.added_mass), sel(c.damping)
             A, B = 0.5 * (A + np.swapaxes(A, 1, 2)), 0.5 * (B + np.swapaxes(B, 1, 2))
-        visc = _loads_of(model, ViscousLoad)
+        visc = _loads_of(model, "ViscousLoad")
         if visc is not None:
             B = B + np.diag(visc.coefficients(bi)[0])
     depth = sc.waves.depth if sc.waves is not None else coefs.water_depth

@@ -39,135 +39,11 @@ from numba import njit
 from . import waves as wv
 from .errors import CraneInputError
 from .loads import Load
+from .rao import (SHIPPED_BEM, barge_coefficients, barge_database, database_length,  # noqa: F401 (re-exported)
+                  excitation_amplitudes, excitation_at)
+from .waves import Phasor
 
-__all__ = ["WaveExcitationLoad", "sea_loads", "excitation_at", "barge_database", "barge_coefficients", "excitation_amplitudes", "SHIPPED_BEM"]
-
-SHIPPED_BEM = Path(__file__).resolve().parent.parent / "validation" / "data" / "bem"
-_MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
-
-
-def barge_database(barge, given=None):
-    """The database (an xarray Dataset) of ``barge``: ``given`` (a path or Dataset), else its
-    ``hydrodynamics.database``, else the shipped one of that name; CraneInputError naming the barge."""
-    from . import bem
-
-    if given is not None and not isinstance(given, (str, Path)):
-        return given
-    path = given or getattr(getattr(barge, "hydrodynamics", None), "database", None)
-    if path is None:
-        shipped = SHIPPED_BEM / f"{barge.name}.nc"
-        if not shipped.is_file():
-            raise CraneInputError(f"barge {barge.name!r} has no BEM database for its wave excitation: give "
-                                  f"hydrodynamics.database (cranesim hydro writes one)")
-        path = shipped
-    return bem.load_database(path)
-
-
-def database_length(ds, name=None):
-    """The hull length the database was solved for (from its inputs; None for a mesh hull)."""
-    import json
-
-    try:
-        bodies = json.loads(ds.attrs["inputs"])["bodies"]
-    except (KeyError, ValueError, TypeError):
-        return None
-    body = next((b for b in bodies if b.get("name") == name), bodies[0] if len(bodies) == 1 else None)
-    return None if body is None else body.get("hull", {}).get("length")
-
-
-def barge_coefficients(barge, scenario, given=None):
-    """The HydroCoefficients of ``barge``'s database, Froude-scaled to the barge when the database holds the
-    same hull at another scale (length ratio s from the hull lengths, density ratio r): omega / sqrt(s),
-    forces per metre of amplitude r s^2, moments r s^3, added mass r s^3 / r s^5, damping r s^2.5 / r s^4.5."""
-    from dataclasses import replace
-
-    from . import bem
-
-    ds = barge_database(barge, given)
-    coefs = bem.coefficients(ds)
-    length = database_length(ds, barge.name)
-    s = 1.0 if length is None else barge.hull.length / float(length)
-    r = scenario.water_density / coefs.water_density
-    if abs(s - 1.0) < 1e-9 and abs(r - 1.0) < 1e-12:
-        return coefs
-    n = len(coefs.dofs)
-    rot = np.array([1.0 if (i % 6) < 3 else 0.0 for i in range(n)])
-    ex = np.where(rot > 0, s ** 2, s ** 3)                  # force or moment per metre of amplitude
-    mm = np.outer(np.where(rot > 0, 1.0, s), np.where(rot > 0, 1.0, s)) * s ** 3
-    scale = lambda a, f: None if a is None else np.asarray(a) * f
-    return replace(coefs, omega=coefs.omega / math.sqrt(s), excitation=scale(coefs.excitation, r * ex),
-                   added_mass=scale(coefs.added_mass, r * mm), damping=scale(coefs.damping, r * mm / math.sqrt(s)),
-                   added_mass_infinite=scale(coefs.added_mass_infinite, r * mm), water_depth=coefs.water_depth * s,
-                   water_density=scenario.water_density)
-
-
-def _body_dofs(coefs, name):
-    """(indices of the barge's 6 dofs in the database, multibody?)."""
-    names = list(coefs.dofs)
-    if all("__" not in d for d in names):
-        return np.arange(6), False
-    want = [f"{name}__{d}" for d in ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")]
-    missing = [d for d in want if d not in names]
-    if missing:
-        raise CraneInputError(f"the BEM database has no dofs {missing!r} for barge {name!r} (its dofs: {names!r})")
-    return np.array([names.index(d) for d in want]), True
-
-
-def _heading_table(coefs, idx, mirror):
-    """(headings (m,) increasing over a full turn plus wrap, X (n_omega, m, 6))."""
-    b = np.mod(np.asarray(coefs.headings, dtype=float), 2 * math.pi)
-    x = np.asarray(coefs.excitation)[:, :, idx]
-    order = np.argsort(b)
-    b, x = b[order], x[:, order]
-    full = b.size > 1 and (b[-1] - b[0]) > math.pi + 1e-6
-    if mirror and not full:
-        if b[0] > 1e-9 or abs(b[-1] - math.pi) > 1e-6:
-            raise CraneInputError(f"a single-body database needs wave directions from 0 to 180 deg (mirrored), "
-                                  f"got {np.degrees(b).round(3).tolist()!r} deg")
-        b2 = 2 * math.pi - b[-2:0:-1]
-        x2 = x[:, -2:0:-1] * _MIRROR
-        b, x = np.concatenate([b, b2]), np.concatenate([x, x2], axis=1)
-    if b.size == 1:
-        return np.array([0.0, 2 * math.pi]), np.concatenate([x, x], axis=1)
-    return np.concatenate([b, [b[0] + 2 * math.pi]]), np.concatenate([x, x[:, :1]], axis=1)
-
-
-def excitation_at(coefs, omega, heading, *, body=None, mirror=True) -> np.ndarray:
-    """X (n, 6) complex at frequencies ``omega`` (n,) and wave directions ``heading`` (n,) (rad, in the
-    database's frame), linear in both; zero above the database's frequencies, the lowest one's below."""
-    if coefs.excitation is None:
-        raise CraneInputError("the BEM database has no excitation_force (it was solved without diffraction)")
-    idx, multi = _body_dofs(coefs, body) if body is not None else (np.arange(6), False)
-    b, x = _heading_table(coefs, idx, mirror and not multi)
-    w = np.asarray(coefs.omega, dtype=float)
-    om = np.atleast_1d(np.asarray(omega, dtype=float))
-    hd = np.mod(np.broadcast_to(np.asarray(heading, dtype=float), om.shape), 2 * math.pi)
-    jw = np.clip(np.searchsorted(w, om) - 1, 0, w.size - 2)
-    fw = np.clip((om - w[jw]) / (w[jw + 1] - w[jw]), 0.0, 1.0)
-    jb = np.clip(np.searchsorted(b, hd, side="right") - 1, 0, b.size - 2)
-    fb = (hd - b[jb]) / (b[jb + 1] - b[jb])
-    out = ((1 - fw)[:, None] * ((1 - fb)[:, None] * x[jw, jb] + fb[:, None] * x[jw, jb + 1])
-           + fw[:, None] * ((1 - fb)[:, None] * x[jw + 1, jb] + fb[:, None] * x[jw + 1, jb + 1]))
-    out[om > w[-1] * (1 + 1e-12)] = 0.0
-    return out
-
-
-def excitation_amplitudes(coefs, comp: wv.WaveComponents, *, position, heading, body=None) -> np.ndarray:
-    """C (n, 6) complex: each component's excitation about O in global axes (module docstring).
-
-    ``position`` (x, y) of O and ``heading`` psi of the barge (single-body database), m and rad.
-    """
-    _, multi = _body_dofs(coefs, body) if body is not None else (None, False)
-    if multi:
-        x = excitation_at(coefs, comp.omega, comp.heading, body=body)
-        return x * np.exp(1j * comp.phase)[:, None] * comp.amplitude[:, None]
-    x = excitation_at(coefs, comp.omega, comp.heading - heading, body=body)
-    c, s = math.cos(heading), math.sin(heading)
-    R = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-    x = np.concatenate([x[:, :3] @ R.T, x[:, 3:] @ R.T], axis=1)
-    ph = comp.k * (position[0] * np.cos(comp.heading) + position[1] * np.sin(comp.heading)) + comp.phase
-    return x * (comp.amplitude * np.exp(1j * ph))[:, None]
-
+__all__ = ["WaveExcitationLoad", "excitation_at", "barge_database", "barge_coefficients", "excitation_amplitudes", "SHIPPED_BEM"]
 
 @njit(cache=True)
 def _sea_forces(e, c_re, c_im, A, TT, rows, r, out):  # pragma: no cover (compiled)
@@ -201,48 +77,6 @@ def _sea_forces(e, c_re, c_im, A, TT, rows, r, out):  # pragma: no cover (compil
         out[b, 0] += g * (a0r * zr_sum + a0i * zi_sum)
         out[b, 1] += g * (a1r * zr_sum + a1i * zi_sum)
         out[b, 5] += g * (a2r * zr_sum + a2i * zi_sum)
-
-
-class Phasor:
-    """e^{-i omega_i t} of a sea's components and its ramp factor, computed once per time and shared by the
-    sea's loads (excitation and drift) within a step."""
-
-    RESYNC = 1000
-    """Steps of incremental rotation e(t + h) = e(t) e^{-i omega h} between exact evaluations (round-off ~1e-13)."""
-
-    def __init__(self, comp: wv.WaveComponents):
-        self.comp = comp
-        self._w = np.asarray(comp.omega, dtype=float)
-        self._t = None
-        self._e = None
-        self._r = 1.0
-        self._h = None
-        self._rot = None
-        self._count = 0
-
-    def at(self, t: float) -> tuple:
-        """(ramp factor, e^{-i omega t} (n,)) at ``t`` (one complex product per component for a step of the
-        same size as the last one, an exact exponential otherwise and every RESYNC steps)."""
-        if t != self._t:
-            h = None if self._t is None else t - self._t
-            if h is not None and self._h is not None and abs(h - self._h) <= 1e-12 * max(1.0, abs(t)) \
-                    and self._count < self.RESYNC:
-                np.multiply(self._e, self._rot, out=self._e)
-                self._count += 1
-            else:
-                self._e = np.exp(-1j * self._w * t)
-                if h is not None and h > 0:
-                    self._h, self._rot = h, np.exp(-1j * self._w * h)
-                self._count = 0
-            ramp = self.comp.ramp
-            if t < 0.0:
-                self._r = 0.0
-            elif ramp > 0.0 and t < ramp:
-                self._r = 0.5 * (1.0 - math.cos(math.pi * t / ramp))
-            else:
-                self._r = 1.0
-            self._t = t
-        return self._r, self._e
 
 
 class WaveExcitationLoad(Load):
@@ -296,6 +130,13 @@ class WaveExcitationLoad(Load):
         self._drift_arrays = (np.zeros((0, self._w.size), complex), np.zeros((0, 3, self._w.size)),
                               np.zeros(0, dtype=np.int64))
 
+    @classmethod
+    def for_scenario(cls, scenario):
+        """The load of ``scenario``'s waves (sharing its components' phasor), or None in still water."""
+        if scenario is None or scenario.waves is None:
+            return None
+        return cls(phasor=Phasor(wv.components(scenario.waves, gravity=scenario.gravity)))
+
     def attach_drift(self, drift) -> bool:
         """Let this load apply ``drift``'s Newman force in its own compiled step (same phasor, same markers):
         one kernel call and one Exudyn update per barge and step for both. False if they do not share a phasor."""
@@ -336,26 +177,3 @@ class WaveExcitationLoad(Load):
                 f"database's highest frequency and excites nothing" for name, frac in self.left_out.items()
                 if frac > 0.01 and not failed]
 
-
-def sea_loads(scenario) -> list:
-    """The load providers of the sea for ``scenario``: wave excitation (and drift) with waves, hull drag with
-    a current; none in still water (what :func:`cranes.model.load_providers` appends)."""
-    out = []
-    if scenario is None:
-        return out
-    if scenario.waves is not None:
-        phasor = Phasor(wv.components(scenario.waves, gravity=scenario.gravity))
-        out.append(WaveExcitationLoad(phasor=phasor))
-        mode = scenario.waves.drift
-        if mode == "auto":
-            from .drift_load import _same_scale, kochin_path
-            paths = [kochin_path(b) for b in scenario.barges]
-            ok = [p is not None and _same_scale(p, b) for p, b in zip(paths, scenario.barges)]
-            mode = "newman" if any(ok) else "none"
-        if mode != "none":
-            from .drift_load import DriftLoad
-            out.append(DriftLoad(mode, phasor=phasor))
-    if scenario.current is not None and scenario.current.speed > 0:
-        from .current_load import CurrentLoad
-        out.append(CurrentLoad())
-    return out

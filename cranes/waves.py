@@ -34,7 +34,7 @@ from .errors import CraneInputError, check_number
 
 __all__ = ["RegularWave", "IrregularWave", "Current", "WaveComponents", "wavenumber", "jonswap",
            "pierson_moskowitz", "table_spectrum", "spectrum", "spreading", "components", "ramp",
-           "elevation", "elevation_fft", "spectral_moment", "significant_height", "SPECTRA"]
+           "elevation", "elevation_fft", "spectral_moment", "significant_height", "SPECTRA", "Phasor"]
 
 SPECTRA = ("jonswap", "pierson_moskowitz", "table")
 DISCRETISATIONS = ("random", "fft")
@@ -443,3 +443,45 @@ def spectrum(sea, omega):
     if not isinstance(sea, IrregularWave):
         raise CraneInputError(f"spectrum needs an IrregularWave, got {sea!r}")
     return sea.density(omega)
+
+
+class Phasor:
+    """e^{-i omega_i t} of a sea's components and its ramp factor, computed once per time and shared by the
+    sea's loads (excitation and drift) within a step."""
+
+    RESYNC = 1000
+    """Steps of incremental rotation e(t + h) = e(t) e^{-i omega h} between exact evaluations (round-off ~1e-13)."""
+
+    def __init__(self, comp: "WaveComponents"):
+        self.comp = comp
+        self._w = np.asarray(comp.omega, dtype=float)
+        self._t = None
+        self._e = None
+        self._r = 1.0
+        self._h = None
+        self._rot = None
+        self._count = 0
+
+    def at(self, t: float) -> tuple:
+        """(ramp factor, e^{-i omega t} (n,)) at ``t`` (one complex product per component for a step of the
+        same size as the last one, an exact exponential otherwise and every RESYNC steps)."""
+        if t != self._t:
+            h = None if self._t is None else t - self._t
+            if h is not None and self._h is not None and abs(h - self._h) <= 1e-12 * max(1.0, abs(t)) \
+                    and self._count < self.RESYNC:
+                np.multiply(self._e, self._rot, out=self._e)
+                self._count += 1
+            else:
+                self._e = np.exp(-1j * self._w * t)
+                if h is not None and h > 0:
+                    self._h, self._rot = h, np.exp(-1j * self._w * h)
+                self._count = 0
+            ramp = self.comp.ramp
+            if t < 0.0:
+                self._r = 0.0
+            elif ramp > 0.0 and t < ramp:
+                self._r = 0.5 * (1.0 - math.cos(math.pi * t / ramp))
+            else:
+                self._r = 1.0
+            self._t = t
+        return self._r, self._e
