@@ -260,6 +260,11 @@ class HydrostaticLoad(Load):
             follow = hull.hydrostatics == "geometry" or STATED_FOLLOWS_YAW
             self.items.append(_Item(obj, stiff, offset, data, m0, Rh, info.o_nominal, follow))
 
+    def nominal_stiffness(self, asm, barge):
+        """The restoring's diagonal: heave, roll, pitch (surge, sway, yaw: none)."""
+        c = self.items[barge].data.restoring
+        return np.array([0.0, 0.0, c[0], c[1], c[2], 0.0])
+
     def setup(self, asm, loads):
         """Linear damping from the damping ratios: this load's restoring for heave, roll and pitch, the
         other loads' nominal stiffness (the mooring's) for surge, sway and yaw."""

@@ -26,7 +26,8 @@ Statics and linearisation
     ``refresh()``). The linearisation (:func:`cranes.statics.natural_periods`) takes each load
     through its items as they stand after the last update (e.g. a line's tangent in its connector),
     so a load contributes to it by keeping its items' stiffness current; :meth:`Load.nominal_stiffness`
-    is its diagonal stiffness at the nominal pose (used to turn damping ratios into coefficients).
+    is its diagonal stiffness at the nominal pose and :meth:`Load.added_mass` its diagonal added mass
+    (both used to turn damping ratios into coefficients).
 Outputs
     :meth:`Load.names` and :meth:`Load.record` give named channels that are fields of
     :class:`cranes.Results` and :class:`cranes.Equilibrium` (``channel_shapes`` their per-record
@@ -56,6 +57,11 @@ class Load:
     def nominal_stiffness(self, asm, barge: int) -> np.ndarray:
         """Diagonal stiffness (6,) this load gives barge number ``barge`` at its nominal pose, about its
         waterplane centre in its heading frame (N/m, N m/rad)."""
+        return np.zeros(6)
+
+    def added_mass(self, asm, barge: int) -> np.ndarray:
+        """Diagonal added mass (6,) this load gives barge number ``barge`` (kg, kg m^2; e.g. a BEM database's
+        A_inf), about its waterplane reference in its heading frame."""
         return np.zeros(6)
 
     def start(self, asm) -> None:

@@ -206,6 +206,11 @@ class RadiationLoad(Load):
         item, m, _ = self._find(barge)
         return None if item is None else item.db.added_mass_infinite[m, m]
 
+    def added_mass(self, asm, barge: int) -> np.ndarray:
+        """The diagonal of ``barge``'s A_inf (the Load hook; zeros without BEM)."""
+        a = self.added_mass_infinite(barge)
+        return np.zeros(6) if a is None else np.diag(a).copy()
+
     def add_damping(self, barge: int, damping) -> bool:
         """Add a constant 7 x 7 damping matrix on the barge node's coordinates to ``barge``'s object (one
         object instead of two: the viscous load's linear term). False where the barge has no BEM

@@ -71,30 +71,22 @@ class ViscousLoad(Load):
             self.items.append(_Item(b, obj, theta, b2))
 
     def setup(self, asm, loads):
-        """The linear coefficients (damping ratios need the mass with A_inf and the others' stiffness)."""
-        from .hydrostatic_load import HydrostaticLoad
-        from .radiation_load import RadiationLoad
-
-        hydro_load = next((p for p in loads if isinstance(p, HydrostaticLoad)), None)
-        radiation = next((p for p in loads if isinstance(p, RadiationLoad)), None)
+        """The linear coefficients (damping ratios need the mass with A_inf and the others' stiffness,
+        both from the other providers' hooks: no other load module is imported)."""
+        sink = next((p for p in loads if p is not self and hasattr(p, "add_damping")), None)
         for item in self.items:
             info = asm.barges[item.barge]
             barge = asm.scenario.barges[item.barge]
             start = asm.mbs.GetNodeODE2Index(asm.bodies[info.body].node)
             item.idx = np.arange(start, start + 7)
-            mass6 = rigid_mass_diagonal(info, barge.hull)
-            if radiation is not None and radiation.added_mass_infinite(item.barge) is not None:
-                mass6 = mass6 + np.diag(radiation.added_mass_infinite(item.barge))
-            others = sum((p.nominal_stiffness(asm, item.barge) for p in loads
-                          if p is not self and not isinstance(p, HydrostaticLoad)), np.zeros(6))
-            if hydro_load is not None:
-                c = hydro_load.hydrostatics(item.barge).restoring
-                others[2:5] += c
-            item.b1 = linear_coefficients(barge.hydrodynamics, mass6, others)
+            mass6 = rigid_mass_diagonal(info, barge.hull) + sum(
+                (p.added_mass(asm, item.barge) for p in loads if p is not self), np.zeros(6))
+            stiff6 = sum((p.nominal_stiffness(asm, item.barge) for p in loads if p is not self), np.zeros(6))
+            item.b1 = linear_coefficients(barge.hydrodynamics, mass6, stiff6)
             theta = mode_map(np.asarray(asm.mbs.GetNodeParameter(asm.bodies[info.body].node, "referenceCoordinates"),
                                         dtype=float)[3:7], info.Rh, info.Rh @ info.o_local)
-            if np.any(item.b1 != 0.0) and (radiation is None or not radiation.add_damping(
-                    item.barge, theta.T @ np.diag(item.b1) @ theta)):
+            if np.any(item.b1 != 0.0) and (sink is None or not sink.add_damping(item.barge,
+                                                                                  theta.T @ np.diag(item.b1) @ theta)):
                 raise RuntimeError(f"barge {barge.name!r}: viscous damping without the radiation load's object")
             self._set(asm, item, np.zeros(6))
 
