@@ -36,6 +36,14 @@ _HIDDEN_BY_DEFAULT = (DeprecationWarning, PendingDeprecationWarning, ImportWarni
 """Warning classes that Python's default filters hide outside __main__; the runner hides them too."""
 
 
+COMMON_EXPECTED_WARNINGS = (
+    ("CraneWarning", r"stated transverse GM .* differs by .* from the geometry's",
+     "Table 2's printed GM contradicts its own hull geometry and KG; the model uses the geometry's "
+     "(docs/hydrodynamics.md, the hydrodynamics and free_decay_bem studies)"),
+)
+"""Warnings that any study building the paper's cranes raises by design (added to each study's own)."""
+
+
 def record(caught, expected=()) -> tuple[RecordedWarning, ...]:
     """Group ``warnings.WarningMessage`` objects by (category, text, source), in order of first appearance.
 
@@ -154,7 +162,7 @@ def run_study(study: Study, out_dir, *, quick: bool = False) -> StudyRun:
             run_s = t_run if t_run else elapsed          # failed in run (or before): all of it was run time
             return StudyRun(study.name, title, config, (), (), run_s, elapsed - run_s,
                             error=one_line(exc), detail=traceback.format_exc(), warnings=record(caught))
-    recorded = record(caught, getattr(mod, "EXPECTED_WARNINGS", ()))
+    recorded = record(caught, tuple(getattr(mod, "EXPECTED_WARNINGS", ())) + COMMON_EXPECTED_WARNINGS)
     missing = [str(p) for p in files if not p.is_file()]
     expected = out / f"{study.name}.json"
     if expected.resolve() not in [p.resolve() for p in files]:
