@@ -44,7 +44,7 @@ from .hydrostatics import ImmersedGeometry
 __all__ = ["BemBody", "BemInput", "HydroCoefficients", "hull_mesh", "floating_body", "mesh_immersed_geometry",
            "capytaine_hydrostatics", "solve", "coefficients", "save_database", "load_database",
            "cached_database", "wavenumber", "default_omegas", "default_headings", "DATABASE_VERSION", "DOFS", "MIN_KH",
-           "kochin_theta", "solve_kochin", "far_field_drift", "cylinder_kochin"]
+           "kochin_theta", "solve_kochin", "far_field_drift", "cylinder_kochin", "kochin_input", "KOCHIN_OMEGAS"]
 
 LOG = logging.getLogger(__name__)
 DATABASE_VERSION = 1
@@ -569,3 +569,17 @@ def cylinder_kochin(radius: float, draft: float, omegas, *, water_depth: float =
         if k in ds.dims:
             ds = ds.squeeze(k)
     return ds
+
+
+KOCHIN_OMEGAS = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.4, 4.8, 5.2, 5.6, 6.0, 6.8, 7.6, 8.8, 10.4, 12.0)
+"""rad/s: the frequencies of the shipped Kochin databases (validation/data/bem/make_kochin.py): the wave band of
+the model-scale seas (drift vanishes in long waves), 18 instead of the 36 of a full database."""
+
+
+def kochin_input(spec: BemInput, omegas=KOCHIN_OMEGAS) -> BemInput:
+    """The BemInput of the Kochin database that goes with a database's ``spec`` (same bodies, headings, water):
+    ``omegas`` (default :data:`KOCHIN_OMEGAS`) within the spec's range, no infinite frequency."""
+    lo, hi = min(spec.omegas), max(spec.omegas)
+    w = tuple(x for x in omegas if lo <= x <= hi) or tuple(spec.omegas)
+    return BemInput(bodies=spec.bodies, omegas=w, headings=spec.headings, water_depth=spec.water_depth,
+                    water_density=spec.water_density, gravity=spec.gravity, infinite_frequency=False)

@@ -103,6 +103,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="a .nc file (one barge, or --together), else a folder that gets <barge>.nc per barge")
     h.add_argument("--together", action="store_true",
                    help="solve all barges as one multibody problem (their hydrodynamic interaction included)")
+    h.add_argument("--kochin", action="store_true",
+                   help="also <database>_kochin.nc per barge: its Kochin functions for the mean and slow wave drift "
+                        "(cranes.drift_load; separately solved barges only)")
     h.add_argument("--resolution", type=_panel_count, nargs=3, metavar=("NX", "NY", "NZ"), default=None,
                    help="panels of each hull's quarter: along the half length, the half breadth, over the "
                         f"draft (default {' '.join(str(n) for n in SHIPPED_RESOLUTION)}, the shipped databases')")
@@ -453,6 +456,10 @@ def _hydro(args) -> int:
                f"from the cache {_cache_dir()} (solved in {ds.attrs['solve_seconds']:.1f} s)")
         print(f"{label}: {faces} panels, {how}; input hash {ds.attrs['input_hash'][:12]}")
         written.append(path)
+        if args.kochin and not args.together:       # the wave drift's Kochin functions (issue 10)
+            with _CoarseMeshNotes():
+                kochin = bem.solve_kochin(bem.kochin_input(spec))
+            written.append(bem.save_database(kochin, path.with_name(path.stem + "_kochin.nc")))
     for f in written:
         print(f)
     return 0

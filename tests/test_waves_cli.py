@@ -33,3 +33,19 @@ def test_run_in_waves_prints_statistics_and_writes_elevation(tmp_path, capsys):
     w = np.array([r[col] for r in wrows[1:]], dtype=float)
     line = next(ln for ln in out.splitlines() if ln.startswith("wire wire_2000"))
     assert float(line.split()[2]) == pytest.approx(w.max(), rel=1e-4)
+
+
+@pytest.mark.slow
+def test_hydro_kochin_writes_the_drift_database_beside_the_database(tmp_path):
+    from dataclasses import replace
+
+    import cranes
+    from cranes.drift_load import kochin_path
+
+    out = tmp_path / "crane_1200.nc"
+    code = cli.main(["hydro", "moored_1200", "--out", str(out), "--resolution", "3", "2", "1", "--kochin", "--no-cache",
+                     "--water-depth", "3.2", "--quiet"])
+    assert code == 0 and (tmp_path / "crane_1200_kochin.nc").is_file()
+    sc = cranes.load_scenario_file(cranes.example_path("moored_1200"))
+    b = replace(sc.barges[0], name="other", hydrodynamics=cranes.Hydrodynamics(database=str(out)))
+    assert kochin_path(b) == tmp_path / "crane_1200_kochin.nc"
