@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 from cranes import bem
 from cranes.hull import RakedHull
-OMEGAS = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.4, 4.8, 5.2, 5.6, 6.0, 6.8, 7.6, 8.8, 10.4, 12.0]
+OMEGAS = bem.KOCHIN_OMEGAS
 for name in sys.argv[1:]:
     ds = bem.load_database(Path(__file__).resolve().parent / f"{name}.nc")
     inp = json.loads(ds.attrs["inputs"])
