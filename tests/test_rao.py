@@ -76,3 +76,29 @@ def test_rao_static_limit():
     m.equilibrium()
     r = rao.model_rao(m, "crane_1200", 0.0, [0.3])
     assert abs(r.xi[0, 2]) == pytest.approx(1.0, abs=0.05)
+
+
+def test_excitation_interpolation_on_the_database_grid_and_mirror():
+    from cranes import bem
+
+    coefs = bem.coefficients(bem.load_database(rao.SHIPPED_BEM / "crane_1200.nc"))
+    w, b = coefs.omega, coefs.headings
+    i, j = 7, 4
+    x = rao.excitation_at(coefs, [w[i], w[i], w[i]], [b[j], 2 * math.pi - b[j], -b[j]])
+    assert np.allclose(x[0], coefs.excitation[i, j], rtol=1e-12)
+    mirror = np.array([1, -1, 1, -1, 1, -1])
+    assert np.allclose(x[1], coefs.excitation[i, j] * mirror, rtol=1e-12) and np.allclose(x[2], x[1])
+    mid = rao.excitation_at(coefs, [0.5 * (w[i] + w[i + 1])], [b[j]])[0]
+    assert np.allclose(mid, 0.5 * (coefs.excitation[i, j] + coefs.excitation[i + 1, j]), rtol=1e-12)
+    assert np.all(rao.excitation_at(coefs, [w[-1] * 1.01], [0.0]) == 0)
+
+
+def test_phasor_steps_match_the_exponential():
+    sea = waves.IrregularWave(hs=0.03, tp=1.1, seed=2, n_components=300, ramp=2.0)
+    c = waves.components(sea)
+    ph = waves.Phasor(c)
+    for k in range(2500):
+        t = 0.01 * k
+        r, e = ph.at(t)
+    assert np.abs(e - np.exp(-1j * c.omega * t)).max() < 1e-9
+    assert r == 1.0 and ph.at(1.0)[0] == pytest.approx(waves.ramp(1.0, 2.0))
