@@ -28,9 +28,12 @@ Kim FEM (:class:`mooring.CatenaryLine`) at the same fairlead positions as the qu
 What it found (full form): surge and sway periods 1.6 % and 1.4 % longer with dynamic lines, yaw
 4.4 % longer, outside the 2 % check, and converged in the coupling step (5.4218 s at dt = 0.01 s,
 5.4245 s at 0.005 s): the lines' own inertia (each 9.55 m line carries 3.3 kg with its added mass;
-the quasi-static model has none) adds about 1-2 kg of effective mass per fairlead, which weighs
-more in yaw, where the fairleads sit at 1.125 m on a barge of 0.56 m yaw radius of gyration, than
-in surge. The check is kept at 2 % (the issue's), so the full form reads "checks failed" on yaw.
+the quasi-static model has none) lowers their dynamic stiffness at the mode's frequency (about
+1.6 kg of effective mass per fairlead in yaw), which weighs more in yaw, where the fairleads sit at
+1.125 m on a barge of 0.56 m yaw radius of gyration, than in surge. Single lines forced alone at the
+mode's period (:func:`predicted_period_ratio`) predict +0.8 % (surge), +0.7 % (sway), +3.7 % (yaw):
+the sign and the ordering, and 50-85 % of the size. The check is kept at 2 % (the issue's), so the
+full form reads "checks failed" on yaw.
 """
 from __future__ import annotations
 
@@ -109,6 +112,7 @@ class Config:
     decay_time: float = 60.0
     decay_dt: float = 0.01
     convergence_time: float = 20.0
+    predict_periods: bool = True
 
     def __post_init__(self):
         for name in ("slow_factor", "decay_time", "decay_dt", "convergence_time"):
@@ -125,7 +129,7 @@ def quick_config() -> Config:
     """Short form (about 8 s): one wave period per line, 40 steps per period over two periods, a 25 s
     surge decay, a 2 s coupling-step check."""
     return Config(model_periods=(0.7,), chain_periods=(8.0,), steps_per_period=40, n_periods=2,
-                  decay_dofs=("surge",), decay_time=25.0, convergence_time=2.0)
+                  decay_dofs=("surge",), decay_time=25.0, convergence_time=2.0, predict_periods=False)
 
 
 # ------------------------------------------------------------------------------------ single line
@@ -213,13 +217,75 @@ def forced(case: LineCase, period: float, *, amplitude=None, steps_per_period=20
 
 
 # ------------------------------------------------------------------------------------ coupled decay
+OFFSETS = {"surge": 0.05, "sway": 0.05, "yaw": math.radians(2.0)}
+"""The free decays' initial offsets (m, rad)."""
+
+
+def line_dynamic_stiffness(line, anchor, x0, direction, period, amplitude, *, hydro=CHAIN, n_periods=6,
+                           steps_per_period=100) -> float:
+    """First-harmonic stiffness -F1 / a (N/m) of MoorDyn's fairlead force along ``direction`` with the
+    fairlead at x0 + a sin(2 pi t / T) direction (least squares over the last two periods)."""
+    from mooring.moordyn_engine import MoorDynEngine
+
+    bed = line.seabed
+    text = write_deck([DeckLine(line.line_type, line.length, line.n_elements, tuple(anchor), tuple(x0), hydro)],
+                      water_density=line.water_density, depth=None if bed is None else bed.depth,
+                      friction=0.0 if bed is None else bed.friction)
+    w, dt = 2.0 * math.pi / period, period / steps_per_period
+    t = np.arange(steps_per_period * n_periods + 1) * dt
+    xs = np.asarray(x0) + amplitude * np.sin(w * t)[:, None] * np.asarray(direction)
+    f = np.zeros(t.size)
+    with MoorDynEngine(text) as eng:
+        f[0] = eng.initialise(xs[:1])[0] @ direction
+        for k in range(t.size - 1):
+            f[k + 1] = eng.advance(xs[k:k + 1], xs[k + 1:k + 2], dt)[0] @ direction
+    sel = t >= t[-1] - 2.0 * period - 1e-9
+    basis = np.column_stack([np.ones(sel.sum()), np.sin(w * t[sel]), np.cos(w * t[sel])])
+    coef = np.linalg.lstsq(basis, f[sel], rcond=None)[0]
+    return float(-coef[1] / amplitude)
+
+
+def predicted_period_ratio(dof: str, period: float) -> float:
+    """T_dynamic / T_quasi-static that the lines' own dynamics imply for the 2000-ton crane's ``dof`` mode
+    at ``period``: each line forced alone along the direction its fairlead moves in that mode (at half the
+    decay's offset), its first-harmonic stiffness at ``period`` less the same at 5 x ``period`` (nearly the
+    static one at that amplitude: 1/25 of the inertia term) summed with the moment arm squared (yaw)
+    against the mooring's stiffness, sqrt(K / (K + dK)). Independent of the coupling: single lines,
+    prescribed motion. Reported, not checked (a linear estimate at one amplitude)."""
+    import cranes
+
+    sc = cranes.load_scenario("moored_2000")
+    m = cranes.build(sc)
+    eq = m.equilibrium()
+    j = {"surge": 0, "sway": 1, "yaw": 5}[dof]
+    k_total = float(m.mooring_stiffness("crane_2000")[j, j])
+    p, R = m.hull_pose("crane_2000")
+    centre = p + R @ np.array([0.0, 0.0, sc.barges[0].hull.draft])
+    dk = 0.0
+    for i, ln in enumerate(sc.lines):
+        x0 = np.asarray(eq.fairlead_position[i], dtype=float)
+        if dof == "yaw":
+            arm = x0 - centre
+            arm[2] = 0.0
+            d = np.cross([0.0, 0.0, 1.0], arm)
+            r = float(np.linalg.norm(d))
+            d /= r
+        else:
+            d, r = R @ np.eye(3)[j], 1.0
+        a = 0.5 * OFFSETS[dof] * r
+        dk += r * r * (line_dynamic_stiffness(ln.line, ln.anchor, x0, d, period, a, hydro=ln.hydro or CHAIN)
+                       - line_dynamic_stiffness(ln.line, ln.anchor, x0, d, 5.0 * period, a, hydro=ln.hydro or CHAIN,
+                                                n_periods=3))
+    return math.sqrt(k_total / (k_total + dk))
+
+
 def decay_runs(dof: str, t_end: float, dt: float):
     """(quasi-static, dynamic) Results of the 2000-ton crane released from a small offset in ``dof``."""
     import cranes
     from cranes.dynamic_lines import with_dynamic_lines
 
     sc = cranes.load_scenario("moored_2000")
-    offset = {"surge": 0.05, "sway": 0.05, "yaw": math.radians(2.0)}[dof]
+    offset = OFFSETS[dof]
     out = []
     for s in (sc, with_dynamic_lines(sc)):
         m = cranes.build(s)
@@ -240,6 +306,7 @@ class DecayComparison:
     damping_dynamic: float
     seconds_quasi_static: float
     seconds_dynamic: float
+    predicted_ratio: float = math.nan
 
     @property
     def period_difference(self) -> float:
@@ -250,13 +317,15 @@ class DecayComparison:
         return self.damping_dynamic - self.damping_quasi_static
 
 
-def compare_decay(dof: str, t_end: float, dt: float):
-    """(DecayComparison, (t, surge qs, surge dyn)) for one DOF."""
+def compare_decay(dof: str, t_end: float, dt: float, predict: bool = False):
+    """(DecayComparison, (t, motion qs, motion dyn)) for one DOF; ``predict``: with
+    :func:`predicted_period_ratio` at the dynamic period."""
     (rq, sq), (rd, sd) = decay_runs(dof, t_end, dt)
     j = {"surge": 0, "sway": 1, "yaw": 5}[dof]
     eq = [decay.analyse(r.time, r.motion[0, :, j], mean=0.0) for r in (rq, rd)]
+    pred = predicted_period_ratio(dof, eq[1].undamped_period) if predict else math.nan
     cmp = DecayComparison(dof, eq[0].undamped_period, eq[1].undamped_period, eq[0].damping_ratio, eq[1].damping_ratio,
-                          sq, sd)
+                          sq, sd, pred)
     return cmp, (rq.time, rq.motion[0, :, j], rd.motion[0, :, j])
 
 
@@ -317,7 +386,7 @@ def run(config: Config = Config()) -> Result:
              _line_result(full_scale_chain(config.chain_periods), config))
     decays, traces = [], []
     for dof in config.decay_dofs:
-        cmp, trace = compare_decay(dof, config.decay_time, config.decay_dt)
+        cmp, trace = compare_decay(dof, config.decay_time, config.decay_dt, config.predict_periods)
         decays.append(cmp)
         traces.append(tuple(floats(v) for v in trace))
     conv = coupling_convergence(config.convergence_time, config.decay_dt)
@@ -345,8 +414,9 @@ def tables(result: Result) -> list[Table]:
                  for ln in result.lines)
     amp = tuple((ln.name, p, a, r) for ln in result.lines for p, a, r in zip(ln.periods, ln.amplification,
                                                                           ln.peak_ratio))
-    dec = tuple((d.dof, d.period_quasi_static, d.period_dynamic, 100 * d.period_difference, d.damping_quasi_static,
-                 d.damping_dynamic, d.added_damping, d.seconds_quasi_static, d.seconds_dynamic) for d in result.decays)
+    dec = tuple((d.dof, d.period_quasi_static, d.period_dynamic, 100 * d.period_difference,
+                 100 * (d.predicted_ratio - 1.0), d.damping_quasi_static, d.damping_dynamic, d.added_damping,
+                 d.seconds_quasi_static, d.seconds_dynamic) for d in result.decays)
     return [
         Table("Slow limit and initial conditions", ("line", "T1 estimate (s)", "forcing period (s)",
                                                     "max |T_dyn/T_qs - 1| after 1st period (%)",
@@ -357,7 +427,7 @@ def tables(result: Result) -> list[Table]:
               "Fairlead moved horizontally away from the anchor, amplitude 0.02 m (model line) and 2 m (chain); "
               "range = max - min over the last period. Reported, not checked."),
         Table("Coupled free decay of the 2000-ton crane", ("DOF", "T qs (s)", "T dyn (s)", "difference (%)",
-                                                           "zeta qs", "zeta dyn", "added by lines", "wall qs (s)",
+                                                           "single lines predict (%)", "zeta qs", "zeta dyn", "added by lines", "wall qs (s)",
                                                            "wall dyn (s)"), dec,
               f"Periods within {PERIOD_TOLERANCE:.0%} (a longer dynamic period is the lines' inertia, absent from "
               f"the quasi-static model); zeta from the log decrement; coupling step halved: tension history changes by "
