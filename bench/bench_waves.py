@@ -30,8 +30,12 @@ import cranes  # noqa: E402
 SCEN = ROOT / "validation" / "data" / "scenarios"
 
 
-def one_run(path, advance, t_end, dt):
+def one_run(path, advance, t_end, dt, hs_factor=1.0):
+    from dataclasses import replace
+
     sc = cranes.load_scenario_file(path)
+    if hs_factor != 1.0:
+        sc = replace(sc, waves=replace(sc.waves, hs=sc.waves.hs * hs_factor))
     if advance:
         sc = cranes.advance_schedules(sc, advance)
     with warnings.catch_warnings():
@@ -77,11 +81,12 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "bench" / "results_waves.md"))
     a = ap.parse_args(argv)
     load0 = os.getloadavg()[0]
-    res = {"calm": [], "waves": []}
+    res = {"calm": [], "waves": [], "waves_hs_1_100": []}
     one_run(SCEN / "uprighting_waves.toml", a.advance, 1.0, a.dt)        # warm-up (numba, caches)
     for _ in range(a.runs):
         res["calm"].append(one_run(SCEN / "uprighting.toml", a.advance, a.t_end, a.dt))
         res["waves"].append(one_run(SCEN / "uprighting_waves.toml", a.advance, a.t_end, a.dt))
+        res["waves_hs_1_100"].append(one_run(SCEN / "uprighting_waves.toml", a.advance, a.t_end, a.dt, 0.01))
     costs = [sea_load_cost(SCEN / "uprighting_waves.toml", a.advance)[0] for _ in range(3)]
     load1 = os.getloadavg()[0]
     med = {k: statistics.median(x[0] for x in v) for k, v in res.items()}
@@ -99,16 +104,21 @@ def main(argv=None):
         "|---|---|---|---|---|",
     ]
     steps = round(a.t_end / a.dt)
-    for k in ("calm", "waves"):
+    for k in ("calm", "waves", "waves_hs_1_100"):
         ls = statistics.median(x[2] for x in res[k]) / steps * 1e6
         lines.append(f"| {k} | {med[k]:.0f} | {', '.join(f'{x[0]:.0f}' for x in res[k])} | {rtf[k]:.2f} | {ls:.0f} |")
+    tiny = [w[0] / c[0] for c, w in zip(res["calm"], res["waves_hs_1_100"])]
     lines += ["", f"Waves / calm per step: median of the medians {med['waves'] / med['calm']:.3f}; paired ratios "
               f"{', '.join(f'{p:.3f}' for p in pairs)} (median {statistics.median(pairs):.3f}). Budget: 1.30.", "",
               f"The sea's own loads (wave excitation and Newman drift of both barges, 400 components: their prepare() "
               f"timed alone, 3 x 3000 calls): {', '.join(f'{c:.1f}' for c in costs)} us per step, "
-              f"{100 * statistics.median(costs) / med['calm']:.1f} % of the calm step. The rest of the difference is "
-              "the mooring lines: in calm water the barges hardly move and the catenary lines are re-solved only when "
-              "a fairlead has moved beyond the coupling's relinearisation distance; in waves they move every step.", ""]
+              f"{100 * statistics.median(costs) / med['calm']:.1f} % of the calm step.", "",
+              f"The same sea with Hs / 100 (the same loads and components, the barges hardly moving): "
+              f"{med['waves_hs_1_100']:.0f} us per step, paired ratios to calm {', '.join(f'{p:.3f}' for p in tiny)} "
+              f"(median {statistics.median(tiny):.3f}): what the sea's loads add. The rest of the full sea's cost comes "
+              "with the motion: the catenary lines are re-solved once a fairlead has moved beyond the coupling's "
+              "relinearisation distance (every step in waves; the line-solve column) and the implicit step meets "
+              "connectors whose tangents change every step.", ""]
     text = "\n".join(lines)
     Path(a.out).write_text(text + "\n")
     print(text)
