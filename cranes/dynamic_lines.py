@@ -137,8 +137,8 @@ class DynamicLines(Load):
                 if getattr(ln.line, what, None) is not None:
                     from .errors import CraneInputError
 
-                    raise CraneInputError(f"dynamic line {ln.name!r}: its {what} is not passed to MoorDyn (its lines run "
-                                          f"in still water); make the line quasi-static or drop the {what}")
+                    raise CraneInputError(f"dynamic line {ln.name!r}: its {what} is not passed to MoorDyn (its lines "
+                                          f"run in still water); make the line quasi-static or drop the {what}")
             info = asm.barges[asm.barge_index(ln.barge)]
             body = asm.bodies[info.body]
             local = np.array(ln.fairlead) - info.com

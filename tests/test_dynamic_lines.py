@@ -247,7 +247,8 @@ def test_scenario_file_dynamic_line_and_deck(tmp_path):
     assert [ln.model for ln in sc.lines] == ["dynamic", "quasi_static", "quasi_static", "quasi_static"]
     assert sc.lines[0].hydro == LineHydro(cd=2.0, damping=-0.5)
     (tmp_path / "bad.toml").write_text(text.replace("cd = 2.0", "cd = -2.0, cx = 1"))
-    with pytest.raises(ScenarioFileError, match=r"lines\[0\]\.hydro\.cx: unknown key[\s\S]*hydro\.cd: must be non-negative"):
+    bad = r"lines\[0\]\.hydro\.cx: unknown key[\s\S]*hydro\.cd: must be non-negative"
+    with pytest.raises(ScenarioFileError, match=bad):
         load_scenario_file(tmp_path / "bad.toml")
     # a whole deck made dynamic: the deck's own coefficients
     deck = write_deck([DeckLine(sc.lines[1].line.line_type, 9.55, 20, (7.1, -5.9, -3.2), (1.125, 0.0, 0.0),

@@ -427,8 +427,8 @@ def tables(result: Result) -> list[Table]:
               "Fairlead moved horizontally away from the anchor, amplitude 0.02 m (model line) and 2 m (chain); "
               "range = max - min over the last period. Reported, not checked."),
         Table("Coupled free decay of the 2000-ton crane", ("DOF", "T qs (s)", "T dyn (s)", "difference (%)",
-                                                           "single lines predict (%)", "zeta qs", "zeta dyn", "added by lines", "wall qs (s)",
-                                                           "wall dyn (s)"), dec,
+                                                           "single lines predict (%)", "zeta qs", "zeta dyn",
+                                                           "added by lines", "wall qs (s)", "wall dyn (s)"), dec,
               f"Periods within {PERIOD_TOLERANCE:.0%} (a longer dynamic period is the lines' inertia, absent from "
               f"the quasi-static model); zeta from the log decrement; coupling step halved: tension history changes by "
               f"{100 * result.coupling_difference:.3g} % RMS of its peak (limit {COUPLING_TOLERANCE:.0%})."),
