@@ -263,8 +263,10 @@ def speed_report(ref, *, t_end, dt, repeat, out, advance_lines=265.0, t_lines=20
             acc = "(the reference)"
         name = ("present main (reference)" if code == "ref" else
                 f"this checkout, relinearisation_distance = {'default' if t is None else f'{t:g} m'}")
+        cpus = [r["cpu_rtf"] for r in runs]
         rows.append(f"| {name} | {'0.1 s' if rec else 'every step'} | **{statistics.median(rtfs):.1f}x** | "
-                    f"{', '.join(f'{x:.1f}x' for x in rtfs)} | {med['lines'] / med['steps'] * 1e6:.0f} | "
+                    f"{', '.join(f'{x:.1f}x' for x in rtfs)} | {statistics.median(cpus):.1f}x | "
+                    f"{med['lines'] / med['steps'] * 1e6:.0f} | "
                     f"{(med['wall'] - med['lines']) / med['steps'] * 1e6:.0f} | {med['allocs']:.4f} | {acc} |")
     # B: accuracy against the time step (this checkout, default settings), against dt = dt_ref
     dts = (0.005, 0.01, 0.02, 0.05)
@@ -281,11 +283,13 @@ def speed_report(ref, *, t_end, dt, repeat, out, advance_lines=265.0, t_lines=20
             rs = [_speed_run(ref if code == "ref" else here, t_end=t_lines, dt=dt, rec=0.1, split=k,
                              advance=advance_lines, tol=None if code == "ref" else tol) for _ in range(repeat)]
             per[code][k] = statistics.median(r["wall"] / r["steps"] * 1e6 for r in rs)
+            per[code][f"cpu{k}"] = statistics.median(t_lines / r["cpu_rtf"] / r["steps"] * 1e6 for r in rs)
     slopes = {}
     for code in per:
         x = np.array([4 * k for k in splits], dtype=float)
         y = np.array([per[code][k] for k in splits])
         slopes[code] = float(np.polyfit(x, y, 1)[0])
+        slopes[f"cpu{code}"] = float(np.polyfit(x, np.array([per[code][f"cpu{k}"] for k in splits]), 1)[0])
     load_after = os.getloadavg()
     rtf = {key: statistics.median(r["rtf"] for r in runs) for key, runs in configs.items()}
     lines = ["", "## issue 13: speed of the coupled uprighting, this checkout against the present main (bench/bench_cranes.py --speed)",
@@ -295,9 +299,10 @@ def speed_report(ref, *, t_end, dt, repeat, out, advance_lines=265.0, t_lines=20
              f"each run a fresh interpreter, the codes alternating, {repeat} runs each; accuracy: the largest "
              "difference from the reference run with the same records, over each channel's range in that run "
              "(records at the same times).", "",
-             "| code | records | real-time factor (median) | runs | line solves, us/step | the rest, us/step "
-             "| Exudyn allocations per step | max difference / range |",
-             "|---|---|---|---|---|---|---|---|", *rows, "",
+             "| code | records | real-time factor (median) | runs | model s per CPU s of the process (median) "
+             "| line solves, us/step | the rest, us/step | Exudyn allocations per step "
+             "| max difference / range (largest difference) |",
+             "|---|---|---|---|---|---|---|---|---|", *rows, "",
              f"Speed-up (medians): records every 0.1 s {rtf[('new', 0.1, tol)] / rtf[('ref', 0.1, None)]:.2f}x, "
              f"every step {rtf[('new', 0.0, tol)] / rtf[('ref', 0.0, None)]:.2f}x.", "",
              f"Accuracy against the time step (this checkout, records every 0.1 s; differences from the dt = "
@@ -307,15 +312,21 @@ def speed_report(ref, *, t_end, dt, repeat, out, advance_lines=265.0, t_lines=20
              f"Cost per catenary line: the uprighting ({t_lines:g} s from t = {advance_lines:g} s, records every "
              "0.1 s) with each catenary line split into k lines of 1/k its weight and EA (the same forces), "
              f"medians of {repeat} runs, wall us per step:", "",
-             "| catenary lines | " + " | ".join(str(4 * k) for k in splits) + " | per added line (slope) |",
-             "|---" * (len(splits) + 2) + "|",
+             "| catenary lines | " + " | ".join(str(4 * k) for k in splits) + " | per added line (slope) "
+             "| per added line, CPU time |",
+             "|---" * (len(splits) + 3) + "|",
              *(f"| {'present main' if code == 'ref' else 'this checkout'} | "
-               + " | ".join(f"{per[code][k]:.0f}" for k in splits) + f" | {slopes[code]:.1f} us |" for code in per),
+               + " | ".join(f"{per[code][k]:.0f}" for k in splits) + f" | {slopes[code]:.1f} us "
+               f"| {slopes['cpu' + code]:.1f} us |" for code in ("ref", "new")),
              ""]
     text = "\n".join(lines)
     with open(out, "a") as f:
         f.write(text)
     print(text)
+    import json
+    raw = dict(configs={repr(k): v for k, v in configs.items()}, dt={repr(k): v for k, v in dt_runs.items()},
+               per_line=per)
+    Path(out).with_suffix(".json").write_text(json.dumps(raw, indent=1, default=str))
     for runs in configs.values():
         for r in runs:
             os.unlink(r["out"])
