@@ -246,6 +246,12 @@ def test_scenario_file_dynamic_line_and_deck(tmp_path):
     sc = load_scenario_file(tmp_path / "d.toml")
     assert [ln.model for ln in sc.lines] == ["dynamic", "quasi_static", "quasi_static", "quasi_static"]
     assert sc.lines[0].hydro == LineHydro(cd=2.0, damping=-0.5)
+    m = cranes.build(sc)                          # one dynamic line among three quasi-static ones, end to end
+    m.equilibrium()
+    r = m.simulate(0.05, 0.01)
+    p = _provider(m)
+    assert [ln["spec"].name for ln in p.lines] == ["DF01"] and p.ic_differences[0] < 0.005
+    assert r.line_names == ("DF01", "DF02", "DF03", "DF04") and np.all(r.fairlead_tension > 20.0)
     (tmp_path / "bad.toml").write_text(text.replace("cd = 2.0", "cd = -2.0, cx = 1"))
     bad = r"lines\[0\]\.hydro\.cx: unknown key[\s\S]*hydro\.cd: must be non-negative"
     with pytest.raises(ScenarioFileError, match=bad):
