@@ -56,7 +56,10 @@ def read_deck(c, doc, base_dir):
     try:
         deck = mooring.read_moordyn(deck_path)
     except mooring.MooringInputError as exc:
-        c.add(f"{path}.file", str(exc), fname)
+        hint = ("; with model = 'dynamic' the deck's lines still go through this importer: decks with rods, "
+                "bodies, free points or EA tables run in MoorDyn only through mooring.moordyn_engine.MoorDynEngine, "
+                "not coupled to the cranes yet") if model == "dynamic" else ""
+        c.add(f"{path}.file", f"{exc}{hint}", fname)
         return None
     except OSError as exc:
         c.add(f"{path}.file", f"cannot read the MoorDyn file: {exc.strerror or exc}", fname)

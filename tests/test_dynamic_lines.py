@@ -267,6 +267,10 @@ def test_scenario_file_dynamic_line_and_deck(tmp_path):
     sc2 = load_scenario_file(tmp_path / "deck.toml")
     (ln,) = sc2.lines
     assert ln.model == "dynamic" and ln.hydro == LineHydro(cd=1.7, ca=0.9, cd_axial=0.3, ca_axial=0.2, damping=-0.6)
+    (tmp_path / "free.dat").write_text(deck.replace("Coupled", "Vessel").replace("1    Fixed", "1    Free"))
+    (tmp_path / "deck3.toml").write_text(head + '[mooring_deck]\nfile = "free.dat"\nmodel = "dynamic"\n')
+    with pytest.raises(ScenarioFileError, match="free.*not coupled to the cranes yet"):
+        load_scenario_file(tmp_path / "deck3.toml")
     (tmp_path / "deck2.toml").write_text(head + '[mooring_deck]\nfile = "lines.dat"\nmodel = "fast"\n')
     with pytest.raises(ScenarioFileError, match="mooring_deck.model"):
         load_scenario_file(tmp_path / "deck2.toml")
