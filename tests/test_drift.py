@@ -121,3 +121,48 @@ def test_drift_on_the_needed_headings_only_equals_the_full_table():
     w2, b2, d2 = drift_coefficients(ds, M, C, headings=need)
     om = np.full(h.size, float(w.mean()))
     assert np.allclose(drift_at(w, b, d, om, h), drift_at(w2, b2, d2, om, h), rtol=1e-12, atol=0)
+
+
+def test_bichromatic_slow_drift_response_of_the_moored_barge():
+    """Two 1 cm wave components 0.25 rad/s apart (a 25 s beat, above the 16 s surge period): the Newman force's
+    difference-frequency part, a1 a2 (T11 + T22) cos(dw t + ...), drives a slow surge whose amplitude is that
+    force through the moored barge's linear response at dw (cranes.rao.response with the model's mass, added
+    mass, damping, hydrostatics and mooring): within 5 %, and no such oscillation without the drift."""
+    import warnings
+
+    import cranes
+    from cranes import rao, waves
+    from cranes.drift_load import DriftLoad
+    from cranes.wave_load import WaveExcitationLoad
+
+    sc = cranes.load_scenario_file(cranes.example_path("moored_1200"))
+    w1, dw = 2 * math.pi / 1.0, 2 * math.pi / 25.0
+    w = np.array([w1, w1 - dw])
+    comp = waves.WaveComponents(omega=w, amplitude=np.array([0.01, 0.01]), phase=np.array([0.0, 1.0]),
+                                heading=np.zeros(2), k=waves.wavenumber(w, 3.2), depth=3.2, gravity=9.81, ramp=20.0)
+    amps = {}
+    for with_drift in (True, False):
+        extra = [WaveExcitationLoad(components=comp)] + ([DriftLoad("newman", components=comp)] if with_drift else [])
+        m = cranes.Model(sc, extra_loads=extra)
+        m.equilibrium()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", cranes.CraneWarning)
+            r = m.simulate(170.0, 0.02)
+        sel = r.time >= 70.0                          # 4 beats after the ramp and the start's transient
+        t, x = r.time[sel], r.motion[0, sel, 0]
+        G = np.column_stack([np.cos(dw * t), np.sin(dw * t), np.ones_like(t), np.cos(w1 * t), np.sin(w1 * t),
+                             np.cos((w1 - dw) * t), np.sin((w1 - dw) * t)])
+        c = np.linalg.lstsq(G, x, rcond=None)[0]
+        amps[with_drift] = math.hypot(c[0], c[1])
+        if with_drift:
+            drift = next(p for p in m._loads if isinstance(p, DriftLoad))
+            T = drift.items[0]["T"]
+            force = np.zeros(6)
+            force[[0, 1, 5]] = 0.01 * 0.01 * (T[0] + T[1])          # amplitude of the dw force (global = hull axes)
+            R = rao.model_rao(m, "crane_1200", 0.0, [dw])
+            hs = m.hydrostatics("crane_1200")
+            xi = rao.response([dw], R.mass, np.zeros((6, 6)), np.diag(hs.damping), R.restoring + R.mooring,
+                              force[None, :])
+            expected = abs(rao.at_point(xi, m._asm.barges[0].com - np.array([0, 0, sc.barges[0].hull.draft]))[0, 0])
+    assert amps[True] == pytest.approx(expected, rel=0.05)
+    assert amps[False] < 0.05 * amps[True]
