@@ -133,11 +133,12 @@ def modes(M, coefficients, C, *, dofs=None, tol: float = 1e-10, max_iterations: 
     return out
 
 
-def modes_rational(M, added_mass_infinite, fit, C, *, dofs=None) -> list:
-    """The damped modes of s^2 (M + A_inf) x + s c (s I - a)^-1 b x + C x = 0 (the state-space radiation
-    ``fit``, :class:`cranes.radiation.RadiationFit`, whose dofs are those of M): eigenvalues of
+def modes_rational(M, added_mass_infinite, fit, C, *, dofs=None, damping=None) -> list:
+    """The damped modes of s^2 (M + A_inf) x + s (D + c (s I - a)^-1 b) x + C x = 0 (the state-space
+    radiation ``fit``, :class:`cranes.radiation.RadiationFit`, whose dofs are those of M; ``damping`` D a
+    linear damping matrix, e.g. the viscous one, default none): eigenvalues of
 
-        [x', v', x_r'] = [[0, I, 0], [-Mt^-1 C, 0, -Mt^-1 c], [0, b, a]] [x, v, x_r],   Mt = M + A_inf.
+        [x', v', x_r'] = [[0, I, 0], [-Mt^-1 C, -Mt^-1 D, -Mt^-1 c], [0, b, a]] [x, v, x_r],   Mt = M + A_inf.
 
     ``dofs``: the dof indices whose mode to return (the oscillating pole with the largest term in the
     free decay of that dof released from rest; default all with a positive diagonal of C)."""
@@ -150,6 +151,8 @@ def modes_rational(M, added_mass_infinite, fit, C, *, dofs=None) -> list:
     big = np.zeros((2 * n + nr, 2 * n + nr))
     big[:n, n:2 * n] = np.eye(n)
     big[n:2 * n, :n] = -mt_inv @ C
+    if damping is not None:
+        big[n:2 * n, n:2 * n] = -mt_inv @ np.asarray(damping, dtype=float)
     big[n:2 * n, 2 * n:] = -mt_inv @ c
     big[2 * n:, n:2 * n] = b
     big[2 * n:, 2 * n:] = a

@@ -66,7 +66,9 @@ __all__ = ["BAND", "TOL", "TermFit", "RadiationFit", "FitQuality", "Discretised"
 BAND = (0.3, 8.0)       # rad/s: see the module docstring
 TOL = 0.05              # reconstruction error bound (fraction of the term's max over the band)
 MAX_ORDER = 12
-PASSIVITY_TOL = 1e-3    # a diagonal term's fitted B may dip below zero by at most this fraction of its band maximum
+PASSIVITY_TOL = 1e-5    # a diagonal term's fitted B may dip below zero by at most this fraction of its band maximum
+# (1e-3 let the 2000-ton fit's B_22 reach -0.20 N s/m below 1.36 rad/s and B_66 -0.064 N m s at 1.8-2.7 rad/s, where the
+# true values are ~1e-3 and ~1e-5: the moored sway and yaw decays then grew; 1e-5 costs 4 more states, no accuracy)
 # the 2x2 block of a coupling (i, j) may have a negative eigenvalue of at most this fraction of
 # sqrt(max B_ii max B_jj): the databases' own blocks are singular to round-off at low frequencies, and no order
 # <= 10 of the sway-roll terms gets the fitted block's eigenvalue above -0.13 % (1200 t) / -0.20 % (2000 t) there

@@ -211,3 +211,47 @@ def test_bem_inputs_are_checked(tmp_path):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", cranes.CraneWarning)
             cranes.build(wrong_rho)
+
+
+def _moored(**line_options):
+    sc = cranes.with_line_options(cranes.load_scenario("moored_2000"), **line_options)
+    b = sc.barges[0]
+    hull = replace(b.hull, shape=paper_hulls()["crane_2000"][0], hydrostatics="geometry")
+    # 5 % viscous damping in the slow modes: their radiation damping is ~1e-4 of critical, too small for a
+    # relative comparison (the moored model's own damping)
+    hd = cranes.Hydrodynamics(model="bem", database=str(BEM), viscous_damping_ratio=(0.05, 0.05, 0, 0, 0, 0.05))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", cranes.CraneWarning)
+        m = cranes.build(replace(sc, barges=(replace(b, hull=hull, members=(), hydrodynamics=hd),)))
+    m.equilibrium()
+    return m
+
+
+@pytest.mark.parametrize("dof, amp", [("surge", 0.02), ("sway", 0.02), ("yaw", math.radians(1.0))])
+def test_moored_decays_match_the_frequency_domain_pole(dof, amp):
+    """Surge, sway and yaw on the four catenary lines: the restoring is the lines' 6x6 stiffness at the
+    equilibrium (Model.mooring_stiffness with the FEM's own touchdown tangent, the derivative of the
+    forces the time domain integrates, turned into the heading frame) plus the hydrostatics, and the
+    viscous linear damping; the decay's pole within 1 % (period) and 10 % (damping) of the
+    frequency-domain pole."""
+    m = _moored(touchdown_tangent="discrete")
+    M6, db, C6 = _reference(m)
+    Rh = m._asm.barges[0].Rh
+    T = np.zeros((6, 6))
+    T[:3, :3] = T[3:, 3:] = Rh
+    K = T.T @ m.mooring_stiffness("crane_2000") @ T
+    # the lines' moments are about the waterplane centre O, the database's point: the same point here
+    k = cranes.DOF_NAMES.index(dof)
+    from cranes.viscous_load import ViscousLoad
+
+    b1, _ = next(p for p in m._loads if isinstance(p, ViscousLoad)).coefficients(0)
+    assert b1[k] > 0
+    pole = fd.modes_rational(M6, db.added_mass_infinite, db.fit, C6 + K, dofs=[k], damping=np.diag(b1))[0]
+    m.displace("crane_2000", **{dof: amp})
+    dt = 0.01
+    t_end = round(3.0 * pole.period / dt) * dt
+    res = m.simulate(t_end, dt, record_interval=dt)
+    y = res.motion[0, :, k] - res.motion[0, 0, k] + amp
+    got = decay.dominant_pole(res.time, y, order=12, step=max(1, int(pole.period / 40 / dt)), near=pole.period)
+    assert got.period == pytest.approx(pole.period, rel=0.01)
+    assert got.damping_ratio == pytest.approx(pole.damping_ratio, rel=0.10)
