@@ -55,3 +55,19 @@ def test_bem_barges_cannot_be_scaled():
     bem = replace(sc, barges=(replace(b, hydrodynamics=cranes.Hydrodynamics(model="bem", database="x.nc")),))
     with pytest.raises(CraneInputError, match="BEM"):
         scaling.scale_scenario(bem, S)
+
+
+def test_uprighting_scaled_to_full_scale_sea_water():
+    """The two-crane uprighting (catenary lines on a seabed, tower, wires, schedules) at 40:1 in sea water: its
+    equilibrium tensions are r s^3 times the model's, offsets s times, rotations equal (r = 1025 / 1000)."""
+    sc = cranes.load_scenario_file(cranes.example_path("uprighting"))
+    full = scaling.scale_scenario(sc, S, water_density=1025.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", cranes.CraneWarning)
+        e0, e1 = cranes.build(sc).equilibrium(), cranes.build(full).equilibrium()
+    f = 1025.0 / 1000.0 * S ** 3
+    assert np.allclose(e1.fairlead_tension, e0.fairlead_tension * f, rtol=1e-9)
+    assert np.allclose(e1.wire_tension, e0.wire_tension * f, rtol=1e-9)
+    assert np.allclose(e1.motion[:, :3], e0.motion[:, :3] * S, atol=1e-9 * S)
+    assert np.allclose(e1.motion[:, 3:], e0.motion[:, 3:], atol=1e-9)
+    assert full.tower.mass == pytest.approx(sc.tower.mass * f)
