@@ -75,3 +75,17 @@ def test_catenary_lines_carry_the_current_with_its_profile():
     for z in (0.0, -1.6, -3.2):
         assert np.allclose(cats[0].line.current.velocity_at(z), cur.velocity(z), atol=1e-15)
     assert lines_in_current(sc) is sc
+
+
+def test_dynamic_lines_keep_still_water_with_a_warning():
+    import mooring
+
+    from cranes.current_load import lines_in_current
+
+    sc = cranes.load_scenario_file(cranes.example_path("uprighting"))
+    cat = next(ln for ln in sc.lines if isinstance(ln.line, mooring.CatenaryLine))
+    lines = tuple(replace(ln, model="dynamic") if ln.name == cat.name else ln for ln in sc.lines)
+    sc = replace(sc, lines=lines, current=waves.Current(0.05, 0.0))
+    with pytest.warns(cranes.CraneWarning, match=cat.name):
+        out = lines_in_current(sc)
+    assert next(ln for ln in out.lines if ln.name == cat.name).line.current is None
