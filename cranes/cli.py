@@ -485,6 +485,7 @@ def _run(args) -> int:
     out = _out_dir(args.out)
     scenario = doc.scenario
     model = build(scenario)
+    model.use_output_folder(out)                 # MoorDyn's files of dynamic lines: out/moordyn
     _say(args.quiet, f"{scenario.name}: equilibrium ...")
     eq = model.equilibrium(tolerance=args.tolerance)
     _say(args.quiet, f"{scenario.name}: equilibrium after {eq.iterations} iterations; fairlead tensions "

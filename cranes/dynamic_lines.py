@@ -108,6 +108,13 @@ class DynamicLines(Load):
     ``moordyn_seconds``, ``line_seconds``: wall time in MoorDyn and in the FEM since the last start.
     """
 
+    def output_folder(self, path) -> None:
+        """MoorDyn's input and output files go into ``path/moordyn`` (the Load hook; ``cranesim run`` calls it)."""
+        from pathlib import Path
+
+        self.folder = Path(path) / "moordyn"
+        self.folder.mkdir(parents=True, exist_ok=True)
+
     def __init__(self, folder=None, *, predictor: str = "quasi_static", relinearisation: float = 1e-3):
         if predictor not in ("quasi_static", "none"):
             raise mooring.MooringInputError(f"predictor must be 'quasi_static' or 'none', got {predictor!r}")

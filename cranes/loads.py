@@ -64,6 +64,9 @@ class Load:
         A_inf), about its waterplane reference in its heading frame."""
         return np.zeros(6)
 
+    def output_folder(self, path) -> None:
+        """Where a run's files of an outside engine go (e.g. MoorDyn's): ``path`` is the run's output folder."""
+
     def start(self, asm) -> None:
         """Before a run: forget warm starts and once-only flags."""
 

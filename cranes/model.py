@@ -113,6 +113,12 @@ class Model:
         """
         return self._mooring.body_stiffness(self._asm, self._asm.barge_index(barge))
 
+    def use_output_folder(self, path) -> None:
+        """Put the files of outside engines (MoorDyn's, for dynamic lines) into ``path`` (a run's output
+        folder; by default they go into a temporary folder, never the current directory)."""
+        for p in self._loads:
+            p.output_folder(path)
+
     def equilibrium(self, *, tolerance: float = 1e-9, max_iterations: int = 60) -> Equilibrium:
         """Find the static equilibrium of the moored system and make it the initial state.
 

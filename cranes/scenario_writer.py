@@ -234,8 +234,12 @@ def scenario_to_toml(scenario: Scenario, *, run=None, outputs=None, header: str 
                         f"tension {t0:.6g} N at the barge's nominal pose")]
         else:
             type_name = next(n for n, lt in types.items() if lt == line.line_type)
-            out += [_kv("model", "catenary"), _kv("type", type_name), _kv("length", float(line.length)),
-                    _kv("elements", int(line.n_elements))]
+            out += [_kv("model", "dynamic" if ln.model == "dynamic" else "catenary"), _kv("type", type_name),
+                    _kv("length", float(line.length)), _kv("elements", int(line.n_elements))]
+            if ln.model == "dynamic" and ln.hydro is not None:
+                from ._scenario_deck import _HYDRO_KEYS
+
+                out.append(_kv("hydro", {k: float(getattr(ln.hydro, k)) for k in _HYDRO_KEYS}, unit=""))
     from ._scenario_environment import environment_toml      # [waves], [current] (issue 10)
     env = environment_toml(scenario)
     return "\n".join(out + ([""] + env[:-1] if env else [])) + "\n"
