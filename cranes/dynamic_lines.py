@@ -112,8 +112,7 @@ class DynamicLines(Load):
         """MoorDyn's input and output files go into ``path/moordyn`` (the Load hook; ``cranesim run`` calls it)."""
         from pathlib import Path
 
-        self.folder = Path(path) / "moordyn"
-        self.folder.mkdir(parents=True, exist_ok=True)
+        self.folder = Path(path) / "moordyn"          # made when a run with dynamic lines starts
 
     def __init__(self, folder=None, *, predictor: str = "quasi_static", relinearisation: float = 1e-3):
         if predictor not in ("quasi_static", "none"):
@@ -244,6 +243,10 @@ class DynamicLines(Load):
                           friction=0.0 if bed is None else bed.friction, gravity=asm.scenario.gravity,
                           title=f"{asm.scenario.name}: dynamic lines {', '.join(ln['spec'].name for ln in self.lines)}")
         folder = self.folder
+        if folder is not None:
+            from pathlib import Path
+
+            Path(folder).mkdir(parents=True, exist_ok=True)
         self.engine = MoorDynEngine(text, folder, name="moordyn_lines")
         if folder is None:           # a temporary folder: removed with the provider
             weakref.finalize(self, self.engine.close)
