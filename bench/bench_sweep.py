@@ -95,8 +95,9 @@ def main(argv=None) -> int:
                          "overhead_cpu": (engine_cpu - sum(cpus)) / len(tasks),
                          "overhead": (2 * running - sum(walls)) / len(tasks), "load": os.getloadavg()[0]})
             w = rows[-1]
-            print(f"repeat {r}: serial {serial:.1f} s (case {w['serial_case']:.2f} s wall, {w['serial_cpu_case']:.2f} s "
-                  f"CPU), cluster total {total:.1f} s (running {running:.1f} s, case {w['worker_case']:.2f} s wall, "
+            print(f"repeat {r}: serial {serial:.1f} s (case {w['serial_case']:.2f} s wall, "
+                  f"{w['serial_cpu_case']:.2f} s CPU), cluster total {total:.1f} s (running {running:.1f} s, "
+                  f"case {w['worker_case']:.2f} s wall, "
                   f"{w['worker_cpu_case']:.2f} s CPU; all CPU per case {w['cluster_cpu_case']:.2f} s), "
                   f"load {w['load']:.1f}", flush=True)
         with local_cluster(2) as cluster, Client(cluster) as client:  # a no-op task's round trip, warm
@@ -123,8 +124,10 @@ next; the CPU times below are steadier.
 | wall time | wall, s | cases per hour | speed-up |
 |---|---|---|---|
 | serial, one process | {med['serial']:.1f} | {per_hour(med['serial']):.0f} | 1 |
-| local cluster, 2 workers, total (start, imports, run, close) | {med['total']:.1f} | {per_hour(med['total']):.0f} | {ratio:.2f} |
-| local cluster, 2 workers, first submit to last record | {med['running']:.1f} | {per_hour(med['running']):.0f} | {ratio_run:.2f} |
+| local cluster, 2 workers, total (start, imports, run, close) | {med['total']:.1f} | {per_hour(med['total']):.0f} \
+| {ratio:.2f} |
+| local cluster, 2 workers, first submit to last record | {med['running']:.1f} | {per_hour(med['running']):.0f} \
+| {ratio_run:.2f} |
 
 | CPU time per case (median) | s |
 |---|---|
@@ -142,7 +145,8 @@ next; the CPU times below are steadier.
 - A no-op task's round trip on a warm 2-worker cluster: {1e3 * noop:.2f} ms per task ({N_NOOP} tasks).
 - On 2 cores of its own the cluster could run at most 2 x 3600 / {med['cluster_cpu_case']:.3f} =
   {2 * 3600 / med['cluster_cpu_case']:.0f} cases per hour against 3600 / {med['serial_cpu_case']:.3f} =
-  {3600 / med['serial_cpu_case']:.0f} serially ({2 * med['serial_cpu_case'] / med['cluster_cpu_case']:.2f}x; a bound from
+  {3600 / med['serial_cpu_case']:.0f} serially \
+({2 * med['serial_cpu_case'] / med['cluster_cpu_case']:.2f}x; a bound from
   CPU times, not a measurement of wall time).
 
 Per repeat:

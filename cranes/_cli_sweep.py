@@ -80,7 +80,7 @@ class _Progress:
     def draw(self) -> None:
         if self.quiet:
             return
-        from .cli import _bar_text, _eta
+        from .cli import _bar_text
 
         frac = self.done / self.total if self.total else 1.0
         wall = time.perf_counter() - self.start

@@ -7,7 +7,6 @@ of it starting the local cluster's worker processes.
 import json
 import math
 import socket
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -86,7 +85,8 @@ def test_records_dataset_and_failures(swept):
     assert list(ds["line"].values) == ["MF01", "MF02", "MF03", "MF04"]
     assert np.isnan(ds["line_tension_max"].values[2:]).all() and np.isfinite(ds["line_tension_max"].values[:2]).all()
     # the dataset holds exactly what the records say
-    np.testing.assert_array_equal(ds["line_tension_max"].values[0], by_index[0]["outputs"]["line_tension"]["stats"]["max"])
+    np.testing.assert_array_equal(ds["line_tension_max"].values[0],
+                                  by_index[0]["outputs"]["line_tension"]["stats"]["max"])
     assert ds["roll_utilisation"].values[0] == by_index[0]["limits"]["roll"]["utilisation"]
     # roll: 1 deg start > 0.8 deg fails, 0.5 deg passes (free decay from the start)
     assert list(ds["roll_pass"].values[:2]) == [False, True]
@@ -167,9 +167,10 @@ def test_limit_arithmetic_on_known_histories():
     motion = np.zeros((2, t.size, 6))
     motion[1, :, 4] = 0.02 * np.sin(2.0 * t)              # pitch rate 0.04 cos(2t): |max| 0.04 rad/s at t = 0
     res = _fake_results(t, fair, anch, wire, motion)
-    limits = ({"name": "T", "kind": "line_tension", "window": [-math.inf, math.inf], "bounds": {"L1": 80.0, "L2": 100.0}},
+    always = [-math.inf, math.inf]
+    limits = ({"name": "T", "kind": "line_tension", "window": always, "bounds": {"L1": 80.0, "L2": 100.0}},
               {"name": "W", "kind": "wire_slack", "window": [0.0, 5.0], "names": ["w"], "min_fraction": 0.5},
-              {"name": "Wall", "kind": "wire_slack", "window": [-math.inf, math.inf], "names": ["w"], "min_fraction": 0.5},
+              {"name": "Wall", "kind": "wire_slack", "window": always, "names": ["w"], "min_fraction": 0.5},
               {"name": "R", "kind": "body_motion", "window": [1.0, 10.0], "names": ["b", "tower"], "dof": "pitch",
                "measure": "rate", "max_abs": 0.05})
     out = evaluate_limits(res, limits)

@@ -113,7 +113,8 @@ values = [0.1, 0.2]
 
 
 @pytest.mark.parametrize("text, message", [
-    ("[[parameters]]\nkey = 'tower.mass'\nvalues = []", r"parameters\[0\]\.values: must be a non-empty array \(got \[\]\)"),
+    ("[[parameters]]\nkey = 'tower.mass'\nvalues = []",
+     r"parameters\[0\]\.values: must be a non-empty array \(got \[\]\)"),
     ("[[parameters]]\nkey = 'tower.mass'\nrange = { start = 1.0, stop = 0.0, step = 1.0 }",
      r"parameters\[0\]\.range\.step: 1\.0 does not go from 1\.0 to 0\.0"),
     ("[[parameters]]\nkey = 'tower.mass'\nvalues = [1.0]\nvalue = 2", r"parameters\[0\]\.value: unknown key"),
@@ -186,7 +187,8 @@ mbl = { DF01 = 1000.0 }
     assert chain["bounds"]["DF02"] == pytest.approx(0.6 * 0.0274 * d * d * (44 - 0.08 * d) * 1e3, rel=1e-12)
     assert set(chain["bounds"]) == {"DF01", "DF02", "DF03", "DF04"}
     assert stated["bounds"] == {"DF01": 1000.0}
-    no_mbl = load_sweep_file(_write(tmp_path, BASE + '"simulation.dt" = 0.01\n[[parameters]]\nkey = "barges[0].hull.kg"\n'
-                                    'values = [0.229]\n[[limits]]\nkind = "line_tension"\nfraction = 0.5\n', "n.toml"))
+    no_mbl = load_sweep_file(_write(tmp_path, BASE + '"simulation.dt" = 0.01\n[[parameters]]\n'
+                                    'key = "barges[0].hull.kg"\nvalues = [0.229]\n[[limits]]\n'
+                                    'kind = "line_tension"\nfraction = 0.5\n', "n.toml"))
     with pytest.raises(SweepFileError, match="line 'MF01' has no MBL"):
         plan_sweep(no_mbl, tmp_path / "out2")

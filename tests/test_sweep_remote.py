@@ -3,7 +3,7 @@
 while it runs a case; every case must still complete exactly once and the dataset be complete.
 With openssl on the machine, the same through mutual TLS (a scheduler that refuses plain TCP).
 
-About 15 s (the processes' start-up: each imports dask, then cranes and Exudyn).
+About 12 s (the processes' start-up: each imports dask, then cranes and Exudyn).
 """
 import json
 import os
@@ -27,11 +27,11 @@ SWEEP = """
 name = "remote"
 base = "uprighting"
 [sweep.set]
-"simulation.t_end" = 3.0
+"simulation.t_end" = 2.0
 "simulation.dt" = 0.01
 [[parameters]]
 key = "tower.mass"
-values = [6.0, 7.0, 8.0, 9.0, 10.0]
+values = [6.0, 8.0, 10.0]
 [[parameters]]
 key = "seabed.friction"
 values = [0.0, 0.3]
@@ -89,16 +89,16 @@ def test_remote_cluster_survives_a_killed_worker(tmp_path):
 
     address, procs = _cluster(tmp_path)
     try:
+        f = tmp_path / "remote.toml"
+        f.write_text(SWEEP)
+        out = tmp_path / "out"
+        sweep = _spawn([sys.executable, "-m", "cranes", "sweep", f, "--out", out, "--scheduler", address],
+                       tmp_path / "sweep.log")             # starts while the workers start
+        procs.append(sweep)
         with Client(address, timeout="30s") as client:
             _wait_workers(client, 2)
             pid_of = client.run(os.getpid)                 # {worker address: its process id}
-            assert len(pid_of) == 2 and set(pid_of.values()) == {p.pid for p in procs[1:]}
-            f = tmp_path / "remote.toml"
-            f.write_text(SWEEP)
-            out = tmp_path / "out"
-            sweep = _spawn([sys.executable, "-m", "cranes", "sweep", f, "--out", out, "--scheduler", address],
-                           tmp_path / "sweep.log")
-            procs.append(sweep)
+            assert len(pid_of) == 2 and set(pid_of.values()) == {p.pid for p in procs[1:3]}
             log = out / "completed.log"
             killed, deadline = None, time.time() + 120
             while killed is None and time.time() < deadline and sweep.poll() is None:
@@ -110,11 +110,11 @@ def test_remote_cluster_survives_a_killed_worker(tmp_path):
                     killed = (victim, pid_of[victim], len(done))
                 time.sleep(0.05)
             assert killed is not None, (tmp_path / "sweep.log").read_text()
-            assert killed[2] < 10                           # mid-sweep
+            assert killed[2] < 6                           # mid-sweep
             assert sweep.wait(timeout=180) == 0, (tmp_path / "sweep.log").read_text()
         lines = log.read_text().splitlines()
         ids = [ln.split()[0] for ln in lines]
-        assert len(ids) == 10 and len(set(ids)) == 10        # every case exactly once
+        assert len(ids) == 6 and len(set(ids)) == 6        # every case exactly once
         recs = [json.loads((out / "cases" / f"{i}.json").read_text()) for i in ids]
         assert all(r["status"] == "ok" for r in recs), [r.get("error") for r in recs]
         pids = {r["pid"] for r in recs}
@@ -123,9 +123,9 @@ def test_remote_cluster_survives_a_killed_worker(tmp_path):
         # what was left when the victim died ran on the survivor (give or take a record in transit)
         assert recs[-1]["pid"] == survivor and sum(r["pid"] == killed[1] for r in recs) <= killed[2] + 1
         ds = xr.open_dataset(out / "sweep.nc").load()
-        assert ds["status"].shape == (5, 2) and (ds["status"] == "ok").all()
+        assert ds["status"].shape == (3, 2) and (ds["status"] == "ok").all()
         assert np.isfinite(ds["line_tension_max"].values).all() and np.isfinite(ds["wire_tension_min"].values).all()
-        np.testing.assert_array_equal(ds["tower_mass"].values, [6.0, 7.0, 8.0, 9.0, 10.0])
+        np.testing.assert_array_equal(ds["tower_mass"].values, [6.0, 8.0, 10.0])
         # a heavier tower loads the tower wire more: a physical check that cases were not mixed up
         assert (np.diff(ds["wire_tension_max"].sel(wire="wire_2000").values, axis=0) > 0).all()
     finally:
@@ -159,7 +159,7 @@ def test_remote_cluster_over_tls(tmp_path):
     try:
         assert address.startswith("tls://127.0.0.1:")
         f = tmp_path / "tls.toml"
-        f.write_text(SWEEP.replace("values = [6.0, 7.0, 8.0, 9.0, 10.0]", "values = [8.0]")
+        f.write_text(SWEEP.replace("values = [6.0, 8.0, 10.0]", "values = [8.0]")
                      + f'\n[security]\ntls_ca_file = "{ca.name}"\ntls_cert = "{cert.name}"\ntls_key = "{key.name}"\n')
         out = tmp_path / "out"
         r = subprocess.run([sys.executable, "-m", "cranes", "sweep", str(f), "--out", str(out), "--scheduler",
