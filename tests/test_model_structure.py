@@ -52,7 +52,8 @@ def test_imports_run_one_way_model_timeloop_statics_loads_assembly():
                 assert LAYERS[dep] < layer, f"cranes.{name} (layer {layer}) imports cranes.{dep} (layer {LAYERS[dep]})"
     # the helpers below the split import none of it
     for path in PACKAGE.glob("*.py"):
-        if path.stem in LAYERS or path.stem in ("__init__", "__main__", "cli", "replay", "_cli_plots"):
+        # the orchestrators above the model: the CLI, the replay and the sweep runner (it builds models)
+        if path.stem in LAYERS or path.stem in ("__init__", "__main__", "cli", "replay", "_cli_plots", "sweep"):
             continue
         assert not _intra_imports(path.stem) & set(LAYERS), path.name
 
