@@ -192,3 +192,25 @@ mbl = { DF01 = 1000.0 }
                                     'kind = "line_tension"\nfraction = 0.5\n', "n.toml"))
     with pytest.raises(SweepFileError, match="line 'MF01' has no MBL"):
         plan_sweep(no_mbl, tmp_path / "out2")
+
+
+def test_the_sea_state_example_expands_to_eight_loadable_uprightings_in_waves(tmp_path):
+    """validation/data/sweeps/uprighting_sea_states.toml: heading x Hs x seed over the shipped
+    uprighting in waves; every case's scenario loads with the swept sea state (no run here: the
+    example takes ~70 s; its operability table is in docs/sweeps.md)."""
+    from pathlib import Path
+
+    import cranes
+    from cranes.sweep_file import case_document, expand_cases, load_sweep_file, to_toml
+
+    path = Path(cranes.data.default_data_dir()) / "sweeps" / "uprighting_sea_states.toml"
+    spec = load_sweep_file(path)
+    cases = expand_cases(spec)
+    assert len(cases) == 8
+    seen = set()
+    for k, case in enumerate(cases):
+        f = tmp_path / f"case{k}.toml"
+        f.write_text(to_toml(case_document(spec, case)))
+        sc = cranes.load_scenario_file(f)
+        seen.add((round(math.degrees(sc.waves.heading), 9), sc.waves.hs, sc.waves.seed))
+    assert seen == {(h, hs, s) for h in (0.0, 90.0) for hs in (0.00625, 0.0125) for s in (1, 2)}
