@@ -159,10 +159,15 @@ def load_scenario(name: str, *, data_dir=None, n_elements: int | None = None, ti
 
     sched = _schedule
 
+    from .hull import paper_hulls
+
+    # the raked hull Table 2 implies (validation/data/hulls.toml): the geometric hydrostatics' shape
+    shapes = paper_hulls(d if (d / "hulls.toml").is_file() else None)
     barges, lines = [], []
     for crane in wanted:
         h = models[crane]["hull"]
-        hull = Hull(**{k: (tuple(_v(v)) if isinstance(_v(v), list) else _v(v)) for k, v in h.items()})
+        hull = Hull(**{k: (tuple(_v(v)) if isinstance(_v(v), list) else _v(v)) for k, v in h.items()},
+                    shape=shapes[crane][0])
         members = []
         for mname in ("boom", "backstay"):
             m = models[crane][mname]

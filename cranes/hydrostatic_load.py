@@ -206,7 +206,7 @@ the hull's heading: the roll restoring mixes in at most 1e-5 of the pitch restor
 about c55 / c44 ~ 7 times that in relative terms for the paper's barges (7e-5); measured on the
 uprighting: see bench/results_cranes.md. 0 turns it every step."""
 
-STATED_FOLLOWS_YAW = False
+STATED_FOLLOWS_YAW = True
 """Whether the "stated" restoring also turns with the hull's yaw (the geometric one always does)."""
 
 

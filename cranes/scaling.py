@@ -80,8 +80,18 @@ def _hull(h, f):
               else h.waterplane_inertia_longitudinal * f["second_moment_area"],
               added_mass=None if h.added_mass is None else tuple(
                   a * (f["mass"] if i < 3 else f["inertia"]) for i, a in enumerate(h.added_mass)))
-    if getattr(h, "shape", None) is not None:
-        raise CraneInputError("scale_scenario cannot scale a hull shape (hull.shape): give none")
+    shape = getattr(h, "shape", None)
+    if shape is not None:
+        from .hull import BoxHull, RakedHull
+
+        if isinstance(shape, BoxHull):
+            kw["shape"] = BoxHull(shape.length * L, shape.breadth * L, shape.depth * L)
+        elif isinstance(shape, RakedHull):
+            kw["shape"] = RakedHull(shape.length * L, shape.breadth * L, shape.depth * L, shape.bottom_length * L,
+                                    shape.rake_height * L)
+        else:
+            raise CraneInputError(f"scale_scenario cannot scale a mesh hull (hull.shape = {shape!r}): scale the "
+                                  "mesh file and give it as the scaled scenario's shape")
     return replace(h, **kw)
 
 

@@ -84,7 +84,7 @@ class Hull:
     waterplane_inertia_longitudinal: float | None = None
     added_mass: tuple | None = None
     shape: object | None = None
-    hydrostatics: str = "stated"   # FLIP-AT-END: "geometry" once the helpers are done
+    hydrostatics: str = "geometry"
 
     def __post_init__(self):
         for n in ("length", "breadth", "depth", "draft", "displacement", "waterplane_area"):

@@ -1,6 +1,7 @@
 """The cranesim command line: static, run, report delegation, bad input, --help everywhere."""
 import csv
 import math
+import re
 import subprocess
 import sys
 
@@ -10,6 +11,17 @@ import pytest
 import cranes
 from cranes.cli import main
 from cranes.scenario_file import load_scenario_file
+
+
+GM_NOTE = re.compile(r"^cranesim: warning: CraneWarning: barge '\w+': stated transverse GM .* from the geometry's .*$\n?", re.M)
+
+
+def _without_gm_note(err: str) -> str:
+    """stderr without the one warning the paper's scenarios raise by design (Table 2's printed GM
+    against the hull geometry's, docs/hydrodynamics.md), which must appear at most once per barge."""
+    notes = GM_NOTE.findall(err)
+    assert len(notes) == len(set(notes)) <= 2, notes
+    return GM_NOTE.sub("", err)
 
 
 def test_static_prints_the_line_tensions(capsys):
@@ -35,7 +47,7 @@ def test_run_writes_time_series_and_plots(tmp_path, capsys):
     out = tmp_path / "out"
     assert main(["run", "moored_1200", "--out", str(out), "--t-end", "0.05", "--dt", "0.01", "--quiet"]) == 0
     captured = capsys.readouterr()
-    assert captured.err == ""                                    # --quiet
+    assert _without_gm_note(captured.err) == ""                  # --quiet
     listed = captured.out.split()
     names = ["scenario.toml", "motions.csv", "lines.csv", "wires.csv", "results.npz", "motions.png",
              "line_tensions.png", "line_envelope.png", "replay.html"]   # issue 14: range graph, 3D replay
@@ -118,7 +130,7 @@ def test_a_failed_equilibrium_exits_1(tmp_path, capsys, monkeypatch):
 
     monkeypatch.setattr(cranes.Model, "equilibrium", fail)
     assert main(["static", "moored_1200"]) == 1
-    err = capsys.readouterr().err.strip()
+    err = _without_gm_note(capsys.readouterr().err).strip()
     assert err == "cranesim: failed: equilibrium did not converge (last fairlead change 1.000e+00 m after 60 " \
                   "iterations)"
 
@@ -165,7 +177,7 @@ def test_a_failed_simulation_keeps_the_results_so_far(tmp_path, capsys, monkeypa
     out = tmp_path / "o"
     assert main(["run", "moored_1200", "--out", str(out), "--t-end", "1", "--quiet"]) == 1
     captured = capsys.readouterr()
-    assert captured.err.strip() == "cranesim: failed: the step to t = 0.04 s failed: Newton did not converge"
+    assert _without_gm_note(captured.err).strip() == "cranesim: failed: the step to t = 0.04 s failed: Newton did not converge"
     assert str(out / "results.npz") in captured.out.split() and str(out / "motions.png") in captured.out.split()
     with np.load(out / "results.npz") as z:
         assert z["time"][-1] == pytest.approx(0.03)
@@ -193,7 +205,7 @@ def test_ctrl_c_exits_130_naming_the_checkpoint(tmp_path, capsys, monkeypatch):
 
     monkeypatch.setattr(cranes.Model, "simulate", interrupted)
     assert main(["run", "moored_1200", "--out", str(tmp_path), "--t-end", "1", "--quiet"]) == 130
-    err = capsys.readouterr().err.strip()
+    err = _without_gm_note(capsys.readouterr().err).strip()
     assert err == f"cranesim: interrupted; the results so far are in {tmp_path / 'results.npz'}"
 
 

@@ -227,7 +227,9 @@ def test_without_plotly_one_line_names_the_extra_and_the_run_goes_on(tmp_path, c
     out = tmp_path / "o"
     assert main(["run", "moored_1200", "--out", str(out), "--t-end", "0.02", "--dt", "0.01", "--quiet"]) == 0
     captured = capsys.readouterr()
-    notice = captured.err.strip().splitlines()
+    from test_cli import _without_gm_note       # Table 2's GM warning, by design (docs/hydrodynamics.md)
+
+    notice = _without_gm_note(captured.err).strip().splitlines()
     assert len(notice) == 1 and notice[0].startswith("cranesim: no replay.html: the interactive replay needs plotly")
     assert "'replay' extra" in notice[0]
     assert not (out / "replay.html").exists()

@@ -107,7 +107,8 @@ def test_overloaded_barge_fails_fast_instead_of_hanging(tmp_path):
     from pathlib import Path
 
     doc = (Path(__file__).resolve().parents[1] / "docs" / "scenario_format.md").read_text()
-    (example,) = re.findall(r"```toml\n(.*?)```", doc, re.S)
+    # the complete example (the format's other blocks show single sections, e.g. [waves])
+    (example,) = [b for b in re.findall(r"```toml\n(.*?)```", doc, re.S) if "[scenario]" in b]
     assert "mass = 6.0e4" in example
     path = tmp_path / "heavy.toml"
     path.write_text(example.replace("mass = 6.0e4", "mass = 2.0e5"))

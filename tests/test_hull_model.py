@@ -106,8 +106,14 @@ def test_a_shape_that_does_not_displace_the_stated_volume_warns():
         cranes.build(replace(sc, barges=(box,)))
 
 
+def _without_hull_options(src):
+    """The shipped file without its hull's ``hydrostatics`` and ``shape`` lines (the tests give their own)."""
+    return "".join(ln for ln in src.splitlines(keepends=True)
+                   if not ln.startswith(("hydrostatics = ", "shape = ")))
+
+
 def _file_with(tmp_path, hull_extra="", hydro_table=""):
-    src = (SCENARIOS / "moored_2000.toml").read_text()
+    src = _without_hull_options((SCENARIOS / "moored_2000.toml").read_text())
     src = src.replace("gm_transverse = 0.61  # m\n", "gm_transverse = 0.61  # m\n" + hull_extra)
     src = src.replace("\n[[barges.members]]", hydro_table + "\n[[barges.members]]", 1)
     shutil.copy(BEM, tmp_path / "db.nc")
@@ -149,7 +155,7 @@ def test_scenario_file_errors_name_the_key(tmp_path, hull_extra, hydro, message)
 
 
 def test_gm_is_required_only_for_stated_hydrostatics(tmp_path):
-    src = (SCENARIOS / "moored_2000.toml").read_text()
+    src = _without_hull_options((SCENARIOS / "moored_2000.toml").read_text())
     p = tmp_path / "s.toml"
     p.write_text(src.replace("gm_transverse = 0.61  # m\n", 'hydrostatics = "stated"\n'))
     with pytest.raises(ScenarioFileError, match=r"gm_transverse.*required"):

@@ -152,7 +152,9 @@ def test_a_load_added_from_outside_gets_every_hook_and_changes_nothing():
     sc = cranes.load_scenario("moored_2000")
     plain = cranes.build(sc)
     plain.equilibrium()
-    ref = plain.simulate(0.1, 0.01)
+    # the same records as the run below: every record re-solves every line (the relinearisation
+    # distance of the coupling), so another record interval changes the run at round-off
+    ref = plain.simulate(0.1, 0.01, record_interval=0.05)
     spy = Spy()
     m = cranes.Model(sc, extra_loads=[spy])
     assert spy.calls == [("add", 3), ("setup", len(cranes.model.load_providers()) + 1)]
@@ -165,7 +167,7 @@ def test_a_load_added_from_outside_gets_every_hook_and_changes_nothing():
                                                                           "refresh"]
     spy.calls.clear()
     res = m.simulate(0.1, 0.01, record_interval=0.05)
-    np.testing.assert_array_equal(res.motion, ref.motion[:, ::5])
+    np.testing.assert_array_equal(res.motion, ref.motion)
     assert spy.calls[0] == ("start", True)
     assert spy.calls[1] == ("prepare", 0.0)
     updates = [t for k, t in spy.calls if k == "update"]

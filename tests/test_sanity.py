@@ -4,6 +4,7 @@ Every bad scenario is built from a shipped one with dataclasses.replace. Each ex
 worked out here from the scenario's data (closed forms), not taken from the code under test.
 """
 import math
+import re
 import warnings
 from dataclasses import replace
 
@@ -29,11 +30,18 @@ def _equilibrium_warnings(scenario):
 
 @pytest.mark.parametrize("name", ["moored_1200", "moored_2000", "uprighting"])
 def test_the_shipped_scenarios_raise_no_warning(name):
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        m = cranes.build(cranes.load_scenario(name))
+    """None but the one they raise by design: Table 2's printed GM against the hull geometry's
+    (the model uses the geometry's; docs/hydrodynamics.md), once per barge."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        sc = cranes.load_scenario(name)
+        m = cranes.build(sc)
         m.equilibrium()
         m.simulate(0.5, 0.01)
+    msgs = [str(w.message) for w in caught]
+    gm = [s for s in msgs if re.search(r"^barge '\w+': stated transverse GM .* from the geometry's", s)]
+    assert sorted(gm) == sorted(set(gm)) and len(gm) == len(sc.barges), msgs
+    assert len(msgs) == len(gm), msgs
 
 
 def test_water_density_typed_in_t_per_m3_sinks_the_barge_and_says_so():
@@ -139,7 +147,8 @@ def test_a_time_step_longer_than_a_fifth_of_the_shortest_period_warns():
     # closed form 2 pi sqrt((I + a) / c) of the shortest (pitch) mode
     pitch = 2 * math.pi * math.sqrt((h.vessel_inertia[1] + h.added_mass[4]) / h.restoring[2])
     roll = 2 * math.pi * math.sqrt((h.vessel_inertia[0] + h.added_mass[3]) / h.restoring[1])
-    assert roll == pytest.approx(1.8, abs=0.05) and pitch < roll
+    # the raked hull's geometric GM_T (0.611 m; Table 2 prints 0.285 m, which gave 1.8 s)
+    assert roll == pytest.approx(1.25, abs=0.05) and pitch < roll
     with pytest.warns(cranes.CraneWarning, match=r"dt = 2 s is longer than a fifth of the shortest natural period") as r:
         m.simulate(4.0, 2.0)
     assert f"(barge 'crane_1200' pitch {pitch:.4g} s" in _messages(r)[0]

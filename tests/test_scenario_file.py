@@ -552,7 +552,8 @@ def test_the_documented_example_loads(tmp_path):
     import re
 
     doc = (Path(__file__).resolve().parents[1] / "docs" / "scenario_format.md").read_text()
-    (example,) = re.findall(r"```toml\n(.*?)```", doc, re.S)
+    # the complete example (the format's other blocks show single sections, e.g. [waves])
+    (example,) = [b for b in re.findall(r"```toml\n(.*?)```", doc, re.S) if "[scenario]" in b]
     s = load_scenario_file(_write(tmp_path, example))
     assert [ln.name for ln in s.lines] == ["bow", "stern", "port", "starboard"]
     assert s.lines[0].line.line_type == mooring.catalogue.line_type("studless_chain", 0.05)
