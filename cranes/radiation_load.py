@@ -133,12 +133,12 @@ def barge_database(barges, scenario) -> BargeDatabase:
 class _Item:
     """One database's barges: one ObjectGenericODE2 on their nodes (k barges: 6 k modes, 7 k coordinates)."""
 
-    __slots__ = ("barges", "obj", "theta", "idx", "db", "x", "u", "t", "disc", "h", "zero", "extra")
+    __slots__ = ("barges", "obj", "theta", "idx", "sl", "db", "x", "u", "t", "disc", "h", "zero", "extra", "last")
 
     def __init__(self, barges, obj, theta, db):
         self.barges, self.obj, self.theta, self.db = tuple(barges), obj, theta, db
         k = len(self.barges)
-        self.idx = None
+        self.idx = self.sl = self.last = None
         self.x = np.zeros(db.fit.n_states)
         self.u = np.zeros(6 * k)
         self.t = 0.0
@@ -193,6 +193,8 @@ class RadiationLoad(Load):
         for item in self.items:
             item.idx = np.concatenate([np.arange(s0, s0 + 7) for s0 in (
                 asm.mbs.GetNodeODE2Index(asm.bodies[asm.barges[b].body].node) for b in item.barges)])
+            if np.all(np.diff(item.idx) == 1):          # one node (or consecutive ones): a slice, no copy
+                item.sl = slice(int(item.idx[0]), int(item.idx[-1]) + 1)
 
     def _find(self, barge: int):
         for item in self.items:
@@ -220,7 +222,7 @@ class RadiationLoad(Load):
             return False
         item.extra[q, q] += np.asarray(damping, dtype=float)
         item.disc.clear()
-        item.h = None
+        item.h = item.last = None
         return True
 
     def database(self, barge: int):
@@ -231,7 +233,11 @@ class RadiationLoad(Load):
         return item.theta @ asm.mbs.systemData.GetODE2Coordinates_t()[item.idx]
 
     def _step(self, item, h):
-        """(discretisation, theta^T c phi, theta^T c g0, theta^T c g1 theta + extra) for the step h (cached)."""
+        """(discretisation, theta^T c phi, theta^T c g0, theta^T c g1 theta + extra) for the step h (cached;
+        the last one is kept at hand: a fixed step gives the same h to round-off every step)."""
+        last = item.last
+        if last is not None and abs(h - last[0].dt) <= 1e-9 * h:
+            return last
         key = round(h, 12)
         got = item.disc.get(key)
         if got is None:
@@ -243,6 +249,7 @@ class RadiationLoad(Load):
             th = item.theta
             got = item.disc[key] = (d, th.T @ (d.c @ d.phi), th.T @ (d.c @ d.g0),
                                     th.T @ d.damping_step @ th + item.extra)
+        item.last = got
         return got
 
     def start(self, asm):
@@ -251,6 +258,7 @@ class RadiationLoad(Load):
             item.t = 0.0
             item.u = self._velocity(asm, item)
             item.h = None
+            item.last = None
 
     def prepare(self, asm, t):
         mbs = asm.mbs
@@ -270,7 +278,7 @@ class RadiationLoad(Load):
             return
         qt = asm.mbs.systemData.GetODE2Coordinates_t()
         for item in self.items:
-            u1 = item.theta @ qt[item.idx]
+            u1 = item.theta @ qt[item.sl] if item.sl is not None else item.theta @ qt[item.idx]
             h = t - item.t
             if h > 0.0:
                 d = self._step(item, h)[0]
