@@ -16,11 +16,15 @@ from __future__ import annotations
 from pathlib import Path
 
 from ._scenario_checks import _attempt
-from .scenario import HYDRODYNAMICS, HYDROSTATICS, Hydrodynamics
+from .scenario import HYDRODYNAMICS, HYDROSTATICS, Hull, Hydrodynamics
 
-__all__ = ["HULL_KEYS", "hull_options", "hydrodynamics"]
+__all__ = ["HULL_KEYS", "hull_options", "hull_table", "hydrodynamics"]
 
 HULL_KEYS = ("shape", "hydrostatics")
+_HULL_REQUIRED = ("length", "breadth", "depth", "draft", "displacement", "waterplane_area", "kg",
+                  "radii_of_gyration")
+_HULL_OPTIONAL = ("gm_transverse", "damping_ratio", "kb", "waterplane_inertia_longitudinal", "added_mass") + HULL_KEYS
+_DEFAULT_HYDROSTATICS = Hull.__dataclass_fields__["hydrostatics"].default
 _HYDRO_KEYS = ("model", "database", "body", "interaction", "viscous_linear", "viscous_quadratic", "viscous_damping_ratio")
 
 
@@ -103,3 +107,40 @@ def hydrodynamics(c, t, path, base: Path):
                 return None
             kw[k] = tuple(v)
     return _attempt(c, path, lambda: Hydrodynamics(**kw))
+
+
+def hull_table(c, t, path, base=Path(".")):
+    """The :class:`cranes.Hull` of a ``[barges.hull]`` table, or None after a problem."""
+    if not c.keys(t, path, _HULL_REQUIRED + _HULL_OPTIONAL, _HULL_REQUIRED):
+        return None
+    vals = {}
+    for k in ("length", "breadth", "depth", "draft", "displacement", "waterplane_area"):
+        vals[k] = c.number(t, k, path, positive=True)
+    if "gm_transverse" in t:
+        vals["gm_transverse"] = c.number(t, "gm_transverse", path, positive=True)
+    elif t.get("hydrostatics", _DEFAULT_HYDROSTATICS) == "stated":
+        c.add(f"{path}.gm_transverse", 'is required with hydrostatics = "stated"', None)
+        return None
+    else:
+        vals["gm_transverse"] = None
+    vals["kg"] = c.number(t, "kg", path)
+    vals["radii_of_gyration"] = c.vector(t, "radii_of_gyration", path, 3, positive=True)
+    for k in ("kb", "waterplane_inertia_longitudinal"):
+        if k in t:
+            vals[k] = c.number(t, k, path, positive=True)
+    for k in ("damping_ratio", "added_mass"):
+        if k in t:
+            vals[k] = c.vector(t, k, path, 6, nonnegative=True)
+    if any(v is None for k, v in vals.items() if k != "gm_transverse") or (
+            "gm_transverse" in t and vals["gm_transverse"] is None):
+        return None
+    ok = True
+    if None not in (vals["length"], vals["breadth"], vals["depth"]):
+        vals.update(hull_options(c, t, path, base))
+    if not vals["draft"] < vals["depth"]:
+        ok = c.add(f"{path}.draft", f"must be less than the hull depth ({vals['depth']!r} m)", vals["draft"])
+    if "kb" in vals and not vals["kb"] < vals["draft"]:
+        ok = c.add(f"{path}.kb", f"must lie below the waterline (draft {vals['draft']!r} m)", vals["kb"])
+    if ok is None:
+        return None
+    return _attempt(c, path, lambda: Hull(**vals))

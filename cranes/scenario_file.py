@@ -100,7 +100,7 @@ from ._scenario_checks import (HALF_TURN_LIMIT, Problem, ScenarioFileError, Scen
                                _Checker, _unknown_barge)
 from ._scenario_deck import deck_lines as _deck_lines, dynamic_fields as _dynamic_fields, read_deck as _read_deck
 from ._scenario_environment import read_environment as _read_environment     # [waves], [current]
-from ._scenario_hydro import HULL_KEYS as _HULL_KEYS, hull_options as _hull_options, hydrodynamics as _hydrodynamics
+from ._scenario_hydro import hull_table as _hull, hydrodynamics as _hydrodynamics
 from .schedule import Schedule
 from .scenario import Barge, Hull, Hydrodynamics, Member, MooringLine, Scenario, SolverSettings, Tower, Wire
 
@@ -109,7 +109,6 @@ __all__ = ["ScenarioFileError", "ScenarioFileWarning", "Problem", "Displacement"
            "fairlead_inside_hull"]
 
 FORMAT_VERSION = 1
-_HULL_DEFAULT_HYDROSTATICS = Hull.__dataclass_fields__["hydrostatics"].default
 HULL_BOX_TOLERANCE = 1e-6
 """m: how far a fairlead (or an anchor, from the seabed) may stray before it counts as outside."""
 
@@ -158,9 +157,6 @@ class ScenarioDocument:
 
 _TOP = ("format_version", "scenario", "environment", "seabed", "line_types", "barges", "lines", "mooring_deck",
         "tower", "wires", "solver", "simulation", "outputs", "waves", "current")
-_HULL_REQUIRED = ("length", "breadth", "depth", "draft", "displacement", "waterplane_area", "kg",
-                  "radii_of_gyration")
-_HULL_OPTIONAL = ("gm_transverse", "damping_ratio", "kb", "waterplane_inertia_longitudinal", "added_mass") + _HULL_KEYS
 _LINE_COMMON = ("name", "barge", "fairlead", "anchor", "model", "outboard")
 _LINE_MODEL_KEYS = {"catenary": ("type", "length", "elements"),
                     "spring": ("stiffness", "pretension", "unstretched_length"),
@@ -244,42 +240,6 @@ def _line_type(c, t, path, rho):
     if lt is not None and _attempt(c, path, lambda: lt.weight_in_water(rho)) is None:
         return None
     return lt
-
-
-def _hull(c, t, path, base=Path(".")):
-    if not c.keys(t, path, _HULL_REQUIRED + _HULL_OPTIONAL, _HULL_REQUIRED):
-        return None
-    vals = {}
-    for k in ("length", "breadth", "depth", "draft", "displacement", "waterplane_area"):
-        vals[k] = c.number(t, k, path, positive=True)
-    if "gm_transverse" in t:
-        vals["gm_transverse"] = c.number(t, "gm_transverse", path, positive=True)
-    elif t.get("hydrostatics", _HULL_DEFAULT_HYDROSTATICS) == "stated":
-        c.add(f"{path}.gm_transverse", 'is required with hydrostatics = "stated"', None)
-        return None
-    else:
-        vals["gm_transverse"] = None
-    vals["kg"] = c.number(t, "kg", path)
-    vals["radii_of_gyration"] = c.vector(t, "radii_of_gyration", path, 3, positive=True)
-    for k in ("kb", "waterplane_inertia_longitudinal"):
-        if k in t:
-            vals[k] = c.number(t, k, path, positive=True)
-    for k in ("damping_ratio", "added_mass"):
-        if k in t:
-            vals[k] = c.vector(t, k, path, 6, nonnegative=True)
-    if any(v is None for k, v in vals.items() if k != "gm_transverse") or (
-            "gm_transverse" in t and vals["gm_transverse"] is None):
-        return None
-    ok = True
-    if None not in (vals["length"], vals["breadth"], vals["depth"]):
-        vals.update(_hull_options(c, t, path, base))
-    if not vals["draft"] < vals["depth"]:
-        ok = c.add(f"{path}.draft", f"must be less than the hull depth ({vals['depth']!r} m)", vals["draft"])
-    if "kb" in vals and not vals["kb"] < vals["draft"]:
-        ok = c.add(f"{path}.kb", f"must lie below the waterline (draft {vals['draft']!r} m)", vals["kb"])
-    if ok is None:
-        return None
-    return _attempt(c, path, lambda: Hull(**vals))
 
 
 def _member(c, t, path):
