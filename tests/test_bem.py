@@ -20,19 +20,14 @@ RHO, G = 1000.0, 9.81
 
 
 def _write_quarter_hemisphere_gdf(path, radius, n_theta, n_phi):
-    """A WAMIT .gdf of the quarter x, y >= 0 of a hemisphere (ISX = ISY = 1), keel at z = 0."""
-    th = np.linspace(0.0, math.pi / 2, n_theta + 1)
-    ph = np.linspace(0.0, math.pi / 2, n_phi + 1)
+    """A WAMIT .gdf of the quarter x, y >= 0 of a hemisphere (the writer of make_hulme_check.py)."""
+    import importlib.util
 
-    def p(t, f):
-        return (radius * math.sin(t) * math.cos(f), radius * math.sin(t) * math.sin(f), radius * (1 - math.cos(t)))
-
-    lines = ["quarter hemisphere", f"1.0 {G}", "1 1", str(n_theta * n_phi)]
-    for i in range(n_theta):
-        for j in range(n_phi):
-            for t, f in ((th[i], ph[j]), (th[i], ph[j + 1]), (th[i + 1], ph[j + 1]), (th[i + 1], ph[j])):
-                lines.append("%.12f %.12f %.12f" % p(t, f))
-    Path(path).write_text("\n".join(lines) + "\n")
+    script = DATA / "bem" / "make_hulme_check.py"
+    spec = importlib.util.spec_from_file_location("make_hulme_check", script)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    mod.quarter_hemisphere_gdf(path, radius, n_theta, n_phi)
 
 
 def _hulme():
