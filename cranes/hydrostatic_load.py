@@ -1,15 +1,23 @@
-"""Hydrostatics, linear damping and translational added mass of each barge (the "simple" hydrodynamics).
+"""Hydrostatic restoring of each barge, and for "simple" barges their linear damping and added mass.
 
-Per barge one ``RigidBodySpringDamper`` between a ground frame at the nominal waterplane centre
-(heading frame) and the hull's waterplane centre O: heave stiffness rho g A_wp, roll and pitch
-stiffness rho g V (KM - KO) and an offset that makes it carry the buoyancy rho g V; its 6x6 damping
-matrix is the linear hydrodynamic damping (damping ratios of the scenario, turned into coefficients
-with the restoring of this load and the nominal stiffness of the others, e.g. the mooring's surge,
-sway and yaw). The translational added mass (heading frame) is a constant ``GenericODE2`` mass matrix
-on the barge node; the rotational added mass is in the body's inertia tensor (:mod:`cranes.assembly`).
-Both therefore act at the barge body's centre of mass (a few cm from the waterplane centre, because
-the crane members are separate bodies) and couple heave and pitch slightly: the free-decay periods
-differ from 2 pi sqrt((m + a) / c) by up to about 0.6 %.
+Per barge one ``RigidBodySpringDamper`` between a ground frame at the nominal waterplane centre O and
+the hull's O: the restoring matrix (:func:`restoring_of`: from the hull's shape and the stated KG with
+``hydrostatics = "geometry"``, the default, or from the stated GM), with roll and pitch raised by
+m g (KG - KO) because the weight acts at each body's centre of mass and the buoyancy at O, and an
+offset that makes it carry the buoyancy rho g V at the centre of buoyancy. The ground frame turns
+with the hull's yaw (after each accepted step once the yaw has moved more than
+:data:`YAW_TOLERANCE`; exactly in the statics): the restoring acts about the hull's own roll and
+pitch axes at any heading.
+
+For a "simple" barge the connector's 6x6 damping matrix is the linear hydrodynamic damping (damping
+ratios of the scenario, turned into coefficients with the restoring of this load and the nominal
+stiffness of the others, e.g. the mooring's surge, sway and yaw), and the translational added mass
+(heading frame) is a constant ``GenericODE2`` mass matrix on the barge node; the rotational added
+mass is in the body's inertia tensor (:mod:`cranes.assembly`). Both act at the barge body's centre
+of mass (a few cm from the waterplane centre, because the crane members are separate bodies) and
+couple heave and pitch slightly: the free-decay periods differ from 2 pi sqrt((m + a) / c) by up to
+about 0.6 %. A "bem" barge gets its added mass and damping from :mod:`cranes.radiation_load` and
+:mod:`cranes.viscous_load`.
 
 For the statics a small surge/sway/yaw regularisation (:data:`STATIC_REGULARISATION`) is added, its
 zero moved to the current pose at every outer iteration, so that it carries no force at the end.
