@@ -48,7 +48,7 @@ SYMBOLIC_SCHEDULES = True
 (cranes._symbolic); False: Python user functions (the same values)."""
 
 NODE_TYPE = exu.NodeType.RotationEulerParameters
-"""Rigid-body nodes with Euler parameters. DESIGN.md suggests Lie-group rotation-vector nodes, but
+"""Rigid-body nodes with Euler parameters. Lie-group rotation-vector nodes would be the natural choice, but
 Exudyn 1.13.6's static solver does not converge with them once a body (the tower) rotates by a finite
 angle from a rotated reference (it adds rotation-vector increments; checked on a hinged tower: Euler
 parameters converge in 4 Newton iterations, rotation vectors diverge)."""

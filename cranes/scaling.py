@@ -2,7 +2,7 @@
 
 A scale ``s`` multiplies lengths by s (s = 1/40: full scale -> the paper's 1:40 model; s = 40 back).
 Froude similarity (equal g, equal Froude number) with a density ratio r = rho_new / rho_old gives
-(DESIGN.md section 7): time, period sqrt(s); velocity sqrt(s); acceleration 1; angle 1; mass, force
+the factors: time, period sqrt(s); velocity sqrt(s); acceleration 1; angle 1; mass, force
 r s^3; moment, energy r s^4; stiffness N/m r s^2; rotational stiffness r s^4; inertia kg m^2 r s^5;
 linear damping N s/m r s^2.5; spectral density of elevation m^2 s/rad s^2.5 (frequencies 1/sqrt(s)).
 
