@@ -2,7 +2,7 @@
 of the coordinates, every connector's linearisation, every spring line's force, each in one call.
 
 Plain arithmetic in the same order as the Python code it replaces (:meth:`cranes.assembly.Assembly.pose`,
-``cranes.mooring_coupling._solve3``, :meth:`mooring.SpringLine.solve`); no Exudyn, no physics beyond that.
+the connector offsets' 3x3 solves, :meth:`mooring.SpringLine.solve`); no Exudyn, no physics beyond that.
 """
 from __future__ import annotations
 
@@ -38,7 +38,7 @@ def fairleads(q, q_start, q_ref, local, out):
 
 @njit(cache=True)
 def _solve3(S, f, x):
-    """x with S x = f (Cramer's rule, as cranes.mooring_coupling._solve3); False if singular or huge."""
+    """x with S x = f for a 3x3 S (Cramer's rule); False if S is (nearly) singular or x is huge (>= 1e3)."""
     a, b, c = S[0, 0], S[0, 1], S[0, 2]
     d, e, g = S[1, 0], S[1, 1], S[1, 2]
     h, i, j = S[2, 0], S[2, 1], S[2, 2]

@@ -26,7 +26,7 @@ from . import statics, timeloop
 from .assembly import Assembly, vessel_mass_properties as _vessel_mass_properties  # noqa: F401 (cranes.replay)
 from .hydrostatic_load import BargeHydrostatics, HydrostaticLoad
 from .dynamic_lines import DynamicLines
-from .mooring_coupling import MooringCoupling, _solve3  # noqa: F401 (tests)
+from .mooring_coupling import MooringCoupling
 from .current_load import CurrentLoad, lines_in_current
 from .drift_load import DriftLoad
 from .wave_load import WaveExcitationLoad

@@ -45,23 +45,6 @@ coupling): every recorded tension within 2.6e-5 of its range (2.3e-5 N), wire te
 motions within 8.2e-7 m, at a tenth of the line solves (bench/results_cranes.md, issue 13)."""
 
 
-def _solve3(S, f):
-    """x with S x = f for a 3x3 S (Cramer's rule); None if S is (nearly) singular or x is huge."""
-    (a, b, c), (d, e, g), (h, i, j) = S.tolist()
-    f0, f1, f2 = f.tolist()
-    c0, c1, c2 = e * j - g * i, g * h - d * j, d * i - e * h
-    det = a * c0 + b * c1 + c * c2
-    scale = max(abs(a), abs(b), abs(c), abs(d), abs(e), abs(g), abs(h), abs(i), abs(j))
-    if scale == 0.0 or abs(det) < 1e-12 * scale ** 3:
-        return None
-    x0 = (f0 * c0 + f1 * (c * i - b * j) + f2 * (b * g - c * e)) / det
-    x1 = (f0 * c1 + f1 * (a * j - c * h) + f2 * (c * d - a * g)) / det
-    x2 = (f0 * c2 + f1 * (b * h - a * i) + f2 * (a * e - b * d)) / det
-    if max(abs(x0), abs(x1), abs(x2)) >= 1e3:
-        return None
-    return np.array((x0, x1, x2))
-
-
 class MooringCoupling(Load):
     """Every mooring line of the scenario (module docstring).
 

@@ -89,7 +89,12 @@ def test_bad_input_names_parameter():
 
 def test_coupling_offset_solve_matches_numpy():
     # the per-step 3x3 solve that turns (F0, K) into the connector offset
-    from cranes.model import _solve3
+    from cranes._coupling_jit import _solve3 as solve_into
+
+    def _solve3(S, f):
+        x = np.empty(3)
+        return x if solve_into(np.asarray(S, dtype=float), np.asarray(f, dtype=float), x) else None
+
     rng = np.random.default_rng(7)
     for _ in range(50):
         S = rng.normal(size=(3, 3)) + 3 * np.eye(3)
