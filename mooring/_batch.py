@@ -23,6 +23,7 @@ import numpy as np
 from numba import njit
 
 from . import _kernel
+from .catenary import grounded_span_jacobian
 from .fem import MAX_ITERATIONS, CatenaryLine
 from .types import STRAIN_WARNING, LineSolution
 
@@ -52,33 +53,13 @@ def batchable(line) -> bool:
 
 
 @njit(cache=True)
-def _grounded_span_jacobian(h, v, L, ea_inv, w, cb):
-    """mooring.catenary.grounded_span_jacobian, compiled (same operations, same order)."""
-    x = v / h
-    r = math.sqrt(1.0 + x * x)
-    dxf_dh = (math.asinh(x) - x / r) / w + L * ea_inv
-    dxf_dv = -(1.0 - 1.0 / r) / w
-    dzf_dh = (1.0 - r) / (r * w)
-    dzf_dv = x / (r * w) + v / w * ea_inv
-    if cb > 0.0 and ea_inv > 0.0:
-        lb = L - v / w
-        s_star = lb - h / (cb * w)
-        if s_star > 0.0:
-            dxf_dh -= ea_inv * s_star
-            dxf_dv += ea_inv * h / w
-        else:
-            dxf_dv += cb * ea_inv * lb
-    return dxf_dh, dxf_dv, dzf_dh, dzf_dv
-
-
-@njit(cache=True)
 def _touchdown(force, ex, xf, length, ea_inv, w, friction, k):
     """mooring.fem.touchdown_stiffness, compiled; overwrites ``k`` (3x3) unless the closed form does not apply."""
     h = math.hypot(force[0], force[1])
     v = -force[2]
     if not (h > 1e-12 * w * length and 0.0 < v < w * length):
         return
-    a, b, c, d = _grounded_span_jacobian(h, v, length, ea_inv, w, friction)
+    (a, b), (c, d) = grounded_span_jacobian(h, v, length, ea_inv, w, friction)
     det = a * d - b * c
     if not (det > 0.0 and math.isfinite(det)):
         return

@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from .types import ConvergenceError, MooringInputError, check_finite, check_flag
 
@@ -58,11 +59,13 @@ def _spans(h: float, v: float, L: float, ea_inv: float, w: float, cb: float, gro
     return xf, zf
 
 
+@njit(cache=True)
 def grounded_span_jacobian(h: float, v: float, L: float, ea_inv: float, w: float, cb: float):
     """d(xf, zf) / d(H, V) of a line resting on the seabed from its anchor (0 < V < w L, H > 0).
 
     The analytic derivatives of the grounded branch of :func:`_spans` (Irvine 1981; the friction
     term as in Jonkman 2007, Eq. 4-4), as ((dxf/dH, dxf/dV), (dzf/dH, dzf/dV)); plain floats.
+    Compiled (numba), so that the batched line solve (:mod:`mooring._batch`) calls the same code.
     """
     x = v / h
     r = math.sqrt(1.0 + x * x)
