@@ -32,7 +32,7 @@ import exudyn.itemInterface as eii
 from . import waves as wv
 from .errors import CraneInputError
 from .loads import Load
-from .rao import SHIPPED_BEM, database_length
+from .rao import SHIPPED_BEM, bilinear, database_length
 from .waves import Phasor
 
 __all__ = ["DriftLoad", "kochin_path", "drift_coefficients", "drift_at", "newman_force", "DRIFT_MODES"]
@@ -94,14 +94,7 @@ def drift_at(omegas, headings, table, omega, heading) -> np.ndarray:
         d = np.concatenate([d, d[:, -2:0:-1] * _MIRROR], axis=1)
     b = np.concatenate([b, [b[0] + 2 * math.pi]])
     d = np.concatenate([d, d[:, :1]], axis=1)
-    om = np.atleast_1d(np.asarray(omega, dtype=float))
-    hd = np.mod(np.broadcast_to(np.asarray(heading, dtype=float), om.shape), 2 * math.pi)
-    jw = np.clip(np.searchsorted(w, om) - 1, 0, w.size - 2)
-    fw = np.clip((om - w[jw]) / (w[jw + 1] - w[jw]), 0.0, 1.0)
-    jb = np.clip(np.searchsorted(b, hd, side="right") - 1, 0, b.size - 2)
-    fb = (hd - b[jb]) / (b[jb + 1] - b[jb])
-    out = ((1 - fw)[:, None] * ((1 - fb)[:, None] * d[jw, jb] + fb[:, None] * d[jw, jb + 1])
-           + fw[:, None] * ((1 - fb)[:, None] * d[jw + 1, jb] + fb[:, None] * d[jw + 1, jb + 1]))
+    out, om = bilinear(w, b, d, omega, heading)
     out[(om < w[0] * (1 - 1e-12)) | (om > w[-1] * (1 + 1e-12))] = 0.0
     return out
 

@@ -130,16 +130,24 @@ def excitation_at(coefs, omega, heading, *, body=None, mirror=True) -> np.ndarra
     idx, multi = _body_dofs(coefs, body) if body is not None else (np.arange(6), False)
     b, x = _heading_table(coefs, idx, mirror and not multi)
     w = np.asarray(coefs.omega, dtype=float)
+    out, om = bilinear(w, b, x, omega, heading)
+    out[om > w[-1] * (1 + 1e-12)] = 0.0
+    return out
+
+
+def bilinear(w, b, table, omega, heading) -> tuple:
+    """(values (n, m), omega as an array): ``table`` (len(w), len(b), m) linear in the frequencies ``w``
+    (clamped at the ends) and the headings ``b`` (sorted, rad; headings taken modulo 2 pi), at the pairs
+    ``omega``, ``heading`` (n,)."""
     om = np.atleast_1d(np.asarray(omega, dtype=float))
     hd = np.mod(np.broadcast_to(np.asarray(heading, dtype=float), om.shape), 2 * math.pi)
     jw = np.clip(np.searchsorted(w, om) - 1, 0, w.size - 2)
     fw = np.clip((om - w[jw]) / (w[jw + 1] - w[jw]), 0.0, 1.0)
     jb = np.clip(np.searchsorted(b, hd, side="right") - 1, 0, b.size - 2)
     fb = (hd - b[jb]) / (b[jb + 1] - b[jb])
-    out = ((1 - fw)[:, None] * ((1 - fb)[:, None] * x[jw, jb] + fb[:, None] * x[jw, jb + 1])
-           + fw[:, None] * ((1 - fb)[:, None] * x[jw + 1, jb] + fb[:, None] * x[jw + 1, jb + 1]))
-    out[om > w[-1] * (1 + 1e-12)] = 0.0
-    return out
+    out = ((1 - fw)[:, None] * ((1 - fb)[:, None] * table[jw, jb] + fb[:, None] * table[jw, jb + 1])
+           + fw[:, None] * ((1 - fb)[:, None] * table[jw + 1, jb] + fb[:, None] * table[jw + 1, jb + 1]))
+    return out, om
 
 
 def excitation_amplitudes(coefs, comp: wv.WaveComponents, *, position, heading, body=None) -> np.ndarray:
