@@ -247,6 +247,20 @@ class Assembly:
             return cache[1]
         return offset
 
+    def add_line_connector(self, body: int, local, p_nominal) -> tuple:
+        """A linearised line's Exudyn items on body number ``body`` at ``local`` (from its centre of mass,
+        body axes): a ``RigidBodySpringDamper`` from a ground frame at ``p_nominal`` (whose stiffness and
+        offset carry the line's tangent and force) and a force vector at the same point (a residual
+        force); returns (connector, load)."""
+        mbs, obj = self.mbs, self.bodies[body].obj
+        local = [float(x) for x in local]
+        m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=self.ground, localPosition=[float(x) for x in p_nominal]))
+        m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=obj, localPosition=local))
+        conn = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(markerNumbers=[m0, m1], stiffness=np.zeros((6, 6)),
+                                                                      damping=np.zeros((6, 6))))
+        mp = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=obj, localPosition=local))
+        return conn, mbs.AddLoad(eii.LoadForceVector(markerNumber=mp, loadVector=[0.0, 0.0, 0.0]))
+
     def assemble(self):
         """``mbs.Assemble()`` once every load has added its items; index the bodies' coordinates."""
         mbs = self.mbs

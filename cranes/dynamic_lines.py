@@ -51,7 +51,6 @@ import time as _time
 import weakref
 
 import numpy as np
-import exudyn.itemInterface as eii
 
 import mooring
 from mooring.moordyn_writer import CHAIN, DeckLine, write_deck
@@ -134,7 +133,6 @@ class DynamicLines(Load):
 
     # ------------------------------------------------------------------ build
     def add(self, asm):
-        mbs = asm.mbs
         self._order = tuple(ln.name for ln in asm.scenario.lines)
         for ln in asm.scenario.lines:
             if ln.model != "dynamic":
@@ -146,16 +144,9 @@ class DynamicLines(Load):
                     raise CraneInputError(f"dynamic line {ln.name!r}: its {what} is not passed to MoorDyn (its lines "
                                           f"run in still water); make the line quasi-static or drop the {what}")
             info = asm.barges[asm.barge_index(ln.barge)]
-            body = asm.bodies[info.body]
             local = np.array(ln.fairlead) - info.com
             p_nominal = info.origin + info.Rh @ np.array(ln.fairlead)
-            m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.ground, localPosition=p_nominal.tolist()))
-            m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=body.obj, localPosition=local.tolist()))
-            conn = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(markerNumbers=[m0, m1],
-                                                                          stiffness=np.zeros((6, 6)),
-                                                                          damping=np.zeros((6, 6))))
-            mp = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=body.obj, localPosition=local.tolist()))
-            load = mbs.AddLoad(eii.LoadForceVector(markerNumber=mp, loadVector=[0.0, 0.0, 0.0]))
+            conn, load = asm.add_line_connector(info.body, local, p_nominal)
             self.lines.append(dict(spec=ln, body=info.body, local=local, p_nominal=p_nominal,
                                    anchor=np.array(ln.anchor), solution=None, force=None, x0=None, obj=conn,
                                    load=load, residual_load=False, stiffness=np.zeros((6, 6)), offset=np.zeros(6)))

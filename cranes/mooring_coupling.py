@@ -91,13 +91,7 @@ class MooringCoupling(Load):
                     markerNumbers=[ma, mf], referenceLength=ln.line.unstretched_length,
                     stiffness=ln.line.stiffness, damping=0.0)), active=True)
             else:
-                m0 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.ground, localPosition=p_nominal.tolist()))
-                m1 = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=body.obj, localPosition=local.tolist()))
-                conn = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(markerNumbers=[m0, m1],
-                                                                              stiffness=np.zeros((6, 6)),
-                                                                              damping=np.zeros((6, 6))))
-                mp = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=body.obj, localPosition=local.tolist()))
-                load = mbs.AddLoad(eii.LoadForceVector(markerNumber=mp, loadVector=[0.0, 0.0, 0.0]))
+                conn, load = asm.add_line_connector(info.body, local, p_nominal)
                 entry.update(obj=conn, load=load, residual_load=False, stiffness=np.zeros((6, 6)), offset=np.zeros(6))
             self.lines.append(entry)
         self._springs = any(ln["native"] for ln in self.lines)
