@@ -47,13 +47,17 @@ def _str(s: str) -> str:
     return '"' + "".join(out) + '"'
 
 
-def _value(v) -> str:
+def toml_value(v, *, allow_nan: bool = False) -> str:
+    """TOML text of a value (bool, int, float, str, list, dict) that ``tomllib`` reads back equal (floats
+    exactly: ``repr``). NaN is refused unless ``allow_nan`` (a scenario never holds one)."""
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, int):
         return str(v)
     if isinstance(v, float):
         if math.isnan(v):
+            if allow_nan:
+                return "nan"
             raise CraneInputError("cannot write NaN to a scenario file")
         if math.isinf(v):
             return "inf" if v > 0 else "-inf"
@@ -61,14 +65,23 @@ def _value(v) -> str:
     if isinstance(v, str):
         return _str(v)
     if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_value(x) for x in v) + "]"
+        return "[" + ", ".join(toml_value(x, allow_nan=allow_nan) for x in v) + "]"
     if isinstance(v, dict):
-        return "{ " + ", ".join(f"{_key(k)} = {_value(x)}" for k, x in v.items()) + " }"
+        if not v:
+            return "{}"
+        return "{ " + ", ".join(f"{toml_key(k)} = {toml_value(x, allow_nan=allow_nan)}" for k, x in v.items()) + " }"
     raise CraneInputError(f"cannot write a {type(v).__name__} to a scenario file: {v!r}")
 
 
-def _key(k: str) -> str:
+_value = toml_value
+
+
+def toml_key(k: str) -> str:
+    """A TOML key: bare where it may be, else a quoted string."""
     return k if _BARE_KEY.match(k) else _str(k)
+
+
+_key = toml_key
 
 
 def _shape_value(shape):

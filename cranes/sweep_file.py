@@ -31,6 +31,7 @@ except ImportError:          # Python 3.10: the tomli backport (same API)
     import tomli as tomllib
 
 from .errors import CraneInputError
+from .scenario_writer import toml_key, toml_value
 
 __all__ = ["SweepFileError", "Parameter", "Limit", "OutputSpec", "SweepSpec", "Case", "load_sweep_file",
            "expand_cases", "apply_overrides", "remove_keys", "to_toml", "parse_key_path", "STATS", "DOFS"]
@@ -250,31 +251,11 @@ def remove_keys(doc: dict, paths) -> dict:
 
 # ----------------------------------------------------------------------------- TOML writing
 
-_BARE = re.compile(r"^[A-Za-z0-9_-]+$")
-
-
-def _key(k: str) -> str:
-    return k if _BARE.match(k) else json.dumps(k)
+_key = toml_key
 
 
 def _value(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if math.isnan(v):
-            return "nan"
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return repr(v)                                  # shortest text that reads back to the same float
-    if isinstance(v, str):
-        return json.dumps(v, ensure_ascii=False)        # a TOML basic string is a JSON string
-    if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_value(x) for x in v) + "]"
-    if isinstance(v, dict):
-        return "{ " + ", ".join(f"{_key(k)} = {_value(x)}" for k, x in v.items()) + " }" if v else "{}"
-    raise TypeError(f"cannot write {type(v).__name__} {v!r} to TOML")
+    return toml_value(v, allow_nan=True)         # a sweep copies documents as they are (TOML allows nan)
 
 
 def to_toml(doc: dict, header: str = "") -> str:
