@@ -42,7 +42,7 @@ def test_resolving_datum_inverts_the_period_at_the_same_inertia():
     d = study.Decay("crane_2000", "bem_geometry", "roll", period=1.0, damping_ratio=0.05, linearised=1.0,
                     measured=2.0, gm_t=0.4, gm_l=3.0, wall=0.0)
     # T ~ 1/sqrt(GM): the measured period twice as long needs GM / 4 = 0.1 m, KG = KG + 0.4 - 0.1
-    assert "KG 0.499 m" in study.resolving_datum(d, hull, 0.0)
+    assert "KG 0.499 m" in study.resolving_datum(d, hull)
     y = study.Decay("crane_2000", "bem_geometry", "yaw", period=5.0, damping_ratio=0.05, linearised=5.0,
                     measured=10.0, gm_t=0.4, gm_l=3.0, wall=0.0)
-    assert study.resolving_datum(y, hull, 0.0) == "mooring stiffness x 0.25"
+    assert study.resolving_datum(y, hull) == "mooring stiffness x 0.25"

@@ -109,13 +109,13 @@ class Result:
 
 
 def _measured() -> dict:
-    from cranes.data import _read
+    """{(crane, dof): period (s)} of the model tests (free_decay's reader of measured_periods.toml)."""
+    from .free_decay import load_measured
 
-    raw = _read(DATA_DIR / "measured_periods.toml")
-    return {(c, d): float(v["value"]) for c, t in raw.items() for d, v in t.items()}
+    return {(m.crane, m.dof): m.period for m in load_measured()}
 
 
-def _decay(scenario, crane, dof, config, periods):
+def _decay(scenario, crane, dof, config):
     import cranes
 
     k = DOFS.index(dof)
@@ -150,7 +150,7 @@ def run(config: Config = Config()) -> Result:
                 warnings.simplefilter("ignore", cranes.CraneWarning)
                 sc = variant(base, v)
             for dof in config.dofs:
-                pole, lin, h, wall = _decay(sc, crane, dof, config, None)
+                pole, lin, h, wall = _decay(sc, crane, dof, config)
                 out.append(Decay(crane, v, dof, pole.period, pole.damping_ratio, lin, measured.get((crane, dof)),
                                  h.gm_transverse, h.gm_longitudinal, wall))
     return Result(config, tuple(out))
@@ -164,7 +164,7 @@ def _within(d) -> bool:
     return d.measured is not None and abs(d.period / d.measured - 1.0) <= MEASURED_TOLERANCE
 
 
-def resolving_datum(d: Decay, scenario_hull, vessel_mass: float, rho: float = 1000.0, g: float = 9.81) -> str:
+def resolving_datum(d: Decay, scenario_hull) -> str:
     """Which datum would reproduce the measured period (the stiffness the period needs at the same inertia)."""
     if d.measured is None:
         return ""
@@ -192,7 +192,7 @@ def tables(result: Result) -> list:
                 err = "" if d is None or d.measured is None else f"{100 * (d.period / d.measured - 1):+.1f} %"
                 row += [d.period if d else "", err]
             row += [main.linearised, main.damping_ratio,
-                    resolving_datum(main, hull, 0.0) if not _within(main) else "within 10 %"]
+                    resolving_datum(main, hull) if not _within(main) else "within 10 %"]
             rows.append(tuple(row))
     cols = ["crane", "dof", "measured (s)"]
     for v in result.config.variants:
