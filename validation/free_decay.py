@@ -47,6 +47,7 @@ from pathlib import Path
 import numpy as np
 
 from . import decay, rigid_modes
+from .measured_periods import Measured, load_measured, measured_period as _measured_period  # noqa: F401 (API)
 from .common import (Status, StudyConfigError, Table, check_count, check_positive, count, floats, prepare_out_dir,
                      write_json)
 
@@ -73,37 +74,6 @@ is a gap between the model (or its assumed data) and the basin."""
 
 
 # ----------------------------------------------------------------------------------- data
-
-@dataclass(frozen=True)
-class Measured:
-    """A measured natural period (paper Section 5)."""
-
-    crane: str
-    dof: str
-    period: float
-    source: str
-
-
-def load_measured(path=None) -> tuple[Measured, ...]:
-    """The measured periods from ``measured_periods.toml`` (s)."""
-    path = Path(path) if path is not None else DATA_DIR / "measured_periods.toml"
-    with open(path, "rb") as f:
-        data = tomllib.load(f)
-    out = []
-    for crane in ("crane_1200", "crane_2000"):
-        for dof, entry in data[crane].items():
-            if entry.get("unit") != "s":
-                raise StudyConfigError(f"{path}: {crane}.{dof} unit must be 's', got {entry.get('unit')!r}")
-            out.append(Measured(crane, dof, float(entry["value"]), entry["source"]))
-    return tuple(out)
-
-
-def _measured_period(measured, crane, dof) -> float:
-    for m in measured:
-        if m.crane == crane and m.dof == dof:
-            return m.period
-    return math.nan
-
 
 def _mooring_table() -> dict:
     with open(DATA_DIR / "mooring_table3.toml", "rb") as f:

@@ -109,8 +109,8 @@ class Result:
 
 
 def _measured() -> dict:
-    """{(crane, dof): period (s)} of the model tests (free_decay's reader of measured_periods.toml)."""
-    from .free_decay import load_measured
+    """{(crane, dof): period (s)} of the model tests (validation.measured_periods)."""
+    from .measured_periods import load_measured
 
     return {(m.crane, m.dof): m.period for m in load_measured()}
 
