@@ -27,7 +27,7 @@ weighted so that the real part is the error of B relative to max |B| over the ba
 part the error of A relative to max |A - A_inf| over the band (the criterion the order is chosen by).
 Unstable poles are reflected into the left half plane and the numerator refitted (as Perez & Fossen's
 toolbox does). The order is the lowest n = 2, 3, ... whose reconstruction error of both A and B is at
-most ``tol`` (5 %) of that scale over the band and, for a diagonal term, whose fitted B(omega) stays
+most ``tol`` (2 %) of that scale over the band and, for a diagonal term, whose fitted B(omega) stays
 above -0.1 % of its band maximum everywhere (checked on omega_1/30 .. 4 omega_N): passivity of each mode.
 The terms are fitted separately, so the fitted B matrix is not guaranteed positive semi-definite where the
 database's is nearly singular (low frequencies: surge and pitch, sway and roll radiate nearly the same
@@ -43,7 +43,12 @@ coupling K_ij = K_ji (i != j) is used in both rows, driven by qdot_j in row i an
 Band of interest (default ``BAND`` = 0.3 .. 8 rad/s): the moored barges' free-decay periods are 1-16 s
 (omega 0.39-6.3 rad/s); the band runs from the lowest tabulated frequency to 8 rad/s, 25 % above the
 fastest decay, so that the decays and their first harmonic content lie inside it. Above it, the fit
-still follows the data (all tabulated frequencies are fitted) but is not held to the 5 % bound.
+still follows the data (all tabulated frequencies are fitted) but is not held to the 2 % bound.
+
+Why 2 % (it was 5 % until the waves study): the regular-wave RAO of the time domain (which follows
+the fit to 0.2 %) against the RAO from the database's tables differed by up to 2.45 % in head seas at
+1.25-1.35 s with a 5 % fit (surge-pitch radiation); with 2 % the largest difference over 16 checked
+points is 1.92 %. Cost: 55 and 58 states for the paper's hulls instead of 42 and 52.
 
 Time stepping (:func:`discretise`, :func:`advance`): exact discretisation of the linear ODE with the
 velocity linear over the step (first-order hold), by one matrix exponential computed once per dt.
@@ -64,7 +69,7 @@ __all__ = ["BAND", "TOL", "TermFit", "RadiationFit", "FitQuality", "Discretised"
            "fitted", "fit_quality", "discretise", "advance", "memory_force", "passivity_margin"]
 
 BAND = (0.3, 8.0)       # rad/s: see the module docstring
-TOL = 0.05              # reconstruction error bound (fraction of the term's max over the band)
+TOL = 0.02              # reconstruction error bound (fraction of the term's max over the band)
 MAX_ORDER = 12
 PASSIVITY_TOL = 1e-5    # a diagonal term's fitted B may dip below zero by at most this fraction of its band maximum
 # (1e-3 let the 2000-ton fit's B_22 reach -0.20 N s/m below 1.36 rad/s and B_66 -0.064 N m s at 1.8-2.7 rad/s, where the

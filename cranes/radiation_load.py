@@ -14,7 +14,7 @@ x_r(t+h) = phi x_r(t) + g0 u(t) + g1 u(t+h). The memory force at the step's end 
 second a constant damping matrix, both on one ``ObjectGenericODE2`` per barge whose mass matrix
 carries A_inf (mapped onto the barge node by :mod:`cranes.body_map`). Newton thus sees the memory's
 exact tangent; after each accepted step the states are advanced with the step's end velocity.
-Stepping costs one (n_x x n_x) matrix-vector product per barge (42 to 52 states for the paper's
+Stepping costs one (n_x x n_x) matrix-vector product per barge (55 and 58 states for the paper's
 hulls).
 """
 from __future__ import annotations

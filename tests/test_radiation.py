@@ -98,7 +98,8 @@ def database_fit(request):
     return c, rad.fit_radiation(c)
 
 
-def test_database_fit_reconstructs_a_and_b_within_5_percent(database_fit):
+def test_database_fit_reconstructs_a_and_b_within_tol(database_fit):
+    assert rad.TOL == 0.02      # the bound the waves study's RAO check needs (cranes/radiation.py)
     c, fit = database_fit
     names = [(c.dofs[i], c.dofs[j]) for i, j in (t.dofs for t in fit.terms)]
     # the six modes and the two couplings of a port-starboard, fore-aft symmetric barge; roll-yaw is round-off
@@ -113,7 +114,7 @@ def test_database_fit_reconstructs_a_and_b_within_5_percent(database_fit):
         b_db = 0.5 * (c.damping[:, i, j] + c.damping[:, j, i])
         err_a = np.max(np.abs(daf[inb, i, j] - a_db[inb])) / np.max(np.abs(a_db[inb]))
         err_b = np.max(np.abs(bf[inb, i, j] - b_db[inb])) / np.max(np.abs(b_db[inb]))
-        assert err_a <= 0.05 and err_b <= 0.05, (names[k], err_a, err_b)
+        assert err_a <= rad.TOL and err_b <= rad.TOL, (names[k], err_a, err_b)
         assert quality.err_a[k] == pytest.approx(err_a, rel=1e-9) and quality.err_b[k] == pytest.approx(err_b, rel=1e-9)
         assert np.allclose(quality.a_db[k], a_db + 0.5 * (a_inf[i, j] + a_inf[j, i]))
         # the order is the lowest that meets the bound (and, for a diagonal term, keeps B >= -PASSIVITY_TOL of its max)
@@ -124,7 +125,7 @@ def test_database_fit_reconstructs_a_and_b_within_5_percent(database_fit):
                 dips = np.min(rad.term_response(lower, dense).real) < -rad.PASSIVITY_TOL * np.max(np.abs(b_db[inb]))
             else:
                 dips = _block_min_eig(fit, lower, dense) < -5e-3 * _block_scale(c, i, j, inb)
-            assert not (lower.stable and max(lower.err_a, lower.err_b) <= 0.05 and not dips), (names[k], t.order)
+            assert not (lower.stable and max(lower.err_a, lower.err_b) <= rad.TOL and not dips), (names[k], t.order)
 
 
 def _block_min_eig(fit, coupling, w):
@@ -226,12 +227,12 @@ def test_sinusoidal_velocity_on_database_fit(database_fit, omega):
     amplitude = np.max(np.abs(db_force), axis=0)
     # the time stepping reproduces the fit's frequency response to 1 % of each dof's force amplitude
     assert np.all(np.max(np.abs(f - fit_force), axis=0) <= 0.01 * amplitude)
-    # and the database's force to what the fit's error bound implies: each term within 5 % of its band maximum
+    # and the database's force to what the fit's error bound implies: each term within TOL (2 %) of its band maximum
     inb = (c.omega >= rad.BAND[0]) & (c.omega <= rad.BAND[1])
     all_a = 0.5 * (c.added_mass + np.swapaxes(c.added_mass, 1, 2)) - a_inf_sym(c)
     all_b = 0.5 * (c.damping + np.swapaxes(c.damping, 1, 2))
     scale = omega * np.max(np.abs(all_a[inb]), axis=0) + np.max(np.abs(all_b[inb]), axis=0)
-    bound = 0.05 * scale @ amp
+    bound = rad.TOL * scale @ amp
     assert np.all(np.max(np.abs(f - db_force), axis=0) <= bound + 1e-9), (np.max(np.abs(f - db_force), axis=0), bound)
 
 
@@ -292,9 +293,9 @@ def test_fit_quality_takes_the_dataset_too():
 def test_unreachable_bound_warns_with_the_numbers():
     ba, dab = second_order(OMEGAS, *KA)
     bb, dbb = second_order(OMEGAS, *KB)
-    with pytest.warns(CraneWarning, match=r"no order 2\.\.2 meets the 5% bound.*using order 2 \(A error \d+\.\d+%"):
+    with pytest.warns(CraneWarning, match=r"no order 2\.\.2 meets the 2% bound.*using order 2 \(A error \d+\.\d+%"):
         term = rad.fit_term(OMEGAS, ba + bb, dab + dbb, max_order=2)
-    assert term.order == 2 and max(term.err_a, term.err_b) > 0.05
+    assert term.order == 2 and max(term.err_a, term.err_b) > rad.TOL
 
 
 # ---------------------------------------------------------------------------------------------- (iv) bad input

@@ -107,8 +107,8 @@ def test_coefficients_are_those_of_the_shipped_databases(result):
     assert h.water_depth == 3.2
 
 
-def test_radiation_fit_reconstructs_the_database_within_5_percent(result):
-    """Issue 9 section 4: A(omega) and B(omega) from the state-space fit within 5 % over the band (diagonals,
+def test_radiation_fit_reconstructs_the_database_within_2_percent(result):
+    """Issue 9 section 4: A(omega) and B(omega) from the state-space fit within 2 % over the band (diagonals,
     recomputed here from the arrays: max |fit - database| over the band / max |A - A_inf| or |B| there)."""
     checks = {(c.crane, c.name): c for c in result.checks}
     for h in result.hulls:
@@ -120,9 +120,9 @@ def test_radiation_fit_reconstructs_the_database_within_5_percent(result):
             ea = np.max(np.abs(fa - np.array(h.added_mass[i]))[band]) / np.max(np.abs(da[band]))
             b = np.array(h.damping[i])
             eb = np.max(np.abs(np.array(h.fit_damping[i]) - b)[band]) / np.max(np.abs(b[band]))
-            assert ea <= 0.05 and eb <= 0.05, (h.crane, i, ea, eb)
-        c = checks[h.crane, "radiation fit: A, B of every term within 5 % over the band, stable"]
-        assert c.passed and c.value <= 0.05 and all(h.fit_stable) and h.fit_states > 6
+            assert ea <= 0.02 and eb <= 0.02, (h.crane, i, ea, eb)
+        c = checks[h.crane, "radiation fit: A, B of every term within 2 % over the band, stable"]
+        assert c.passed and c.value <= 0.02 and all(h.fit_stable) and h.fit_states > 6
 
 
 def test_status_is_ok_only_when_every_check_passes(result):

@@ -27,7 +27,7 @@ code under test does not produce:
    at the longest waves is ~1e-6 of its peak and its sign is discretisation noise).
 
 7. the state-space radiation memory (:func:`cranes.radiation.fit_radiation`, each fitted term the lowest
-   order meeting the bound) reconstructs A(omega) and B(omega) of every fitted term within 5 % over
+   order meeting the bound) reconstructs A(omega) and B(omega) of every fitted term within 2 % over
    its band (issue 9 section 4; ``radiation.TOL``), with stable poles. The order is chosen by that same
    bound, so this checks that an order up to ``radiation.MAX_ORDER`` met it, and shows the margin.
 
@@ -55,7 +55,7 @@ DISPLACEMENT_TOLERANCE = 0.01
 """Geometry vs Table 2 displacement (issue 9 section 2: within 1 %)."""
 LONG_WAVE_TOLERANCE = 0.01
 """|X_heave| at the longest wave vs rho g A_wp."""
-FIT_TOLERANCE = 0.05
+FIT_TOLERANCE = 0.02    # cranes.radiation.TOL, the bound the fit's order is chosen by
 """State-space fit vs the database over its band (issue 9 section 4: within 5 %)."""
 CRANES = {"crane_1200": "moored_1200", "crane_2000": "moored_2000"}
 """Hull name -> the shipped scenario stating its Table 2 row."""
@@ -256,7 +256,7 @@ def _checks(crane, res, c, geo, stated, rho, g) -> list:
               f"omega {c.omega[0]} rad/s, all {len(c.headings)} headings"),
         Check(crane, "B_ii > 0 (surge..pitch), min B_ii / max B_ii", b_min, 0.0, b_min > 0.0,
               f"{len(c.omega)} frequencies"),
-        Check(crane, "radiation fit: A, B of every term within 5 % over the band, stable", fit_err, FIT_TOLERANCE,
+        Check(crane, "radiation fit: A, B of every term within 2 % over the band, stable", fit_err, FIT_TOLERANCE,
               fit_err <= FIT_TOLERANCE and all(res.fit_stable),
               f"{len(res.fit_names)} terms, orders {list(res.fit_orders)}, {res.fit_states} states; worst {worst_fit}"),
     ]
