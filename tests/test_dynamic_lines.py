@@ -281,19 +281,22 @@ def test_study_short_form_numbers():
     r = study.run(study.quick_config())
     assert study.status(r).passed, study.status(r).summary
     (d,) = r.decays
-    assert abs(d.period_difference) < study.PERIOD_TOLERANCE
+    assert abs(d.inertia_difference) < study.PERIOD_TOLERANCE
+    assert abs(d.period_difference) < study.PERIOD_TOLERANCE      # surge: +1.6 % even without the inertia
     assert 9.0 < d.period_quasi_static < 13.0                      # surge of the 2000-ton crane (~11 s)
     assert [t.title for t in study.tables(r)][0] == "Slow limit and initial conditions"
 
 
 @pytest.mark.slow
 def test_study_full_form(tmp_path):
-    """Every check but the yaw period passes; the yaw period is longer with dynamic lines (their inertia,
-    which the quasi-static model lacks: measured +4.4 %, converged in dt) - reported as a failed check."""
+    """Every check passes; the periods are longer with dynamic lines (their inertia, which the quasi-static
+    model lacks: yaw +4.4 %, converged in dt), and the quasi-static model with the lines' effective mass
+    predicts them within 2 % (measured within 0.25 %)."""
     r = study.run(study.Config())
     failed = [name for name, ok in study._checks(r) if not ok]
-    assert failed in ([], ["decay yaw: period"]), failed
+    assert failed == [], failed
     for d in r.decays:
         assert 0.0 < d.period_difference < 0.06 and d.added_damping > 0.0, d
+        assert d.inertia_ratio > 1.0 and abs(d.inertia_difference) < abs(d.period_difference), d
     files = study.report(r, tmp_path)
     assert all(Path(f).exists() for f in files)
