@@ -5,8 +5,9 @@ with JONSWAP Hs 1.25 m / Tp 7 s at 1:40, 400 components, wave excitation and New
 schedules advanced by ``--advance`` s (while the cranes hoist), ``--t-end`` s of model time at dt 0.01 s,
 records every 0.1 s; ``--runs`` runs of each, alternating calm / waves in ONE process (paired: the machine's
 load drifts), the model built and its equilibrium found before the clock starts. Reports the medians of the
-wall time per step and of the real-time factor, and their ratio. Writes bench/results_waves.md. Run from the
-repository root:
+wall time per step and of the real-time factor, and their ratio; also the same sea with the exact coupling
+(every line solved at every step, relinearisation_tolerance = 0) and how far the default run's records are
+from it. Writes its section of bench/results_cranes.md. Run from the repository root:
 
     python bench/bench_waves.py [--runs 5] [--t-end 30] [--advance 175]
 """
@@ -30,7 +31,7 @@ import cranes  # noqa: E402
 SCEN = ROOT / "validation" / "data" / "scenarios"
 
 
-def one_run(path, advance, t_end, dt, hs_factor=1.0):
+def one_run(path, advance, t_end, dt, hs_factor=1.0, **kw):
     from dataclasses import replace
 
     sc = cranes.load_scenario_file(path)
@@ -43,10 +44,43 @@ def one_run(path, advance, t_end, dt, hs_factor=1.0):
         m = cranes.build(sc)
         m.equilibrium()
         t0 = time.perf_counter()
-        r = m.simulate(t_end, dt, record_interval=0.1)
+        r = m.simulate(t_end, dt, record_interval=0.1, **kw)
         wall = time.perf_counter() - t0
     steps = round(t_end / dt)
-    return wall / steps * 1e6, t_end / wall, r.line_solve_seconds
+    return wall / steps * 1e6, t_end / wall, r.line_solve_seconds, m._mooring.solves / steps, r
+
+
+def deviation(r, ref):
+    """Largest |r - ref| over ref's range: each tension channel its own range; motions (translations and
+    rotations apart) the largest channel range of the kind."""
+    import numpy as np
+
+    out = {}
+    for key in ("fairlead_tension", "wire_tension"):
+        a, b = np.asarray(getattr(ref, key)), np.asarray(getattr(r, key))
+        out[key] = float(np.max(np.abs(b - a).max(axis=1) / np.ptp(a, axis=1)))
+    a, b = np.asarray(ref.motion), np.asarray(r.motion)
+    d = np.abs(b - a)
+    d[..., 3:] = np.abs((b[..., 3:] - a[..., 3:] + np.pi) % (2 * np.pi) - np.pi)
+    au = a.copy()
+    au[..., 3:] = np.unwrap(a[..., 3:], axis=1)
+    out["motion"] = max(float(np.max(d[..., s])) / float(np.max(np.ptp(au[..., s], axis=1)))
+                        for s in (slice(0, 3), slice(3, 6)))
+    return out
+
+
+def replace_section(path, header, text):
+    """Put ``text`` (a section starting with ``header``) in the markdown file, replacing the section with
+    the same header line up to the next '## '."""
+    path = Path(path)
+    old = path.read_text() if path.exists() else ""
+    start = old.find(header)
+    if start < 0:
+        new = old.rstrip("\n") + "\n\n" + text
+    else:
+        end = old.find("\n## ", start + len(header))
+        new = old[:start] + text + ("" if end < 0 else old[end:])
+    path.write_text(new.rstrip("\n") + "\n")
 
 
 def sea_load_cost(path, advance, steps=3000):
@@ -78,15 +112,20 @@ def main(argv=None):
     ap.add_argument("--t-end", type=float, default=30.0)
     ap.add_argument("--advance", type=float, default=175.0)
     ap.add_argument("--dt", type=float, default=0.01)
-    ap.add_argument("--out", default=str(ROOT / "bench" / "results_waves.md"))
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results_cranes.md"))
     a = ap.parse_args(argv)
     load0 = os.getloadavg()[0]
-    res = {"calm": [], "waves": [], "waves_hs_1_100": []}
+    res = {"calm": [], "waves": [], "waves_hs_1_100": [], "waves_exact_coupling": []}
     one_run(SCEN / "uprighting_waves.toml", a.advance, 1.0, a.dt)        # warm-up (numba, caches)
     for _ in range(a.runs):
         res["calm"].append(one_run(SCEN / "uprighting.toml", a.advance, a.t_end, a.dt))
         res["waves"].append(one_run(SCEN / "uprighting_waves.toml", a.advance, a.t_end, a.dt))
         res["waves_hs_1_100"].append(one_run(SCEN / "uprighting_waves.toml", a.advance, a.t_end, a.dt, 0.01))
+        res["waves_exact_coupling"].append(one_run(SCEN / "uprighting_waves.toml", a.advance, a.t_end, a.dt,
+                                                   relinearisation_tolerance=0.0))
+    dev = deviation(res["waves"][0][4], res["waves_exact_coupling"][0][4])
+    dev_calm = deviation(res["calm"][0][4], one_run(SCEN / "uprighting.toml", a.advance, a.t_end, a.dt,
+                                                    relinearisation_tolerance=0.0)[4])
     costs = [sea_load_cost(SCEN / "uprighting_waves.toml", a.advance)[0] for _ in range(3)]
     load1 = os.getloadavg()[0]
     med = {k: statistics.median(x[0] for x in v) for k, v in res.items()}
@@ -100,13 +139,15 @@ def main(argv=None):
         "each, alternating in one process (models built and in equilibrium before the clock starts).", "",
         "Waves: uprighting_waves.toml (JONSWAP Hs 1.25 m, Tp 7 s full scale at 1:40; 400 components; first-order "
         "excitation and Newman slow drift on both barges).", "",
-        "| run | wall per step (us), median | runs (us) | real-time factor, median | line solves per step (us), median |",
-        "|---|---|---|---|---|",
+        "| run | wall per step (us), median | runs (us) | real-time factor, median | line solves per step (us), median "
+        "| lines solved per step |",
+        "|---|---|---|---|---|---|",
     ]
     steps = round(a.t_end / a.dt)
-    for k in ("calm", "waves", "waves_hs_1_100"):
+    for k in res:
         ls = statistics.median(x[2] for x in res[k]) / steps * 1e6
-        lines.append(f"| {k} | {med[k]:.0f} | {', '.join(f'{x[0]:.0f}' for x in res[k])} | {rtf[k]:.2f} | {ls:.0f} |")
+        lines.append(f"| {k} | {med[k]:.0f} | {', '.join(f'{x[0]:.0f}' for x in res[k])} | {rtf[k]:.2f} | {ls:.0f} "
+                     f"| {res[k][0][3]:.2f} |")
     tiny = [w[0] / c[0] for c, w in zip(res["calm"], res["waves_hs_1_100"])]
     lines += ["", f"Waves / calm per step: median of the medians {med['waves'] / med['calm']:.3f}; paired ratios "
               f"{', '.join(f'{p:.3f}' for p in pairs)} (median {statistics.median(pairs):.3f}). Budget: 1.30.", "",
@@ -116,11 +157,16 @@ def main(argv=None):
               f"The same sea with Hs / 100 (the same loads and components, the barges hardly moving): "
               f"{med['waves_hs_1_100']:.0f} us per step, paired ratios to calm {', '.join(f'{p:.3f}' for p in tiny)} "
               f"(median {statistics.median(tiny):.3f}): what the sea's loads add. The rest of the full sea's cost comes "
-              "with the motion: the catenary lines are re-solved once a fairlead has moved beyond the coupling's "
-              "relinearisation distance (every step in waves; the line-solve column) and the implicit step meets "
-              "connectors whose tangents change every step.", ""]
+              "with the motion: a catenary line is re-solved once its fairlead has travelled as far as the coupling's "
+              "error control allows (the line-solve columns) and the implicit step meets connectors whose tangents "
+              "change more often.", "",
+              "Accuracy of the default coupling (the relinearisation's error control, "
+              "cranes.mooring_coupling.RELINEARISATION_TOLERANCE) against the exact one (every line solved at every "
+              "step), the same records; largest difference over the exact run's range: in waves "
+              + ", ".join(f"{k} {v:.1e}" for k, v in dev.items()) + "; in calm water "
+              + ", ".join(f"{k} {v:.1e}" for k, v in dev_calm.items()) + ".", ""]
     text = "\n".join(lines)
-    Path(a.out).write_text(text + "\n")
+    replace_section(a.out, lines[0], text)
     print(text)
 
 

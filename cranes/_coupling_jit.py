@@ -11,7 +11,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["fairleads", "connectors", "springs"]
+__all__ = ["fairleads", "connectors", "springs", "due", "linear_prediction", "adapt_reach"]
 
 
 @njit(cache=True)
@@ -119,20 +119,60 @@ def point_velocities(q, qt, q_start, q_ref, local, pos, vel):
 
 
 @njit(cache=True)
-def due(q, q_start, q_ref, local, x, x_lin, tol, mask):
-    """Fairleads into x (as :func:`fairleads`); mask[j] = the fairlead has moved more than ``tol`` (m)
-    from x_lin[j] (every line where tol <= 0; a NaN x_lin: never solved). Returns the count."""
+def due(q, q_start, q_ref, local, x, x_lin, reach, mask):
+    """Fairleads into x (as :func:`fairleads`); mask[j] = the fairlead has moved more than ``reach[j]`` (m)
+    from x_lin[j] (always where reach[j] <= 0; a NaN x_lin: never solved). Returns the count."""
     fairleads(q, q_start, q_ref, local, x)
     count = 0
     for j in range(x.shape[0]):
-        if tol > 0.0:
+        r = reach[j]
+        if r > 0.0:
             d0, d1, d2 = x[j, 0] - x_lin[j, 0], x[j, 1] - x_lin[j, 1], x[j, 2] - x_lin[j, 2]
-            mask[j] = not (d0 * d0 + d1 * d1 + d2 * d2 <= tol * tol)
+            mask[j] = not (d0 * d0 + d1 * d1 + d2 * d2 <= r * r)
         else:
             mask[j] = True
         if mask[j]:
             count += 1
     return count
+
+
+@njit(cache=True)
+def linear_prediction(F, K, x, x_lin, mask, pred):
+    """pred[j] = F[j] + K[j] (x[j] - x_lin[j]) where mask: the force the line's linearisation gives at x."""
+    for j in range(x.shape[0]):
+        if mask[j]:
+            for a in range(3):
+                s = F[j, a]
+                for b in range(3):
+                    s += K[j, a, b] * (x[j, b] - x_lin[j, b])
+                pred[j, a] = s
+        else:
+            pred[j, 0] = pred[j, 1] = pred[j, 2] = 0.0
+
+
+@njit(cache=True)
+def adapt_reach(F, pred, x, x_lin, mask, rtol, growth, reach):
+    """Error control of the relinearisation (cranes.mooring_coupling): after line j was solved at x[j],
+    the linearisation of its last solve (at x_lin[j]) erred by e = |F - pred| over the travel
+    d = |x - x_lin|; the error is second order, e ~ c d^2, so the travel at which it reaches
+    rtol |F| is d sqrt(rtol |F| / e). reach[j] becomes that, at most ``growth`` times
+    max(d, reach[j]); 0 (solve at the next step) where the line had no linearisation (NaN x_lin) or
+    moved nowhere."""
+    for j in range(x.shape[0]):
+        if not mask[j]:
+            continue
+        d2 = (x[j, 0] - x_lin[j, 0]) ** 2 + (x[j, 1] - x_lin[j, 1]) ** 2 + (x[j, 2] - x_lin[j, 2]) ** 2
+        if not (d2 > 0.0):            # NaN: first solve
+            reach[j] = 0.0
+            continue
+        d = math.sqrt(d2)
+        e = math.sqrt((F[j, 0] - pred[j, 0]) ** 2 + (F[j, 1] - pred[j, 1]) ** 2 + (F[j, 2] - pred[j, 2]) ** 2)
+        f = math.sqrt(F[j, 0] ** 2 + F[j, 1] ** 2 + F[j, 2] ** 2)
+        cap = growth * max(d, reach[j])
+        if e > 0.0:
+            reach[j] = min(cap, d * math.sqrt(rtol * f / e))
+        else:
+            reach[j] = cap
 
 
 @njit(cache=True)

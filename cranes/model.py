@@ -166,7 +166,8 @@ class Model:
 
     def simulate(self, t_end: float, dt: float, *, progress: bool = False, record_interval: float | None = None,
                  spectral_radius: float | None = None, checkpoint=None,
-                 checkpoint_interval: float = 10.0, relinearisation_distance: float | None = None) -> Results:
+                 checkpoint_interval: float = 10.0, relinearisation_distance: float | None = None,
+                 relinearisation_tolerance: float | None = None) -> Results:
         """Integrate from the initial state (the equilibrium, if computed) to ``t_end`` with step ``dt``.
 
         Parameters
@@ -189,11 +190,16 @@ class Model:
             (Ctrl-C, SIGTERM) or a failed step loses nothing recorded.
         checkpoint_interval : float
             Wall seconds between checkpoint writes.
+        relinearisation_tolerance : float, optional
+            Between its solves a catenary line acts as its linearised force F0 + K (x - x0), inside
+            Newton. By default each line is solved again (and its tangent renewed) once the estimated
+            error of that force (second order in the fairlead's travel, its size measured at each
+            solve) reaches this fraction of the line's force. 0: every line at every step (the exact
+            coupling). Every line is solved at every record. Default
+            :data:`cranes.mooring_coupling.RELINEARISATION_TOLERANCE` (3e-5).
         relinearisation_distance : float, optional
-            m: a catenary line is solved again (and its tangent renewed) once its fairlead has moved
-            more than this since its last solve; in between its linearised force F0 + K (x - x0) acts,
-            inside Newton. Every line is solved at every record. 0: every line at every step (the exact
-            coupling). Default :data:`cranes.mooring_coupling.RELINEARISATION_DISTANCE`.
+            m: instead of the error control, a fixed travel of the fairlead after which a line is
+            solved again (0: every step). Not together with ``relinearisation_tolerance``.
 
         Raises
         ------
@@ -205,7 +211,7 @@ class Model:
             writes the checkpoint (a second Ctrl-C does not disturb the write) and raises, naming
             the model time and the checkpoint.
         """
-        with self._mooring.relinearised(relinearisation_distance):
+        with self._mooring.relinearised(relinearisation_distance, relinearisation_tolerance):
             return timeloop.simulate(self._asm, self._loads, t_end, dt, progress=progress,
                                      record_interval=record_interval, spectral_radius=spectral_radius,
                                      checkpoint=checkpoint, checkpoint_interval=checkpoint_interval)

@@ -12,9 +12,9 @@
 Per step (issue 13): every fairlead is computed from one copy of the coordinates, and every catenary
 line is solved in one compiled call (:mod:`mooring._batch`, the kernel's own warm solve; a line it
 cannot take, e.g. one with a current, goes through its public ``solve``); the connectors' linearisations
-are computed in one more (:mod:`cranes._coupling_jit`). During a run a line whose fairlead has moved
-less than ``relinearisation_distance`` since its last solve keeps its linearisation (its tangent still
-acts inside Newton; see :data:`RELINEARISATION_DISTANCE`); every record solves every line.
+are computed in one more (:mod:`cranes._coupling_jit`). During a run a line keeps its linearisation (its tangent
+still acts inside Newton) until its fairlead has travelled as far as its error control allows
+(:data:`RELINEARISATION_TOLERANCE`; or a fixed ``relinearisation_distance``); every record solves every line.
 """
 from __future__ import annotations
 
@@ -30,19 +30,22 @@ import mooring.types
 from mooring import _batch
 
 from . import _coupling_jit as _jit, sanity
-from .errors import check_number
+from .errors import CraneInputError, check_number
 from .loads import Load
 
-__all__ = ["MooringCoupling", "RELINEARISATION_DISTANCE"]
+__all__ = ["MooringCoupling", "RELINEARISATION_TOLERANCE"]
 
-RELINEARISATION_DISTANCE = 1e-4
-"""Default fairlead travel (m) after which a catenary line is solved again during a run (see
-:meth:`cranes.Model.simulate`); 0: every line at every step (the exact coupling). Every record solves
-every line, so with records every step the coupling is exact whatever this is. Between solves a line
-acts as its linearisation F0 + K (x - x0), inside Newton: the force error is second order in the
-travel. Measured on the 600 s two-crane uprighting (dt 0.01 s, records every 0.1 s, against the exact
-coupling): every recorded tension within 2.6e-5 of its range (2.3e-5 N), wire tensions within 4e-6,
-motions within 8.2e-7 m, at a tenth of the line solves (bench/results_cranes.md, issue 13)."""
+RELINEARISATION_TOLERANCE = 3e-5
+"""Default error control of the relinearisation (see :meth:`cranes.Model.simulate`): between its solves a
+catenary line acts as its linearisation F0 + K (x - x0), inside Newton, whose force error is second order
+in the fairlead's travel. At each solve the coupling compares the line's new force with what its last
+linearisation predicted there (error e over the travel d) and lets the line travel
+d sqrt(tol |F| / e) before its next solve (at most twice the last travel or reach: a line whose error
+estimate vanishes is still solved every few steps), so the estimated force error stays below this
+fraction of the line's force. Every record solves every line. 0: every line at every step (the exact
+coupling). Measured against the exact coupling, records every 0.1 s: bench/results_cranes.md."""
+
+RELINEARISATION_GROWTH = 2.0    # the most a line's allowed travel grows from one solve to the next
 
 
 class MooringCoupling(Load):
@@ -54,24 +57,34 @@ class MooringCoupling(Load):
     ``line_seconds``: wall time spent in line solves since the last :meth:`start`, s.
     """
 
-    def __init__(self, relinearisation_distance: float | None = None):
+    def __init__(self, relinearisation_tolerance: float | None = None):
         self.lines: list[dict] = []
         self.line_seconds = 0.0
         self.solves = 0
-        self.relinearisation_distance = (RELINEARISATION_DISTANCE if relinearisation_distance is None else
-                                         check_number("relinearisation_distance", relinearisation_distance,
-                                                      nonnegative=True))
+        self.relinearisation_distance = None
+        self.relinearisation_tolerance = RELINEARISATION_TOLERANCE
+        if relinearisation_tolerance is not None:
+            self.relinearisation_tolerance = check_number("relinearisation_tolerance", relinearisation_tolerance,
+                                                          nonnegative=True)
 
     @contextlib.contextmanager
-    def relinearised(self, distance):
-        """``relinearisation_distance`` set to ``distance`` (m; None: unchanged) while the block runs."""
-        saved = self.relinearisation_distance
+    def relinearised(self, distance=None, tolerance=None):
+        """While the block runs: a fixed ``relinearisation_distance`` (m: a line is solved again once its
+        fairlead has moved more than this; 0: every step) instead of the error control, or the error
+        control's ``relinearisation_tolerance`` (fraction of the line's force). None: unchanged."""
+        if distance is not None and tolerance is not None:
+            raise CraneInputError(f"give relinearisation_distance={distance!r} or relinearisation_tolerance="
+                                  f"{tolerance!r}, not both")
+        saved = self.relinearisation_distance, self.relinearisation_tolerance
         if distance is not None:
             self.relinearisation_distance = check_number("relinearisation_distance", distance, nonnegative=True)
+        if tolerance is not None:
+            self.relinearisation_tolerance = check_number("relinearisation_tolerance", tolerance, nonnegative=True)
+            self.relinearisation_distance = None
         try:
             yield self
         finally:
-            self.relinearisation_distance = saved
+            self.relinearisation_distance, self.relinearisation_tolerance = saved
 
     # ------------------------------------------------------------------ build
     def add(self, asm):
@@ -151,6 +164,8 @@ class MooringCoupling(Load):
         self._p_nominal = np.array([self.lines[k]["p_nominal"] for k in cat], dtype=float).reshape(-1, 3)
         self._xc = np.zeros((n, 3))                              # catenary fairleads now
         self._x_lin = np.full((n, 3), np.nan)                    # ... at each line's last solve
+        self._reach = np.zeros(n)                                # travel allowed before the next solve, m
+        self._pred = np.zeros((n, 3))                            # the last linearisation's force at x
         # the catenary lines' forces and tangents: the batch's own arrays when every line is batched
         self._F = self._batch.fairlead_force if self._all_batched else np.zeros((n, 3))
         self._K = self._batch.stiffness if self._all_batched else np.zeros((n, 3, 3))
@@ -173,14 +188,19 @@ class MooringCoupling(Load):
             ln["solution"] = None
         self._batch.forget()
         self._x_lin[:] = np.nan
+        self._reach[:] = 0.0
         self._sol_cache = {}
         self.line_seconds = 0.0
         self.solves = 0
 
     def _solve_lines(self, asm, mask):
-        """Solve the catenary lines where ``mask`` at the fairleads in self._xc; set their connectors."""
+        """Solve the catenary lines where ``mask`` at the fairleads in self._xc; set their connectors (and,
+        under the error control, each solved line's allowed travel)."""
         t0 = _time.perf_counter()
         x, batch = self._xc, self._batch
+        control = not asm.static and self.relinearisation_distance is None
+        if control:
+            _jit.linear_prediction(self._F, self._K, x, self._x_lin, mask, self._pred)
         if self._all_batched:
             fallbacks = batch.solve(self._anchors, x, mask)
             strained = fallbacks or batch.strained.any()
@@ -208,6 +228,9 @@ class MooringCoupling(Load):
                     self._F[j], self._K[j] = sol.fairlead_force, sol.stiffness
         self.solves += int(np.count_nonzero(mask))
         self.line_seconds += _time.perf_counter() - t0
+        if control:
+            _jit.adapt_reach(self._F, self._pred, x, self._x_lin, mask, self.relinearisation_tolerance,
+                             RELINEARISATION_GROWTH, self._reach)
         self._x_lin[mask] = x[mask]
         _jit.connectors(self._K, self._F, x, self._p_nominal, mask, self._S6, self._off6, self._residual)
         mbs = asm.mbs
@@ -239,12 +262,10 @@ class MooringCoupling(Load):
 
     def update(self, asm, t=0.0):
         """Solve the catenary lines at their current fairleads (all in one compiled call); set each one's
-        linearised force F0 + K (x - x0). During a run, a line whose fairlead has moved at most
-        ``relinearisation_distance`` (m) since its last solve keeps its linearisation (0: every line at
-        every step; a record re-solves every line, see :meth:`refresh`).
-
-        Spring lines are Exudyn connectors: here they are only switched off while slack.
-        """
+        linearised force F0 + K (x - x0). During a run a line keeps its linearisation until its fairlead
+        has travelled its reach: the error control's (:data:`RELINEARISATION_TOLERANCE`) or a fixed
+        ``relinearisation_distance`` (m; 0: every step); a record re-solves every line (:meth:`refresh`).
+        Spring lines are Exudyn connectors: here they are only switched off while slack."""
         q = asm.mbs.systemData.GetODE2Coordinates()
         if self._spr:
             self._spring_forces(q)
@@ -257,9 +278,14 @@ class MooringCoupling(Load):
             return
         if not all(ln["spec"].line is obj for ln, obj in self._cat_lines):
             self.setup(asm, ())            # a line model was replaced (tests do): pack the lines again
-        tol = 0.0 if asm.static else self.relinearisation_distance
+        if asm.static:
+            self._reach[:] = 0.0
+        elif self.relinearisation_distance is not None:
+            self._reach[:] = self.relinearisation_distance
+        elif self.relinearisation_tolerance == 0.0:
+            self._reach[:] = 0.0
         mask = self._mask
-        n_due = _jit.due(q, *self._cat_bodies, self._xc, self._x_lin, tol, mask)
+        n_due = _jit.due(q, *self._cat_bodies, self._xc, self._x_lin, self._reach, mask)
         self._solved = mask.copy() if n_due < mask.shape[0] else self._all_solved()
         if n_due:
             self._solve_lines(asm, mask)

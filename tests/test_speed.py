@@ -2,9 +2,10 @@
 
 - mooring._batch solves many lines in one compiled call: the same solutions as CatenaryLine.solve,
   line by line, over a motion (warm starts), and it hands what it cannot do to the public solver;
-- the coupling with relinearisation_distance = 0 reproduces the exact coupling (every line solved
-  by its public solve at every step, as before issue 13), and a positive distance stays within
-  1e-4 of each recorded channel's range with fewer solves;
+- the coupling with relinearisation_distance = 0 (or relinearisation_tolerance = 0) reproduces the
+  exact coupling (every line solved by its public solve at every step, as before issue 13), and a
+  positive distance or the default error control stays within 1e-4 of each recorded channel's range
+  with fewer solves; the error control's reach is the closed form for a quadratic force;
 - the members' joint offsets as Exudyn symbolic user functions give the Python functions' motions;
 - with the exact coupling the records do not change the dynamics (a record every step or every 0.1 s).
 """
@@ -164,6 +165,58 @@ def test_a_relinearisation_distance_stays_within_1e_4_of_the_ranges(exact):
     assert np.max(np.abs(r.fairlead_tension - exact.fairlead_tension)) < 1e-4 * np.max(exact.fairlead_tension)
     with pytest.raises(cranes.CraneInputError, match="relinearisation_distance"):
         m.simulate(0.1, 0.01, relinearisation_distance=-1.0)
+
+
+def test_tolerance_zero_reproduces_the_exact_coupling(exact):
+    m = _uprighting()
+    r = m.simulate(3.0, 0.01, record_interval=0.1, relinearisation_tolerance=0.0)
+    n_cat = sum(isinstance(ln.line, mooring.CatenaryLine) for ln in m.scenario.lines)
+    assert m._mooring.solves == n_cat * (300 + 1)
+    worst = _worst(exact, r)
+    assert max(worst.values()) < 1e-9, worst
+
+
+def test_the_default_error_control_stays_within_1e_4_of_the_ranges(exact):
+    m = _uprighting()
+    r = m.simulate(3.0, 0.01, record_interval=0.1)
+    n_cat = sum(isinstance(ln.line, mooring.CatenaryLine) for ln in m.scenario.lines)
+    assert m._mooring.relinearisation_distance is None and m._mooring.relinearisation_tolerance == 3e-5
+    assert m._mooring.solves < 0.5 * n_cat * 301
+    worst = _worst(exact, r)
+    assert max(worst.values()) < 1e-4 * 20, worst         # 3 s here (small ranges); 600 s: bench/results_cranes.md
+    assert np.max(np.abs(r.fairlead_tension - exact.fairlead_tension)) < 1e-4 * np.max(exact.fairlead_tension)
+    with pytest.raises(cranes.CraneInputError, match="relinearisation_tolerance"):
+        m.simulate(0.1, 0.01, relinearisation_tolerance=-1.0)
+    with pytest.raises(cranes.CraneInputError, match="not both"):
+        m.simulate(0.1, 0.01, relinearisation_tolerance=1e-4, relinearisation_distance=1e-4)
+
+
+def test_the_error_control_reach_is_the_closed_form_for_a_quadratic_force():
+    from cranes import _coupling_jit as jit
+
+    # F(x) = F0 + K0 x + c (u.x)^2 e along a unit direction u: the linearisation at 0 errs by c d^2 at
+    # travel d, so the travel at which it errs rtol |F| is sqrt(rtol |F| / c) (if the growth cap allows)
+    rng = np.random.default_rng(3)
+    F0, K0 = rng.normal(size=3) * 100.0, rng.normal(size=(3, 3)) * 50.0
+    u, e_dir = np.array([0.6, 0.0, 0.8]), np.array([0.0, 1.0, 0.0])
+    rtol = 1e-4
+    governs = []
+    for d, reach0, growth, c in ((2e-3, 1e-3, 2.0, 4e4), (2e-3, 1e-3, 1.2, 40.0), (1e-6, 0.0, 2.0, 4e4)):
+        x = (d * u)[None, :]
+        F = (F0 + K0 @ x[0] + c * d ** 2 * e_dir)[None, :]
+        pred, reach = np.zeros((1, 3)), np.array([reach0])
+        jit.linear_prediction(F0[None, :], K0[None], x, np.zeros((1, 3)), np.array([True]), pred)
+        np.testing.assert_allclose(pred[0], F0 + K0 @ x[0], rtol=1e-14)
+        jit.adapt_reach(F, pred, x, np.zeros((1, 3)), np.array([True]), rtol, growth, reach)
+        closed, cap = np.sqrt(rtol * np.linalg.norm(F[0]) / c), growth * max(d, reach0)
+        governs.append(closed < cap)
+        assert reach[0] == pytest.approx(min(closed, cap), rel=1e-6), (d, reach0, growth)
+    assert governs == [True, False, False]          # the closed form and the growth cap both exercised
+    # never solved before (NaN): solve again at the next step; masked out: unchanged
+    reach = np.array([5e-3, 7e-3])
+    jit.adapt_reach(np.ones((2, 3)), np.zeros((2, 3)), np.zeros((2, 3)), np.array([[np.nan] * 3, [0.0] * 3]),
+                    np.array([True, False]), rtol, 2.0, reach)
+    assert reach.tolist() == [0.0, 7e-3]
 
 
 def test_records_do_not_change_the_exact_dynamics():

@@ -49,3 +49,14 @@ def test_hydro_kochin_writes_the_drift_database_beside_the_database(tmp_path):
     sc = cranes.load_scenario_file(cranes.example_path("moored_1200"))
     b = replace(sc.barges[0], name="other", hydrodynamics=cranes.Hydrodynamics(database=str(out)))
     assert kochin_path(b) == tmp_path / "crane_1200_kochin.nc"
+
+
+def test_the_sea_example_is_the_calm_uprighting_plus_its_sea():
+    """uprighting_waves.toml is written by hand: everything but its name and sea must stay uprighting.toml
+    (it had kept the box hull of an older uprighting.toml; the waves bench compares the two)."""
+    from dataclasses import replace
+
+    sea = load_scenario_file(EXAMPLE)
+    calm = load_scenario_file("validation/data/scenarios/uprighting.toml")
+    assert sea.waves is not None and calm.waves is None
+    assert replace(sea, waves=None, name=calm.name, description=calm.description) == calm
