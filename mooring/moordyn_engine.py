@@ -202,6 +202,20 @@ class MoorDynEngine:
         return (float(np.linalg.norm(self._md.GetLineNodeTen(ln, 0))),
                 float(np.linalg.norm(self._md.GetLineNodeTen(ln, n))))
 
+    def point_positions(self) -> np.ndarray:
+        """Every point's position (n_points, 3), m, in file order: the file's before :meth:`initialise`."""
+        return np.array([self._md.GetPointPos(p) for p in self._points], dtype=float).reshape(-1, 3)
+
+    def point_kinds(self) -> tuple:
+        """Every point's kind in file order: "fixed", "free", "coupled" (MoorDyn's point types)."""
+        md = self._md
+        names = {md.POINT_TYPE_FIXED: "fixed", md.POINT_TYPE_FREE: "free", md.POINT_TYPE_COUPLED: "coupled"}
+        return tuple(names.get(md.GetPointType(p), "other") for p in self._points)
+
+    def coupled_positions(self) -> np.ndarray:
+        """The coupled points' positions (n_coupled, 3), m, in coupling order (the file's before :meth:`initialise`)."""
+        return np.array([self._md.GetPointPos(p) for p in self._coupled], dtype=float).reshape(-1, 3)
+
     def point_force(self, point_id: int) -> np.ndarray:
         """Net force of the lines on point ``point_id`` (1-based, as in the file), N."""
         return np.array(self._md.GetPointForce(self._points[point_id - 1]), dtype=float)
