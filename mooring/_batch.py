@@ -82,83 +82,104 @@ _FF, _FA, _K, _G, _IT, _STRAIN, _STATUS, _NOUT = 0, 3, 6, 15, 16, 17, 18, 19
 
 
 @njit(cache=True)
+def _solve_line(a, b, st, s0, kc, prm, state_out, nodes_out, tens_out, res):
+    """Warm solve of one line (``prm``: its row of LineBatch.params, ``st``: its warm state) into
+    ``state_out`` (the new warm state; may be ``st`` itself), ``nodes_out`` (N+1, 3), ``tens_out`` (N,)
+    and ``res`` (_NOUT,: forces, stiffness, grounded length, iterations, strain flag). Returns False
+    where the line is left to the public solver (nothing written then)."""
+    n_el = s0.shape[0]
+    if st.shape[0] != _kernel.state_size(4 * n_el - 3) or st[0] < 0.0:
+        return False                                   # no warm state yet (or not this line's)
+    if not (math.isfinite(b[0]) and math.isfinite(b[1]) and math.isfinite(b[2])
+            and math.isfinite(a[0]) and math.isfinite(a[1]) and math.isfinite(a[2])):
+        return False                                   # a bad end: the public solver names it
+    w, ea_inv, zc, onset, mu, ks, L, tol, floor, rest = (prm[0], prm[1], prm[2], prm[3], prm[4], prm[5], prm[6],
+                                                         prm[7], prm[8], prm[9])
+    has_seabed, friction_flag, closed_form = prm[10] != 0.0, prm[11] != 0.0, prm[12] != 0.0
+    dx, dy, dz = b[0] - a[0], b[1] - a[1], b[2] - a[2]
+    chord = math.sqrt(dx * dx + dy * dy + dz * dz)
+    if chord == 0.0 or (ea_inv == 0.0 and chord >= L):
+        return False
+    if has_seabed and (a[2] < floor or b[2] < floor):
+        return False
+    flip = has_seabed and friction_flag and b[2] < a[2]
+    if (st[0] != 0.0) != flip:
+        return False
+    lo = b if flip else a
+    hi = a if flip else b
+    u = _kernel.predict(st, lo, hi, flip)
+    rel_hi = hi - lo
+    xf = math.hypot(rel_hi[0], rel_hi[1])
+    ex = np.zeros(3)
+    if xf > 0.0:
+        ex[0] = rel_hi[0] / xf
+        ex[1] = rel_hi[1] / xf
+    else:
+        ex[0] = 1.0
+    mu_j = mu if xf != 0.0 else 0.0
+    lower_grounded = has_seabed and lo[2] <= rest
+    upper_grounded = has_seabed and hi[2] <= rest
+    result = _kernel.solve(u, np.zeros(3), rel_hi, s0, w, ea_inv, zc - lo[2], kc, onset, mu_j, ex, max(xf, 1e-300),
+                           ks, w * L, L, tol, MAX_ITERATIONS, np.inf, flip, lower_grounded, upper_grounded, lo, hi, st)
+    st_status, it, nodes_j, f_hi, f_lo, k, state, g = (result[0], result[1], result[3], result[4], result[5],
+                                                       result[6], result[7], result[8])
+    if st_status != _kernel.CONVERGED:
+        return False
+    if g > 0.0 and lower_grounded and not upper_grounded and not flip and xf > 0.0 and closed_form:
+        _touchdown(f_hi, ex, xf, L, ea_inv, w, mu_j, k)
+    state_out[:] = state
+    tmax = -np.inf
+    for e in range(n_el):
+        lam = u[4 * e]
+        tmax = max(tmax, lam)
+        tens_out[n_el - 1 - e if flip else e] = lam
+    for i in range(n_el + 1):
+        src = n_el - i if flip else i
+        for m in range(3):
+            nodes_out[i, m] = nodes_j[src, m]
+    for m in range(3):
+        res[_FF + m] = f_lo[m] if flip else f_hi[m]
+        res[_FA + m] = f_hi[m] if flip else f_lo[m]
+        for m2 in range(3):
+            res[_K + 3 * m + m2] = k[m, m2]
+    res[_G] = g
+    res[_IT] = it
+    res[_STRAIN] = 1.0 if tmax * ea_inv > STRAIN_WARNING else 0.0
+    res[_STATUS] = OK
+    return True
+
+
+@njit(cache=True)
 def _solve_all(anchors, fairleads, active, states, offs, geom, params, out, nodes, tens):
     """Warm solve of every line j with ``active[j]`` (see LineBatch for the packed arrays); returns the
     number of active lines left to the public solver (FALLBACK)."""
     n_lines = anchors.shape[0]
     n_total = offs[0, n_lines]
-    origin = np.zeros(3)
     fallbacks = 0
     for j in range(n_lines):
         if not active[j]:
             continue
-        a = anchors[j]
-        b = fairleads[j]
+        e0, e1 = offs[0, j], offs[0, j + 1]
+        st = states[offs[1, j]:offs[1, j + 1]]
+        if _solve_line(anchors[j], fairleads[j], st, geom[e0:e1], geom[n_total + e0 + j:n_total + e1 + j + 1],
+                       params[j], st, nodes[e0 + j:e1 + j + 1], tens[e0:e1], out[j]):
+            continue
         out[j, _STATUS] = FALLBACK
         fallbacks += 1
-        w, ea_inv, zc, onset, mu, ks, L, tol, floor, rest = (params[j, 0], params[j, 1], params[j, 2], params[j, 3],
-                                                             params[j, 4], params[j, 5], params[j, 6], params[j, 7],
-                                                             params[j, 8], params[j, 9])
-        has_seabed, friction_flag, closed_form = params[j, 10] != 0.0, params[j, 11] != 0.0, params[j, 12] != 0.0
-        e0, e1 = offs[0, j], offs[0, j + 1]
-        n_el = e1 - e0
-        st = states[offs[1, j]:offs[1, j + 1]]
-        if st[0] < 0.0 or not (math.isfinite(b[0]) and math.isfinite(b[1]) and math.isfinite(b[2])):
-            continue                                   # no warm state yet, or a bad fairlead
-        dx, dy, dz = b[0] - a[0], b[1] - a[1], b[2] - a[2]
-        chord = math.sqrt(dx * dx + dy * dy + dz * dz)
-        if chord == 0.0 or (ea_inv == 0.0 and chord >= L):
-            continue
-        if has_seabed and (a[2] < floor or b[2] < floor):
-            continue
-        flip = has_seabed and friction_flag and b[2] < a[2]
-        if (st[0] != 0.0) != flip:
-            continue
-        lo = b if flip else a
-        hi = a if flip else b
-        u = _kernel.predict(st, lo, hi, flip)
-        rel_hi = hi - lo
-        xf = math.hypot(rel_hi[0], rel_hi[1])
-        ex = np.zeros(3)
-        if xf > 0.0:
-            ex[0] = rel_hi[0] / xf
-            ex[1] = rel_hi[1] / xf
-        else:
-            ex[0] = 1.0
-        mu_j = mu if xf != 0.0 else 0.0
-        lower_grounded = has_seabed and lo[2] <= rest
-        upper_grounded = has_seabed and hi[2] <= rest
-        s0 = geom[e0:e1]
-        kc = geom[n_total + e0 + j:n_total + e1 + j + 1]
-        res = _kernel.solve(u, origin, rel_hi, s0, w, ea_inv, zc - lo[2], kc, onset, mu_j, ex, max(xf, 1e-300), ks,
-                            w * L, L, tol, MAX_ITERATIONS, np.inf, flip, lower_grounded, upper_grounded, lo, hi)
-        st_status, it, nodes_j, f_hi, f_lo, k, state, g = res[0], res[1], res[3], res[4], res[5], res[6], res[7], res[8]
-        if st_status != _kernel.CONVERGED:
-            continue
-        if g > 0.0 and lower_grounded and not upper_grounded and not flip and xf > 0.0 and closed_form:
-            _touchdown(f_hi, ex, xf, L, ea_inv, w, mu_j, k)
-        states[offs[1, j]:offs[1, j + 1]] = state
-        tmax = -np.inf
-        for e in range(n_el):
-            lam = u[4 * e]
-            tmax = max(tmax, lam)
-            tens[e0 + (n_el - 1 - e if flip else e)] = lam
-        base = e0 + j
-        for i in range(n_el + 1):
-            src = n_el - i if flip else i
-            for m in range(3):
-                nodes[base + i, m] = nodes_j[src, m]
-        for m in range(3):
-            out[j, _FF + m] = f_lo[m] if flip else f_hi[m]
-            out[j, _FA + m] = f_hi[m] if flip else f_lo[m]
-            for m2 in range(3):
-                out[j, _K + 3 * m + m2] = k[m, m2]
-        out[j, _G] = g
-        out[j, _IT] = it
-        out[j, _STRAIN] = 1.0 if tmax * ea_inv > STRAIN_WARNING else 0.0
-        out[j, _STATUS] = OK
-        fallbacks -= 1
     return fallbacks
+
+
+@njit(cache=True)
+def _solve_one(a, b, st, geom, params, buf):
+    """CatenaryLine.solve's warm path for a one-line batch: the solution from the warm state ``st`` at
+    the ends ``a``, ``b`` into ``buf`` (layout: LineBatch._one_views); False for the public path."""
+    n_el = (geom.shape[0] - 1) // 2
+    n_st = _kernel.state_size(4 * n_el - 3)
+    o_t = 3 * (n_el + 1)
+    o_r = o_t + n_el
+    o_s = o_r + _NOUT
+    return _solve_line(a, b, st, geom[:n_el], geom[n_el:], params[0], buf[o_s:o_s + n_st],
+                       buf[:o_t].reshape((n_el + 1, 3)), buf[o_t:o_r], buf[o_r:o_s])
 
 
 class LineBatch:
@@ -177,7 +198,7 @@ class LineBatch:
         n = len(self.lines)
         n_el = np.array([int(ln.n_elements) for ln in self.lines], dtype=np.int64)
         el_off = np.concatenate([[0], np.cumsum(n_el)]).astype(np.int64)
-        st_off = np.concatenate([[0], np.cumsum(7 + 4 * (4 * n_el - 3))]).astype(np.int64)
+        st_off = np.concatenate([[0], np.cumsum(_kernel.state_size(4 * n_el - 3))]).astype(np.int64)
         # packed (few arrays: a numba call costs per argument): offs = (element, state) offsets;
         # geom = every line's element lengths, then every line's contact stiffness per node
         self.offs = np.stack([el_off, st_off])
@@ -203,8 +224,11 @@ class LineBatch:
         self.iterations = self.out[:, _IT]
         self.strained = self.out[:, _STRAIN]
         self.status = self.out[:, _STATUS]
-        self._ends = np.zeros((2, n, 3))
-        self._one = np.ones(n, dtype=np.bool_)
+        if n == 1:                                     # the one-line buffer of solve_one
+            self._n_el = int(n_el[0])
+            self._o_r = 4 * self._n_el + 3
+            self._o_s = self._o_r + _NOUT
+            self._one_size = self._o_s + int(st_off[1])
 
     def forget(self):
         """Drop every warm state (the next solve of each line goes the public way)."""
@@ -225,14 +249,21 @@ class LineBatch:
     def solve_one(self, state, anchor, fairlead):
         """CatenaryLine.solve's warm path for a one-line batch: the LineSolution from ``state`` (a previous
         solution's) at the new ends, or None where the public path must do it (a fallback, or a
-        strained line, whose warning the public path gives)."""
-        self.states[:] = state
-        self._ends[0, 0] = anchor
-        self._ends[1, 0] = fairlead
-        if _solve_all(self._ends[0], self._ends[1], self._one, self.states, self.offs, self.geom, self.params,
-                      self.out, self.nodes, self.tensions) or self.out[0, _STRAIN] != 0.0:
+        strained line, whose warning the public path gives). ``anchor``, ``fairlead``: (3,) float arrays.
+
+        The solution's arrays are read-only views of one new buffer that the compiled call fills."""
+        n_el = self._n_el
+        buf = np.empty(self._one_size)
+        if not _solve_one(anchor, fairlead, state, self.geom, self.params, buf) or buf[self._o_r + _STRAIN] != 0.0:
             return None
-        return self.solution(0)
+        buf.flags.writeable = False
+        o_t, o_r, o_s = 3 * (n_el + 1), self._o_r, self._o_s
+        sol = object.__new__(LineSolution)              # LineSolution._own without its per-array flag calls
+        sol.__dict__.update(nodes=buf[:o_t].reshape(n_el + 1, 3), tensions=buf[o_t:o_r],
+                            fairlead_force=buf[o_r + _FF:o_r + _FF + 3], anchor_force=buf[o_r + _FA:o_r + _FA + 3],
+                            stiffness=buf[o_r + _K:o_r + _K + 9].reshape(3, 3), grounded_length=float(buf[o_r + _G]),
+                            iterations=int(buf[o_r + _IT]), state=buf[o_s:])
+        return sol
 
     def store(self, j, sol: LineSolution):
         """Take line j's solution from the public solver (its forces and warm state)."""

@@ -252,15 +252,25 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
 
 @njit(cache=True)
 def band_lu(ab, ipiv):
-    """In-place banded LU with partial pivoting (the LAPACK dgbtf2 algorithm). False if singular."""
+    """In-place banded LU with partial pivoting (the LAPACK dgbtf2 algorithm). False if singular.
+
+    ``ab`` (n, LDAB) must be C-contiguous (it is worked on flat: entry (i, j) of the matrix is
+    ab[j, KV + i - j], flat index j (LDAB - 1) + KV + i). The update of the trailing columns skips the
+    zero multipliers of column j (about 60 % of them: the band is sparse), which changes no
+    result (a - 0 t = a)."""
     n = ab.shape[0]
+    a = ab.reshape(n * LDAB)
+    stride = LDAB - 1
+    rows = np.empty(KL, dtype=np.int64)
+    mult = np.empty(KL)
     ju = 0
     for j in range(n):
         km = min(KL, n - 1 - j)
+        jd = j * LDAB + KV                      # the diagonal of column j
         jp = 0
-        best = abs(ab[j, KV])
+        best = abs(a[jd])
         for rr in range(1, km + 1):
-            v = abs(ab[j, KV + rr])
+            v = abs(a[jd + rr])
             if v > best:
                 best = v
                 jp = rr
@@ -270,38 +280,96 @@ def band_lu(ab, ipiv):
         ju = max(ju, min(j + KU + jp, n - 1))
         if jp != 0:
             for c in range(j, ju + 1):
-                t = ab[c, KV + jp + j - c]
-                ab[c, KV + jp + j - c] = ab[c, KV + j - c]
-                ab[c, KV + j - c] = t
-        piv = ab[j, KV]
+                o = c * stride + KV + j         # entry (j, c)
+                t = a[o + jp]
+                a[o + jp] = a[o]
+                a[o] = t
+        piv = a[jd]
+        nz = 0
         for rr in range(1, km + 1):
-            ab[j, KV + rr] /= piv
+            v = a[jd + rr] / piv
+            a[jd + rr] = v
+            if v != 0.0:
+                rows[nz] = rr
+                mult[nz] = v
+                nz += 1
+        if nz == 0:
+            continue
         for c in range(j + 1, ju + 1):
-            t = ab[c, KV + j - c]
+            o = c * stride + KV + j
+            t = a[o]
             if t != 0.0:
-                for rr in range(1, km + 1):
-                    ab[c, KV + rr + j - c] -= ab[j, KV + rr] * t
+                for q in range(nz):
+                    a[o + rows[q]] -= mult[q] * t
     return True
 
 
 @njit(cache=True)
 def band_solve(ab, ipiv, b):
-    """Solve A x = b in place with the factors from band_lu."""
-    n = ab.shape[0]
+    """Solve A x = b in place with the factors from band_lu (``ab`` C-contiguous, as there)."""
+    band_solve_flat(ab.reshape(ab.shape[0] * LDAB), ipiv, b)
+
+
+@njit(cache=True)
+def band_solve_flat(a, ipiv, b):
+    """band_solve on the flat factors ``a`` (n LDAB,) and pivots ``ipiv`` (integers, possibly stored as
+    floats: a warm state keeps its factorisation, see state_size)."""
+    n = b.shape[0]
     for j in range(n - 1):
         lm = min(KL, n - 1 - j)
-        p = ipiv[j]
+        p = int(ipiv[j])
         if p != j:
             t = b[p]
             b[p] = b[j]
             b[j] = t
-        for rr in range(1, lm + 1):
-            b[j + rr] -= ab[j, KV + rr] * b[j]
-    for j in range(n - 1, -1, -1):
-        b[j] /= ab[j, KV]
         t = b[j]
-        for i in range(max(0, j - KV), j):
-            b[i] -= ab[j, KV + i - j] * t
+        if t != 0.0:
+            jd = j * LDAB + KV
+            for rr in range(1, lm + 1):
+                b[j + rr] -= a[jd + rr] * t
+    for j in range(n - 1, -1, -1):
+        jd = j * LDAB + KV
+        b[j] /= a[jd]
+        t = b[j]
+        if t != 0.0:
+            for i in range(max(0, j - KV), j):
+                b[i] -= a[jd + i - j] * t
+
+
+@njit(cache=True)
+def band_solve3(ab, ipiv, s):
+    """band_solve of the three columns of ``s`` (n, 3) at once (the same operations per column)."""
+    n = s.shape[0]
+    a = ab.reshape(n * LDAB)
+    for j in range(n - 1):
+        lm = min(KL, n - 1 - j)
+        p = ipiv[j]
+        jd = j * LDAB + KV
+        for m in range(3):
+            if p != j:
+                t = s[p, m]
+                s[p, m] = s[j, m]
+                s[j, m] = t
+            t = s[j, m]
+            if t != 0.0:
+                for rr in range(1, lm + 1):
+                    s[j + rr, m] -= a[jd + rr] * t
+    for j in range(n - 1, -1, -1):
+        jd = j * LDAB + KV
+        lo = max(0, j - KV)
+        for m in range(3):
+            s[j, m] /= a[jd]
+            t = s[j, m]
+            if t != 0.0:
+                for i in range(lo, j):
+                    s[i, m] -= a[jd + i - j] * t
+
+
+@njit(cache=True)
+def state_size(n):
+    """Length of a warm state for n unknowns: [flip, lo (3), hi (3), u (n), du/dx_moving (n x 3), the band
+    factorisation of the tangent at u (n x LDAB) and its pivots (n)] (see solve_loaded, predict)."""
+    return 7 + (4 + LDAB + 1) * n
 
 
 @njit(cache=True)
@@ -335,12 +403,53 @@ def newton(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_sc
 @njit(cache=True)
 def newton_loaded(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
                   max_step, load):
+    """newton_chord without a stored factorisation."""
+    return newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol,
+                        max_iter, max_step, load, np.empty(0))
+
+
+@njit(cache=True)
+def _force_scale(u, f_scale):
+    # forces are measured against the weight or the largest tension, whichever is larger, so
+    # the tolerance never falls below the round-off of a very taut line's force balance
+    fs = f_scale
+    for e in range(0, u.shape[0], 4):
+        if abs(u[e]) > fs:
+            fs = abs(u[e])
+    return fs
+
+
+@njit(cache=True)
+def _step_limit(u, du, alpha, zc, contact_onset):
+    """Contact-aware step limit: a node that is not yet pressing on the seabed may land on it
+    but not plunge through it (the penalty force there would swamp the merit function)."""
+    n_el = (u.shape[0] + 3) // 4
+    rest = zc - 5.0 * contact_onset
+    for i in range(1, n_el):
+        cz = _col(i) + 2
+        if u[cz] > zc - contact_onset and u[cz] + alpha * du[cz] < rest:
+            alpha = max((zc - 2.5 * contact_onset - u[cz]) / du[cz], 1e-3 * alpha)
+    return alpha
+
+
+@njit(cache=True)
+def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
+                 max_step, load, prev):
     """Safeguarded Newton-Raphson on u (modified in place); ``load``: the distributed loads
     (mooring._kernel_current; empty for none).
 
     Backtracking line search on the scaled residual, node moves limited to ``max_step`` (m)
     per iteration. Returns (status, iterations, scaled residual norm, ab, ipiv, acol, bcol) with
     the factorised tangent at the converged point and the end columns, for the sensitivity solves.
+
+    ``prev``: a previous solution's warm state (see state_size; empty for none), whose stored
+    factorisation of the tangent at that solution serves first as a chord (simplified Newton) matrix:
+    a full chord step is taken if it lowers the merit function as a Newton step must, and a second one
+    if the first one's contraction predicts convergence with it; then Newton goes on from there with
+    its own tangent as usual. Over a time step's small motion a chord step lands as close to the
+    solution as a Newton step does (both errors are of third order in the step or smaller), without
+    a tangent assembly and factorisation at the predicted point. The convergence test is the same:
+    the true residual below ``tol``, with the tangent factorised there.
     """
     n = u.shape[0]
     r = np.empty(n)
@@ -354,16 +463,49 @@ def newton_loaded(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, k
     dummy_ab = np.empty((1, 1))
     dummy_c = np.empty((1, 3))
     it = 0
+    if prev.shape[0] == state_size(n) and max_iter > 0:
+        lu = prev[7 + 4 * n:7 + (4 + LDAB) * n]
+        piv = prev[7 + (4 + LDAB) * n:]
+        assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, dummy_ab, dummy_c, dummy_c, False)
+        if load.shape[0] > 0:
+            add_loads(u, xa, xb, s0, load, zc, r, dummy_ab, dummy_c, dummy_c, False)
+        fs = _force_scale(u, f_scale)
+        norm = scaled_norm(r, fs, l_scale)
+        for _chord in range(2):
+            if norm < tol or it >= max_iter:
+                break
+            for i in range(n):
+                du[i] = -r[i]
+            band_solve_flat(lu, piv, du)
+            big = 0.0
+            for i in range(n):
+                if i % 4 != 0 and abs(du[i]) > big:
+                    big = abs(du[i])
+            if not big <= max_step or _step_limit(u, du, 1.0, zc, contact_onset) < 1.0:
+                break                             # a step Newton would shorten: leave it to Newton
+            for i in range(n):
+                trial[i] = u[i] + du[i]
+            assemble(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, dummy_ab, dummy_c,
+                     dummy_c, False)
+            if load.shape[0] > 0:
+                add_loads(trial, xa, xb, s0, load, zc, rt, dummy_ab, dummy_c, dummy_c, False)
+            if not (_merit(rt, fs, l_scale) <= (1.0 - 1e-4) * _merit(r, fs, l_scale)
+                    or scaled_norm(rt, fs, l_scale) < tol):
+                break                             # not a descent: back to Newton from u
+            for i in range(n):
+                u[i] = trial[i]
+                r[i] = rt[i]
+            it += 1
+            fs = _force_scale(u, f_scale)
+            last = norm
+            norm = scaled_norm(r, fs, l_scale)
+            if not norm * (norm / last) < tol:
+                break                             # a second chord step would not converge: Newton
     while True:
         assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True)
         if load.shape[0] > 0:
             add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, True)
-        # forces are measured against the weight or the largest tension, whichever is larger, so
-        # the tolerance never falls below the round-off of a very taut line's force balance
-        fs = f_scale
-        for e in range(0, n, 4):
-            if abs(u[e]) > fs:
-                fs = abs(u[e])
+        fs = _force_scale(u, f_scale)
         norm = scaled_norm(r, fs, l_scale)
         if not band_lu(ab, ipiv):
             return SINGULAR, it, norm, ab, ipiv, acol, bcol
@@ -382,14 +524,7 @@ def newton_loaded(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, k
         alpha = 1.0
         if big > max_step:
             alpha = max_step / big
-        # Contact-aware step limit: a node that is not yet pressing on the seabed may land on it
-        # but not plunge through it (the penalty force there would swamp the merit function).
-        n_el = (n + 3) // 4
-        rest = zc - 5.0 * contact_onset
-        for i in range(1, n_el):
-            cz = _col(i) + 2
-            if u[cz] > zc - contact_onset and u[cz] + alpha * du[cz] < rest:
-                alpha = max((zc - 2.5 * contact_onset - u[cz]) / du[cz], 1e-3 * alpha)
+        alpha = _step_limit(u, du, alpha, zc, contact_onset)
         merit0 = _merit(r, fs, l_scale)
         accepted = False
         for _ls in range(30):
@@ -413,15 +548,8 @@ def newton_loaded(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, k
 def sensitivity(ab, ipiv, bcol):
     """du/d(end position), shape (n, 3): solves A S = -bcol with the factorised tangent
     (bcol: the end's columns from assemble, acol for the anchor or bcol for the fairlead)."""
-    n = bcol.shape[0]
-    s = np.empty((n, 3))
-    col = np.empty(n)
-    for m in range(3):
-        for i in range(n):
-            col[i] = -bcol[i, m]
-        band_solve(ab, ipiv, col)
-        for i in range(n):
-            s[i, m] = col[i]
+    s = -bcol
+    band_solve3(ab, ipiv, s)
     return s
 
 
@@ -554,14 +682,14 @@ def _end_loads(nodes, s0, load, flip, sens, f_hi, f_lo, k):
 def predict(state, lo, hi, flip):
     """Warm-start prediction from a previous solution's state (see fem._warm_start for the rules).
 
-    state = [flip, lo_prev (3), hi_prev (3), u_prev (n), du/dx_moving (n x 3)].
+    state = [flip, lo_prev (3), hi_prev (3), u_prev (n), du/dx_moving (n x 3), ...] (state_size).
     """
-    n = (state.shape[0] - 7) // 4
+    n = (state.shape[0] - 7) // (4 + LDAB + 1)
     n_el = (n + 3) // 4
     lo_prev = state[1:4]
     hi_prev = state[4:7]
     u_prev = state[7:7 + n]
-    sens = state[7 + n:].reshape(n, 3)
+    sens = state[7 + n:7 + 4 * n].reshape(n, 3)
     if flip:
         dm = lo - lo_prev
         df = hi - hi_prev
@@ -601,16 +729,19 @@ def predict(state, lo, hi, flip):
 
 @njit(cache=True)
 def solve(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
-          max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs):
+          max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, prev):
     """solve_loaded without distributed loads."""
     return solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol,
-                        max_iter, max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, np.empty(0))
+                        max_iter, max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, np.empty(0), prev)
 
 
 @njit(cache=True)
 def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
-                 max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, load):
+                 max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, load, prev):
     """Newton from u (in place), then everything a LineSolution needs, in one compiled call.
+
+    ``prev``: the warm state u was predicted from (its stored tangent factorisation serves for chord
+    steps, see newton_chord), or empty.
 
     ``load``: the distributed loads (mooring._kernel_current; empty for none); the end nodes'
     shares go into the end forces and their derivatives into the stiffness.
@@ -622,8 +753,8 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
     and the warm-start state.
     Returns (status, iterations, residual, nodes, f_hi, f_lo, stiffness, state, grounded_length).
     """
-    status, it, norm, ab, ipiv, acol, bcol = newton_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex,
-                                                           xf, ks, f_scale, l_scale, tol, max_iter, max_step, load)
+    status, it, norm, ab, ipiv, acol, bcol = newton_chord(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex,
+                                                          xf, ks, f_scale, l_scale, tol, max_iter, max_step, load, prev)
     n = u.shape[0]
     n_el = (n + 3) // 4
     if status != CONVERGED:
@@ -651,7 +782,7 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
             if prev and cur:
                 grounded += s0[e]
             prev = cur
-    state = np.empty(7 + 4 * n)
+    state = np.empty(state_size(n))
     state[0] = 1.0 if flip else 0.0
     state[1:4] = lo_abs
     state[4:7] = hi_abs
@@ -659,5 +790,8 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
         for m in range(3):
             nodes[i, m] += lo_abs[m]
     state[7:7 + n] = u
-    state[7 + n:] = sens.ravel()
+    state[7 + n:7 + 4 * n] = sens.ravel()
+    state[7 + 4 * n:7 + (4 + LDAB) * n] = ab.ravel()
+    for i in range(n):
+        state[7 + (4 + LDAB) * n + i] = ipiv[i]
     return status, it, norm, nodes, f_hi, f_lo, k, state, grounded

@@ -89,6 +89,8 @@ _STATUS = {_kernel.MAX_ITER: "iteration limit reached", _kernel.SINGULAR: "singu
 
 _ORIGIN = np.zeros(3)
 _ORIGIN.setflags(write=False)
+_NO_STATE = np.zeros(0)
+_NO_STATE.setflags(write=False)
 
 
 def _direction(d: np.ndarray):
@@ -186,7 +188,13 @@ class CatenaryLine:
         """
         a = as_point("anchor", anchor)
         b = as_point("fairlead", fairlead)
-        if initial is not None and not isinstance(initial, LineSolution):
+        if type(initial) is LineSolution:
+            fast = self._fast
+            if fast is not None:                 # the warm solve in one compiled call (mooring._batch); it
+                sol = fast.solve_one(initial.state, a, b)   # declines (None) whatever the path below checks
+                if sol is not None:
+                    return sol
+        elif initial is not None and not isinstance(initial, LineSolution):
             raise MooringInputError(f"initial must be a LineSolution or None, got {type(initial).__name__}")
         dx, dy, dz = b[0] - a[0], b[1] - a[1], b[2] - a[2]
         chord = math.sqrt(dx * dx + dy * dy + dz * dz)
@@ -211,16 +219,13 @@ class CatenaryLine:
         flip = seabed is not None and seabed.friction > 0.0 and b[2] < a[2]
         lo, hi = (b, a) if flip else (a, b)
         warm = None
+        prev = _NO_STATE
         if initial is not None:
             st = initial.state
-            if st.shape[0] == 7 + 4 * self._n_unknowns and (st[0] != 0.0) == flip:
-                fast = self._fast
-                if fast is not None:             # the same warm solve in one compiled call (mooring._batch)
-                    sol = fast.solve_one(st, a, b)
-                    if sol is not None:
-                        return sol
+            if st.shape[0] == _kernel.state_size(self._n_unknowns) and (st[0] != 0.0) == flip:
                 warm = _kernel.predict(st, lo, hi, flip)
-        return self._solve(lo, hi, warm, flip)
+                prev = st
+        return self._solve(lo, hi, warm, flip, prev)
 
     @cached_property
     def _fast(self):
@@ -228,7 +233,7 @@ class CatenaryLine:
         from . import _batch
         return _batch.LineBatch([self]) if _batch.batchable(self) else None
 
-    def _solve(self, lo, hi, warm, flip) -> LineSolution:
+    def _solve(self, lo, hi, warm, flip, prev) -> LineSolution:
         # The kernel works in coordinates relative to its node 0 (lo), so that round-off scales
         # with the line, not with its distance from the global origin (issue 8: translation invariance).
         s0 = self._s0
@@ -257,12 +262,14 @@ class CatenaryLine:
                 u0 = self._cold_start(origin, rel_hi, lo[2], s0)      # built only if needed
             for max_step in (math.inf, L / s0.shape[0]):
                 u = u0.copy()
+                # the warm state's factorised tangent for chord steps: first attempt from it only
+                chord = prev if u0 is warm and max_step == math.inf else _NO_STATE
                 if load.shape[0] == 0:
                     status, it, norm, nodes, f_hi, f_lo, stiffness, state, grounded = _kernel.solve(
-                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi)
+                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, chord)
                 else:
                     status, it, norm, nodes, f_hi, f_lo, stiffness, state, grounded = _kernel.solve_loaded(
-                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, load)
+                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, load, chord)
                 total += it
                 if status == _kernel.CONVERGED:
                     if (self._closed_form_applies and grounded > 0.0 and lower_grounded and not upper_grounded
@@ -294,7 +301,8 @@ class CatenaryLine:
             scaled[0:3] *= target
             scaled[6:8] *= target
             trial = u.copy()
-            out = _kernel.solve_loaded(trial, *args, float(self.length) / int(self.n_elements), *tail, scaled)
+            out = _kernel.solve_loaded(trial, *args, float(self.length) / int(self.n_elements), *tail, scaled,
+                                       _NO_STATE)
             spent += out[1]
             if out[0] == _kernel.CONVERGED:
                 u, frac, step = trial, target, step * 1.5
