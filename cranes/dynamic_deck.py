@@ -96,6 +96,10 @@ class DynamicDeck(Load):
         self._static = None        # (x where the force was measured, F (n, 3))
         self._t = 0.0
 
+    def output_folder(self, path) -> None:
+        """The run's MoorDyn files go into ``path/moordyn`` (the Load hook; ``Model.use_output_folder``)."""
+        self.folder = Path(path) / "moordyn"
+
     # ------------------------------------------------------------------ MoorDyn
     def _engine(self, folder=None):
         from mooring.moordyn_engine import MoorDynEngine

@@ -135,7 +135,7 @@ def test_coupled_crane_starts_in_equilibrium_and_records_every_line():
     np.testing.assert_allclose(m.natural_periods(), ref_model.natural_periods(), rtol=1e-9)
     with warnings.catch_warnings():
         warnings.simplefilter("error")                    # no IC mismatch warning
-        r = m.simulate(2.0, 0.01)
+        r = m.simulate(2.0, 0.01, record_interval=0.01)
     p = _provider(m)
     assert type(p._qs).__name__ == "MooringCoupling"
     assert max(p.ic_differences) < 0.005
