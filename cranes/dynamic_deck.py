@@ -126,7 +126,8 @@ class DynamicDeck(Load):
                     x = xs.copy()
                     x[i, j] += s * self._h
                     cols.append(self.static_forces(x).reshape(-1))
-                K[:, 3 * i + j] = (cols[0] - cols[1]) / (2.0 * self._h) if central else (cols[0] - F.reshape(-1)) / self._h
+                diff = cols[0] - cols[1] if central else cols[0] - F.reshape(-1)
+                K[:, 3 * i + j] = diff / (2.0 * self._h if central else self._h)
         diag = max(np.linalg.norm(K[3 * i:3 * i + 3, 3 * i:3 * i + 3]) for i in range(n))
         for i in range(n):
             for j in range(n):
@@ -134,7 +135,8 @@ class DynamicDeck(Load):
                     raise CraneInputError(
                         f"deck: coupled points {self._ids[i]} and {self._ids[j]} are joined through the deck (cross "
                         f"stiffness {np.linalg.norm(K[3 * i:3 * i + 3, 3 * j:3 * j + 3]):.3g} N/m against {diag:.3g} "
-                        f"N/m): per-fairlead connectors cannot carry it; give each fairlead its own lines to fixed points")
+                        f"N/m): per-fairlead connectors cannot carry it; give each fairlead its own lines to "
+                        f"fixed points")
         return F, K
 
     # ------------------------------------------------------------------ build
@@ -182,7 +184,7 @@ class DynamicDeck(Load):
 
     def _apply(self, asm, xs, F, K):
         for i, pt in enumerate(self.points):
-            set_linear_force(asm, pt, xs[i], F[i], K[3 * i:3 * i + 3, 3 * i:3 * i + 3], key=id(K))
+            set_linear_force(asm, pt, xs[i], F[i], K[3 * i:3 * i + 3, 3 * i:3 * i + 3], key=K)
         self.forces = F
 
     def nominal_stiffness(self, asm, barge):

@@ -29,7 +29,7 @@ SC = cranes.load_scenario("moored_2000")
 DF01 = SC.lines[0]
 LINE = replace(DF01.line, length=LENGTH)
 DRAFT = SC.barges[0].hull.draft
-REL = tuple(float(v) for v in np.array(DF01.fairlead) - [0.0, 0.0, DRAFT])          # the coupled point, from the vessel origin
+REL = tuple(float(v) for v in np.array(DF01.fairlead) - [0.0, 0.0, DRAFT])   # the coupled point, from the vessel origin
 MASS, EA = LINE.line_type.mass_in_air(LINE.water_density), LINE.line_type.ea
 
 
@@ -114,7 +114,8 @@ def test_free_and_connect_points_in_the_line(fem_reference):
 
 @pytest.mark.slow
 def test_clump_on_a_free_point_and_on_a_free_body_against_the_network_solve(tmp_path, fem_reference):
-    """(34 s: the clump's initial-condition solves take 0.6-0.9 s each.) A 0.05 kg clump (on a free point; on a free body of that mass): at the coupled equilibrium, MoorDyn's
+    """(34 s: the clump's initial-condition solves take 0.6-0.9 s each.) A 0.05 kg clump (on a free point; on a
+    free body of that mass): at the coupled equilibrium, MoorDyn's
     fairlead force = mooring.System's (the Kim FEM lines with the clump's equilibrium) within 0.5 %."""
     clump = _split(_deck(), mass=0.05)
     m, deck, eq = _coupled(clump)
@@ -208,7 +209,8 @@ def test_refused_decks_are_clear_errors(tmp_path):
     joined = _split(_deck()).replace("---------------------- LINES",
                                      f"4    Coupled  {other[0]!r} {other[1]!r} {other[2]!r} 0 0 0 0\n"
                                      "---------------------- LINES")
-    joined = joined.replace("---------------------- OPTIONS", f"3    type1    3 4 {float(np.linalg.norm(np.array(mid) - _nominal_fairlead())) + 1.0!r} 10 -\n"
+    span = float(np.linalg.norm(np.array(mid) - _nominal_fairlead())) + 1.0
+    joined = joined.replace("---------------------- OPTIONS", f"3    type1    3 4 {span!r} 10 -\n"
                             "---------------------- OPTIONS")
     with pytest.raises(cranes.CraneInputError, match="joined through the deck"):
         _coupled(joined)

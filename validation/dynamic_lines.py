@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -471,7 +471,8 @@ def status(result: Result) -> Status:
     checks = _checks(result)
     failed = [name for name, ok in checks if not ok]
     return Status(not failed, f"{count(ok for _, ok in checks)} checks pass (initial tensions within 0.5 %, slow "
-                  f"limit within 1 %, decay periods within 2 % of the quasi-static model with the lines' inertia, coupling step halved < 1 % RMS of peak)"
+                  f"limit within 1 %, decay periods within 2 % of the quasi-static model with the lines' inertia, "
+                  f"coupling step halved < 1 % RMS of peak)"
                   + (f"; failed: {', '.join(failed)}" if failed else ""))
 
 
