@@ -252,17 +252,17 @@ class LineBatch:
         strained line, whose warning the public path gives). ``anchor``, ``fairlead``: (3,) float arrays.
 
         The solution's arrays are read-only views of one new buffer that the compiled call fills."""
-        n_el = self._n_el
         buf = np.empty(self._one_size)
-        if not _solve_one(anchor, fairlead, state, self.geom, self.params, buf) or buf[self._o_r + _STRAIN] != 0.0:
+        o_r = self._o_r
+        if not _solve_one(anchor, fairlead, state, self.geom, self.params, buf) or buf.item(o_r + _STRAIN) != 0.0:
             return None
         buf.flags.writeable = False
-        o_t, o_r, o_s = 3 * (n_el + 1), self._o_r, self._o_s
+        n_el, o_t = self._n_el, o_r - self._n_el
         sol = object.__new__(LineSolution)              # LineSolution._own without its per-array flag calls
         sol.__dict__.update(nodes=buf[:o_t].reshape(n_el + 1, 3), tensions=buf[o_t:o_r],
                             fairlead_force=buf[o_r + _FF:o_r + _FF + 3], anchor_force=buf[o_r + _FA:o_r + _FA + 3],
-                            stiffness=buf[o_r + _K:o_r + _K + 9].reshape(3, 3), grounded_length=float(buf[o_r + _G]),
-                            iterations=int(buf[o_r + _IT]), state=buf[o_s:])
+                            stiffness=buf[o_r + _K:o_r + _K + 9].reshape(3, 3), grounded_length=buf.item(o_r + _G),
+                            iterations=int(buf.item(o_r + _IT)), state=buf[self._o_s:])
         return sol
 
     def store(self, j, sol: LineSolution):

@@ -19,14 +19,13 @@ def band_lu(ab, ipiv):
     """In-place banded LU with partial pivoting (the LAPACK dgbtf2 algorithm). False if singular.
 
     ``ab`` (n, LDAB) must be C-contiguous (it is worked on flat: entry (i, j) of the matrix is
-    ab[j, KV + i - j], flat index j (LDAB - 1) + KV + i). The update of the trailing columns skips the
-    zero multipliers of column j (about 60 % of them: the band is sparse), which changes no
-    result (a - 0 t = a)."""
+    ab[j, KV + i - j], flat index j (LDAB - 1) + KV + i). Column j is scaled by the reciprocal of its
+    pivot (as dgbtf2's DSCAL) and, away from the last KL columns, its six multipliers are held in
+    registers and applied to the trailing columns without a branch (a data-dependent test for zeros
+    there cost more in mispredictions than the multiplications it saved)."""
     n = ab.shape[0]
     a = ab.reshape(n * LDAB)
     stride = LDAB - 1
-    rows = np.empty(KL, dtype=np.int64)
-    mult = np.empty(KL)
     ju = 0
     for j in range(n):
         km = min(KL, n - 1 - j)
@@ -48,23 +47,37 @@ def band_lu(ab, ipiv):
                 t = a[o + jp]
                 a[o + jp] = a[o]
                 a[o] = t
-        piv = a[jd]
-        nz = 0
-        for rr in range(1, km + 1):
-            v = a[jd + rr] / piv
-            a[jd + rr] = v
-            if v != 0.0:
-                rows[nz] = rr
-                mult[nz] = v
-                nz += 1
-        if nz == 0:
-            continue
-        for c in range(j + 1, ju + 1):
-            o = c * stride + KV + j
-            t = a[o]
-            if t != 0.0:
-                for q in range(nz):
-                    a[o + rows[q]] -= mult[q] * t
+        rpiv = 1.0 / a[jd]
+        if km == KL:                            # KL == 6
+            m1 = a[jd + 1] * rpiv
+            m2 = a[jd + 2] * rpiv
+            m3 = a[jd + 3] * rpiv
+            m4 = a[jd + 4] * rpiv
+            m5 = a[jd + 5] * rpiv
+            m6 = a[jd + 6] * rpiv
+            a[jd + 1] = m1
+            a[jd + 2] = m2
+            a[jd + 3] = m3
+            a[jd + 4] = m4
+            a[jd + 5] = m5
+            a[jd + 6] = m6
+            for c in range(j + 1, ju + 1):
+                o = c * stride + KV + j
+                t = a[o]
+                a[o + 1] -= m1 * t
+                a[o + 2] -= m2 * t
+                a[o + 3] -= m3 * t
+                a[o + 4] -= m4 * t
+                a[o + 5] -= m5 * t
+                a[o + 6] -= m6 * t
+        else:
+            for rr in range(1, km + 1):
+                a[jd + rr] *= rpiv
+            for c in range(j + 1, ju + 1):
+                o = c * stride + KV + j
+                t = a[o]
+                for rr in range(1, km + 1):
+                    a[o + rr] -= a[jd + rr] * t
     return True
 
 
@@ -77,7 +90,8 @@ def band_solve(ab, ipiv, b):
 @njit(cache=True)
 def band_solve_flat(a, ipiv, b):
     """band_solve on the flat factors ``a`` (n LDAB,) and pivots ``ipiv`` (integers, possibly stored as
-    floats: a warm state keeps its factorisation, see state_size)."""
+    floats: a warm state keeps its factorisation, see state_size). Column-oriented (as dgbtrs), the
+    full-length updates unrolled and without branches."""
     n = b.shape[0]
     for j in range(n - 1):
         lm = min(KL, n - 1 - j)
@@ -87,22 +101,30 @@ def band_solve_flat(a, ipiv, b):
             b[p] = b[j]
             b[j] = t
         t = b[j]
-        if t != 0.0:
-            jd = j * LDAB + KV
+        jd = j * LDAB + KV
+        if lm == KL:
+            b[j + 1] -= a[jd + 1] * t
+            b[j + 2] -= a[jd + 2] * t
+            b[j + 3] -= a[jd + 3] * t
+            b[j + 4] -= a[jd + 4] * t
+            b[j + 5] -= a[jd + 5] * t
+            b[j + 6] -= a[jd + 6] * t
+        else:
             for rr in range(1, lm + 1):
                 b[j + rr] -= a[jd + rr] * t
     for j in range(n - 1, -1, -1):
         jd = j * LDAB + KV
-        b[j] /= a[jd]
-        t = b[j]
-        if t != 0.0:
-            for i in range(max(0, j - KV), j):
-                b[i] -= a[jd + i - j] * t
+        t = b[j] / a[jd]
+        b[j] = t
+        for i in range(max(0, j - KV), j):
+            b[i] -= a[jd + i - j] * t
 
 
 @njit(cache=True)
 def band_solve3(ab, ipiv, s):
-    """band_solve of the three columns of ``s`` (n, 3) at once (the same operations per column)."""
+    """band_solve of the three columns of ``s`` (n, 3) at once: the forward elimination as band_solve's, the
+    back substitution row by row with the three sums in registers, the zeros of U skipped (faster here than
+    without the branch: U is 60 % zeros)."""
     n = s.shape[0]
     a = ab.reshape(n * LDAB)
     for j in range(n - 1):
@@ -118,15 +140,21 @@ def band_solve3(ab, ipiv, s):
             if t != 0.0:
                 for rr in range(1, lm + 1):
                     s[j + rr, m] -= a[jd + rr] * t
-    for j in range(n - 1, -1, -1):
-        jd = j * LDAB + KV
-        lo = max(0, j - KV)
-        for m in range(3):
-            s[j, m] /= a[jd]
-            t = s[j, m]
-            if t != 0.0:
-                for i in range(lo, j):
-                    s[i, m] -= a[jd + i - j] * t
+    stride = LDAB - 1
+    for i in range(n - 1, -1, -1):
+        s0 = s[i, 0]
+        s1 = s[i, 1]
+        s2 = s[i, 2]
+        for c in range(i + 1, min(n, i + KV + 1)):
+            uic = a[c * stride + KV + i]
+            if uic != 0.0:
+                s0 -= uic * s[c, 0]
+                s1 -= uic * s[c, 1]
+                s2 -= uic * s[c, 2]
+        d = a[i * LDAB + KV]
+        s[i, 0] = s0 / d
+        s[i, 1] = s1 / d
+        s[i, 2] = s2 / d
 
 
 @njit(cache=True)

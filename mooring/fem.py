@@ -91,6 +91,8 @@ _ORIGIN = np.zeros(3)
 _ORIGIN.setflags(write=False)
 _NO_STATE = np.zeros(0)
 _NO_STATE.setflags(write=False)
+_POINT = (3,)
+_F8 = np.dtype(np.float64)
 
 
 def _direction(d: np.ndarray):
@@ -186,15 +188,17 @@ class CatenaryLine:
         ``initial`` is a previous solution of this line (warm start). Raises
         MooringInputError for bad geometry, ConvergenceError if Newton fails.
         """
+        if type(initial) is LineSolution and type(anchor) is np.ndarray and type(fairlead) is np.ndarray \
+                and anchor.shape == _POINT and fairlead.shape == _POINT and anchor.dtype is _F8 \
+                and fairlead.dtype is _F8:
+            fast = self._fast
+            if fast is not None:     # the warm solve in one compiled call (mooring._batch); it declines (None)
+                sol = fast.solve_one(initial.state, anchor, fairlead)   # whatever the checks below refuse or
+                if sol is not None:                                      # warn about (non-finite ends too)
+                    return sol
         a = as_point("anchor", anchor)
         b = as_point("fairlead", fairlead)
-        if type(initial) is LineSolution:
-            fast = self._fast
-            if fast is not None:                 # the warm solve in one compiled call (mooring._batch); it
-                sol = fast.solve_one(initial.state, a, b)   # declines (None) whatever the path below checks
-                if sol is not None:
-                    return sol
-        elif initial is not None and not isinstance(initial, LineSolution):
+        if initial is not None and not isinstance(initial, LineSolution):
             raise MooringInputError(f"initial must be a LineSolution or None, got {type(initial).__name__}")
         dx, dy, dz = b[0] - a[0], b[1] - a[1], b[2] - a[2]
         chord = math.sqrt(dx * dx + dy * dy + dz * dz)
