@@ -120,14 +120,13 @@ def _solve_line(a, b, st, s0, kc, prm, state_out, nodes_out, tens_out, res):
     lower_grounded = has_seabed and lo[2] <= rest
     upper_grounded = has_seabed and hi[2] <= rest
     result = _kernel.solve(u, np.zeros(3), rel_hi, s0, w, ea_inv, zc - lo[2], kc, onset, mu_j, ex, max(xf, 1e-300),
-                           ks, w * L, L, tol, MAX_ITERATIONS, np.inf, flip, lower_grounded, upper_grounded, lo, hi, st)
-    st_status, it, nodes_j, f_hi, f_lo, k, state, g = (result[0], result[1], result[3], result[4], result[5],
-                                                       result[6], result[7], result[8])
+                           ks, w * L, L, tol, MAX_ITERATIONS, np.inf, flip, lower_grounded, upper_grounded, lo, hi, st,
+                           state_out)
+    st_status, it, nodes_j, f_hi, f_lo, k, g = result[0], result[1], result[3], result[4], result[5], result[6], result[8]
     if st_status != _kernel.CONVERGED:
         return False
     if g > 0.0 and lower_grounded and not upper_grounded and not flip and xf > 0.0 and closed_form:
         _touchdown(f_hi, ex, xf, L, ea_inv, w, mu_j, k)
-    state_out[:] = state
     tmax = -np.inf
     for e in range(n_el):
         lam = u[4 * e]

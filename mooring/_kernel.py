@@ -604,19 +604,21 @@ def predict(state, lo, hi, flip):
 
 @njit(cache=True)
 def solve(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
-          max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, prev):
+          max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, prev, state):
     """solve_loaded without distributed loads."""
     return solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol,
-                        max_iter, max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, np.empty(0), prev)
+                        max_iter, max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, np.empty(0), prev,
+                        state)
 
 
 @njit(cache=True)
 def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
-                 max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, load, prev):
+                 max_step, flip, lower_grounded, upper_grounded, lo_abs, hi_abs, load, prev, state):
     """Newton from u (in place), then everything a LineSolution needs, in one compiled call.
 
     ``prev``: the warm state u was predicted from (its stored tangent factorisation serves for chord
-    steps, see newton_chord), or empty.
+    steps, see newton_chord), or empty. ``state``: the array to write the new warm state into (of length
+    state_size(n); it may be ``prev`` itself), or empty for a new one.
 
     ``load``: the distributed loads (mooring._kernel_current; empty for none); the end nodes'
     shares go into the end forces and their derivatives into the stiffness.
@@ -657,7 +659,8 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
             if prev and cur:
                 grounded += s0[e]
             prev = cur
-    state = np.empty(state_size(n))
+    if state.shape[0] != state_size(n):
+        state = np.empty(state_size(n))
     state[0] = 1.0 if flip else 0.0
     state[1:4] = lo_abs
     state[4:7] = hi_abs
@@ -665,8 +668,15 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
         for m in range(3):
             nodes[i, m] += lo_abs[m]
     state[7:7 + n] = u
-    state[7 + n:7 + 4 * n] = sens.ravel()
-    state[7 + 4 * n:7 + (4 + LDAB) * n] = ab.ravel()
+    o = 7 + n
     for i in range(n):
-        state[7 + (4 + LDAB) * n + i] = ipiv[i]
+        for m in range(3):
+            state[o + 3 * i + m] = sens[i, m]
+    o = 7 + 4 * n
+    for i in range(n):
+        for m in range(LDAB):
+            state[o + i * LDAB + m] = ab[i, m]
+    o = 7 + (4 + LDAB) * n
+    for i in range(n):
+        state[o + i] = ipiv[i]
     return status, it, norm, nodes, f_hi, f_lo, k, state, grounded

@@ -270,10 +270,10 @@ class CatenaryLine:
                 chord = prev if u0 is warm and max_step == math.inf else _NO_STATE
                 if load.shape[0] == 0:
                     status, it, norm, nodes, f_hi, f_lo, stiffness, state, grounded = _kernel.solve(
-                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, chord)
+                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, chord, np.empty(0))
                 else:
                     status, it, norm, nodes, f_hi, f_lo, stiffness, state, grounded = _kernel.solve_loaded(
-                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, load, chord)
+                        u, *args, max_step, flip, lower_grounded, upper_grounded, lo, hi, load, chord, np.empty(0))
                 total += it
                 if status == _kernel.CONVERGED:
                     if (self._closed_form_applies and grounded > 0.0 and lower_grounded and not upper_grounded
@@ -306,7 +306,7 @@ class CatenaryLine:
             scaled[6:8] *= target
             trial = u.copy()
             out = _kernel.solve_loaded(trial, *args, float(self.length) / int(self.n_elements), *tail, scaled,
-                                       _NO_STATE)
+                                       _NO_STATE, np.empty(0))
             spent += out[1]
             if out[0] == _kernel.CONVERGED:
                 u, frac, step = trial, target, step * 1.5
