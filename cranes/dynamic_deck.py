@@ -54,9 +54,8 @@ from pathlib import Path
 import numpy as np
 
 from . import sanity
-from .dynamic_lines import set_linear_force
 from .errors import CraneInputError
-from .loads import Load
+from .loads import Load, set_linear_force
 
 __all__ = ["DynamicDeck", "CROSS_COUPLING"]
 

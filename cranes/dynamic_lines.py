@@ -56,52 +56,12 @@ import mooring
 from mooring.moordyn_writer import CHAIN, DeckLine, write_deck
 
 from . import sanity
-from .loads import Load
+from .loads import Load, set_linear_force
 
-__all__ = ["DynamicLines", "IC_TOLERANCE", "with_dynamic_lines", "dynamic_line_names", "set_linear_force"]
+__all__ = ["DynamicLines", "IC_TOLERANCE", "with_dynamic_lines", "dynamic_line_names"]
 
 IC_TOLERANCE = 0.005
 """Largest relative difference of MoorDyn's initial fairlead tension from the Kim FEM's, before a warning."""
-
-
-def _inverse(S):
-    """S^-1 for the 3x3 connector stiffness S; None if S is (nearly) singular (a slack line without a
-    usable tangent), as the quasi-static coupling decides."""
-    scale = float(np.max(np.abs(S)))
-    if scale == 0.0 or abs(np.linalg.det(S)) < 1e-12 * scale ** 3:
-        return None
-    return np.linalg.inv(S)
-
-
-def set_linear_force(asm, item, x0, force, K, *, key, explicit=False):
-    """Set a line connector (``item``: a dict with ``obj``, ``load``, ``stiffness`` (6x6), ``offset`` (6,),
-    ``p_nominal``, ``residual_load``, from :meth:`cranes.assembly.Assembly.add_line_connector`) to the force
-    F(x) = force + K (x - x0) on its fairlead (see :mod:`cranes.mooring_coupling`): its stiffness (and
-    inverse) change only when ``key`` (the tangent's identity) or ``explicit`` (no tangent: the force goes
-    on as a load, the lagged scheme) changes; its offset every call."""
-    mbs = asm.mbs
-    stiffness, offset = item["stiffness"], item["offset"]
-    if item.get("tangent_of") is not key or item.get("explicit") != explicit:
-        if explicit:
-            stiffness[:3, :3] = 0.0
-        else:
-            np.negative(K, out=stiffness[:3, :3])
-        item["inverse"], item["tangent_of"], item["explicit"] = _inverse(stiffness[:3, :3]), key, explicit
-        mbs.SetObjectParameter(item["obj"], "stiffness", stiffness)
-    inv = item["inverse"]
-    shift = None if inv is None else inv @ force
-    if shift is not None and np.max(np.abs(shift)) >= 1e3:
-        shift = None
-    np.subtract(x0, item["p_nominal"], out=offset[:3])
-    residual = None
-    if shift is not None:
-        offset[:3] += shift                   # -S (x - x0 - S^-1 F0) = F0 + K (x - x0)
-    else:
-        residual = force
-    mbs.SetObjectParameter(item["obj"], "offset", offset)
-    if residual is not None or item["residual_load"]:
-        mbs.SetLoadParameter(item["load"], "loadVector", (residual if residual is not None else np.zeros(3)).tolist())
-        item["residual_load"] = residual is not None
 
 
 def dynamic_line_names(scenario) -> tuple:

@@ -18,7 +18,7 @@ PACKAGE = Path(cranes.__file__).parent
 
 # layer of each module of the split: a module may import only modules of a lower layer
 LAYERS = {"model": 4, "timeloop": 3, "statics": 3, "hydrostatic_load": 2, "mooring_coupling": 2, "wires": 2,
-          "dynamic_lines": 2, "wave_load": 2, "drift_load": 2, "current_load": 2, "radiation_load": 2,
+          "dynamic_lines": 2, "dynamic_deck": 2, "wave_load": 2, "drift_load": 2, "current_load": 2, "radiation_load": 2,
           "viscous_load": 2, "loads": 1, "assembly": 1}
 SPLIT = tuple(LAYERS)
 
