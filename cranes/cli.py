@@ -2,7 +2,8 @@
 
 ::
 
-    cranesim run SCENARIO --out DIR [--t-end S] [--dt S] [--tolerance M] [--units N|kN|te] [--no-replay] [--quiet]
+    cranesim run SCENARIO --out DIR [--t-end S] [--dt S] [--record-interval S] [--tolerance M] [--units N|kN|te]
+                 [--no-replay] [--quiet]
     cranesim static SCENARIO [--tolerance M] [--units N|kN|te] [--out DIR]
     cranesim hydro SCENARIO --out FILE|DIR [--together] [--resolution NX NY NZ] [--water-depth M] [--no-cache] [--quiet]
     cranesim report --out DIR [--quick]
@@ -76,6 +77,9 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     r.add_argument("--t-end", type=_positive, metavar="S", help="end time, s (default: the file's [simulation] t_end)")
     r.add_argument("--dt", type=_positive, metavar="S", help="time step, s (default: the file's [simulation] dt)")
+    r.add_argument("--record-interval", type=_nonnegative, metavar="S",
+                   help="output interval of the time series, s; 0: every step (default: the file's [solver] "
+                        "record_interval; if it gives none, 0.1 s or a tenth of the shortest natural period)")
     r.add_argument("--no-replay", action="store_true", help="do not write the interactive 3D replay replay.html")
     r.add_argument("--quiet", action="store_true", help="no progress display or messages on stderr")
     s = sub.add_parser("static", help="static equilibrium and a table of line tensions",
@@ -140,6 +144,7 @@ def _number(convert, what: str, ok, limit: str):
 
 
 _positive = _number(float, "a number of seconds", lambda v: math.isfinite(v) and v > 0, "positive and finite")
+_nonnegative = _number(float, "a number of seconds", lambda v: math.isfinite(v) and v >= 0, "zero or positive")
 _positive_length = _number(float, "a length in m", lambda v: math.isfinite(v) and v > 0, "positive and finite")
 _panel_count = _number(int, "a whole number of panels", lambda v: v >= 1, "at least 1 panel")
 _depth = _number(float, "a depth in m or 'inf'", lambda v: v > 0 and not math.isnan(v), "positive (or inf)")
@@ -484,6 +489,10 @@ def _run(args) -> int:
         raise _Usage(step_mismatch(t_end, dt, ("--t-end", "--dt")))
     out = _out_dir(args.out)
     scenario = doc.scenario
+    if args.record_interval is not None:
+        from dataclasses import replace
+
+        scenario = replace(scenario, solver=replace(scenario.solver, record_interval=args.record_interval))
     model = build(scenario)
     model.use_output_folder(out)                 # MoorDyn's files of dynamic lines: out/moordyn
     _say(args.quiet, f"{scenario.name}: equilibrium ...")
@@ -499,7 +508,10 @@ def _run(args) -> int:
                                 header=f"the scenario run by cranesim (from {doc.path}), with t_end = {t_end} s, "
                                        f"dt = {dt} s")]
     checkpoint = out / "results.npz" if doc.outputs.npz else None
-    _say(args.quiet, f"{scenario.name}: simulating {t_end} s with dt = {dt} s"
+    rec = scenario.solver.record_interval
+    rec_text = "every step" if rec == 0 else (f"every {rec:g} s" if rec is not None else
+                                              f"every {model.record_interval(dt):g} s (automatic)")
+    _say(args.quiet, f"{scenario.name}: simulating {t_end} s with dt = {dt} s, records {rec_text}"
          + (f" (checkpoints in {checkpoint})" if checkpoint else "") + " ...")
     # Ctrl-C / SIGTERM: simulate stops, writes its checkpoint and raises SimulationInterrupted; a
     # second signal while that is reported is held back (it would otherwise cut the message short)

@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import statics, timeloop
+from .errors import check_number
 from .assembly import Assembly, vessel_mass_properties as _vessel_mass_properties  # noqa: F401 (cranes.replay)
 from .hydrostatic_load import BargeHydrostatics, HydrostaticLoad
 from .dynamic_lines import DynamicLines
@@ -164,6 +165,18 @@ class Model:
         """
         return self._asm.member_joint_force(barge, member)
 
+    def record_interval(self, dt: float) -> float:
+        """The record interval (s) a :meth:`simulate` with step ``dt`` uses by default: the scenario's
+        ``solver.record_interval`` or, where that is None, :func:`cranes.timeloop.record_interval_for`
+        (0.1 s or a tenth of the shortest natural period)."""
+        rec = self.scenario.solver.record_interval
+        if rec is not None:
+            return rec
+        periods = {}
+        for p in self._loads:
+            periods.update(p.periods(self._asm))
+        return timeloop.record_interval_for(check_number("dt", dt, positive=True), periods)
+
     def simulate(self, t_end: float, dt: float, *, progress: bool = False, record_interval: float | None = None,
                  spectral_radius: float | None = None, checkpoint=None,
                  checkpoint_interval: float = 10.0, relinearisation_distance: float | None = None,
@@ -179,7 +192,9 @@ class Model:
             Write a progress display to stderr: one line redrawn (``\\r``) every 1 % of the run on
             a terminal, else (a log file, a pipe) a new line every 10 %.
         record_interval : float, optional
-            Output interval (s); default the scenario's ``solver.record_interval`` (0: every step).
+            Output interval (s; 0: every step); default the scenario's ``solver.record_interval``, and
+            where that is None (the default) 0.1 s or a tenth of the shortest natural period
+            (:meth:`record_interval`).
         spectral_radius : float, optional
             Generalized-alpha spectral radius; default the scenario's.
         checkpoint : path, optional

@@ -140,7 +140,8 @@ def scale_scenario(scenario, scale: float, *, water_density: float | None = None
     wires = tuple(replace(w, tower_point=w.tower_point * L, axial_stiffness=w.axial_stiffness * f["force"],
                           damping=w.damping * f["damping"], initial_tension=w.initial_tension * f["force"],
                           length_change=_sched(w.length_change, T, L)) for w in scenario.wires)
-    solver = replace(scenario.solver, record_interval=scenario.solver.record_interval * T,
+    rec = scenario.solver.record_interval           # None (automatic) stays automatic at the new scale
+    solver = replace(scenario.solver, record_interval=None if rec is None else rec * T,
                      shape_interval=scenario.solver.shape_interval * T)
     return replace(scenario, barges=tuple(barges), lines=tuple(_line(ln, f, rho) for ln in scenario.lines),
                    tower=tower, wires=wires, water_density=rho, solver=solver,

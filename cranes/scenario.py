@@ -366,15 +366,17 @@ class SolverSettings:
         Generalized-alpha spectral radius at infinite frequency, in [0, 1] (1: no numerical damping).
     newton_tolerance : float
         Relative Newton tolerance.
-    record_interval : float
-        Output interval of the results, s (0: every step).
+    record_interval : float or None
+        Output interval of the results, s (0: every step). None (the default): chosen for the output,
+        :data:`cranes.timeloop.RECORD_INTERVAL` (0.1 s) or a tenth of the model's shortest natural
+        period if that is shorter, a whole number of steps (:func:`cranes.timeloop.record_interval_for`).
     shape_interval : float
         Interval of stored mooring-line shapes, s.
     """
 
     spectral_radius: float = 0.8
     newton_tolerance: float = 1e-8
-    record_interval: float = 0.0
+    record_interval: float | None = None
     shape_interval: float = 10.0
 
     def __post_init__(self):
@@ -382,7 +384,8 @@ class SolverSettings:
         if not 0.0 <= r <= 1.0:
             raise CraneInputError(f"spectral_radius must be in [0, 1], got {self.spectral_radius!r}")
         check_number("newton_tolerance", self.newton_tolerance, positive=True)
-        check_number("record_interval", self.record_interval, nonnegative=True)
+        if self.record_interval is not None:
+            check_number("record_interval", self.record_interval, nonnegative=True)
         check_number("shape_interval", self.shape_interval, positive=True)
 
 

@@ -461,9 +461,12 @@ def _solver(c, doc):
     if r is not None and not 0.0 <= r <= 1.0:
         r = c.add(f"{path}.spectral_radius", "must be in [0, 1]", r)
     tol = c.number(t, "newton_tolerance", path, default=d.newton_tolerance, positive=True)
-    rec = c.number(t, "record_interval", path, default=d.record_interval, nonnegative=True)
+    rec, rec_ok = None, True               # absent or "auto": chosen for the output (SolverSettings)
+    if t.get("record_interval", "auto") != "auto":
+        rec = c.number(t, "record_interval", path, nonnegative=True, unit='s, or "auto"')
+        rec_ok = rec is not None
     shape = c.number(t, "shape_interval", path, default=d.shape_interval, positive=True)
-    if None in (r, tol, rec, shape):
+    if None in (r, tol, shape) or not rec_ok:
         return SolverSettings()
     return _attempt(c, path, lambda: SolverSettings(r, tol, rec, shape)) or SolverSettings()
 

@@ -169,7 +169,7 @@ def scenario_to_toml(scenario: Scenario, *, run=None, outputs=None, header: str 
         out.append(_kv("damping_ratio", float(seabed.damping_ratio), unit="contact damping ratio (dynamics)"))
     s = scenario.solver
     out += ["", "[solver]", _kv("spectral_radius", float(s.spectral_radius)),
-            _kv("newton_tolerance", float(s.newton_tolerance)), _kv("record_interval", float(s.record_interval)),
+            _kv("newton_tolerance", float(s.newton_tolerance)), _kv("record_interval", "auto" if s.record_interval is None else float(s.record_interval)),
             _kv("shape_interval", float(s.shape_interval))]
     if run is not None:
         out += ["", "[simulation]"]

@@ -87,6 +87,19 @@ def _overriding(loads, hook):
     return [p for p in loads if getattr(type(p), hook) is not getattr(Load, hook)]
 
 
+RECORD_INTERVAL = 0.1
+"""s: the automatic record interval's upper bound (:func:`record_interval_for`)."""
+
+
+def record_interval_for(dt: float, periods: dict) -> float:
+    """The automatic record interval (a scenario's ``record_interval`` left at None / "auto"):
+    :data:`RECORD_INTERVAL` or a tenth of the shortest natural period in ``periods`` (label -> s) if
+    that is shorter, rounded down to a whole number of steps ``dt`` (at least one step)."""
+    finite = [v for v in periods.values() if math.isfinite(v) and v > 0]
+    target = min([RECORD_INTERVAL] + [0.1 * v for v in finite])
+    return max(1, math.floor(target / dt + 1e-9)) * dt
+
+
 def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, record_interval: float | None = None,
              spectral_radius: float | None = None, checkpoint=None, checkpoint_interval: float = 10.0) -> Results:
     """Integrate from the initial state to ``t_end`` with step ``dt`` (see :meth:`cranes.Model.simulate`)."""
@@ -106,6 +119,8 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
     cfg = scenario.solver
     rec = cfg.record_interval if record_interval is None else check_number("record_interval", record_interval,
                                                                            nonnegative=True)
+    if rec is None:
+        rec = record_interval_for(dt, periods)
     rho = cfg.spectral_radius if spectral_radius is None else check_number("spectral_radius", spectral_radius)
     if not 0.0 <= rho <= 1.0:
         raise CraneInputError(f"spectral_radius must be in [0, 1], got {spectral_radius!r}")
@@ -155,8 +170,11 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
         for p in loads:
             sanity.warn(p.problems(asm, t))
 
-    def record(t):
-        due_record = t + 0.5 * dt >= state["next_record"] or t >= ti.endTime - 0.5 * dt
+    def record(t, last=False):
+        """Record (and store shapes) where due; ``last``: the run stops after this step (a signal), so its
+        state is recorded whatever the record interval (the results end where the run did)."""
+        due_record = (t + 0.5 * dt >= state["next_record"] or t >= ti.endTime - 0.5 * dt
+                      or (last and not (recorder.t and recorder.t[-1] >= t - 0.5 * dt)))
         due_shape = t + 0.5 * dt >= state["next_shape"] or t >= ti.endTime - 0.5 * dt
         if due_record or due_shape:
             for p in refreshers:
@@ -212,7 +230,14 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
             state["failure"] = (t + dt, exc)
             raise
         show_progress(t + dt)
-        return stop.received is None            # False stops the solver after this step (Ctrl-C, SIGTERM)
+        if stop.received is not None:           # the solver stops after this step (Ctrl-C, SIGTERM): record it
+            try:
+                record(t, last=True)
+            except Exception as exc:
+                state["failure"] = (t, exc)
+                raise
+            return False
+        return True
 
     ss = simulation_settings()
     ti = ss.timeIntegration

@@ -45,7 +45,8 @@ def test_static_of_the_uprighting_prints_wires(capsys):
 
 def test_run_writes_time_series_and_plots(tmp_path, capsys):
     out = tmp_path / "out"
-    assert main(["run", "moored_1200", "--out", str(out), "--t-end", "0.05", "--dt", "0.01", "--quiet"]) == 0
+    assert main(["run", "moored_1200", "--out", str(out), "--t-end", "0.05", "--dt", "0.01", "--quiet",
+                 "--record-interval", "0"]) == 0
     captured = capsys.readouterr()
     assert _without_gm_note(captured.err) == ""                  # --quiet
     listed = captured.out.split()
@@ -63,8 +64,11 @@ def test_run_writes_time_series_and_plots(tmp_path, capsys):
     assert heave0 == pytest.approx(eq.motion[0, 2] + 0.01, abs=2e-4)      # the file's 1 cm heave offset
     for png in ("motions.png", "line_tensions.png"):
         assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    # what was run reloads to the same scenario
-    assert load_scenario_file(out / "scenario.toml") == load_scenario_file(cranes.cli.resolve_scenario("moored_1200"))
+    # what was run reloads to the same scenario (with the --record-interval it ran with)
+    from dataclasses import replace
+
+    want = load_scenario_file(cranes.cli.resolve_scenario("moored_1200"))
+    assert load_scenario_file(out / "scenario.toml") == replace(want, solver=replace(want.solver, record_interval=0.0))
 
 
 def test_run_with_wires_and_a_progress_bar(tmp_path, capsys):
@@ -167,7 +171,7 @@ def test_python_dash_m_cranes():
 def test_a_failed_simulation_keeps_the_results_so_far(tmp_path, capsys, monkeypatch):
     model = cranes.build(cranes.load_scenario("moored_1200"))
     model.equilibrium()
-    partial = model.simulate(0.03, 0.01)
+    partial = model.simulate(0.03, 0.01, record_interval=0.0)
 
     def fail(self, t_end, dt, **kw):
         raise cranes.SimulationError("the step to t = 0.04 s failed: Newton did not converge", time=0.04,

@@ -201,7 +201,8 @@ def test_run_wire_csv_and_plot_in_te(tmp_path, capsys, monkeypatch):
 
 def test_run_writes_the_replay_and_says_so(tmp_path, capsys):
     out = tmp_path / "o"
-    assert main(["run", "moored_1200", "--out", str(out), "--t-end", "0.05", "--dt", "0.01"]) == 0
+    assert main(["run", "moored_1200", "--out", str(out), "--t-end", "0.05", "--dt", "0.01",
+                 "--record-interval", "0.01"]) == 0
     captured = capsys.readouterr()
     replay = out / "replay.html"
     assert captured.out.split()[-1] == str(replay)

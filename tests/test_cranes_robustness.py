@@ -154,7 +154,7 @@ def test_t_end_not_a_whole_number_of_steps_warns_with_the_end_time(model):
 def saved(tmp_path_factory):
     m = cranes.build(cranes.load_scenario("moored_2000"))
     m.equilibrium()
-    res = m.simulate(0.05, 0.01)
+    res = m.simulate(0.05, 0.01, record_interval=0.0)      # 6 records
     path = tmp_path_factory.mktemp("npz") / "good.npz"
     res.to_npz(path)
     return res, path

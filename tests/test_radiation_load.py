@@ -80,7 +80,7 @@ def decays(model):
     for dof, amp in (("heave", 0.005), ("roll", math.radians(1.0)), ("pitch", math.radians(0.5))):
         model.equilibrium()
         model.displace("crane_2000", **{dof: amp})
-        res = model.simulate(T_END, DT)
+        res = model.simulate(T_END, DT, record_interval=0.0)      # every step: the exact response's grid
         k = cranes.DOF_NAMES.index(dof)
         out[dof] = (res.time, res.motion[0, :, k] - res.motion[0, 0, k] + amp, amp)
     return out
@@ -146,7 +146,7 @@ def test_lightly_damped_roll_agrees_with_the_tables_at_real_frequency(model):
 
 def test_a_barge_at_rest_stays_at_rest(model):
     model.equilibrium()
-    res = model.simulate(5.0, 0.01)
+    res = model.simulate(5.0, 0.01, record_interval=0.0)
     assert np.max(np.abs(res.motion[0] - res.motion[0, :1])) < 1e-9
 
 
@@ -158,7 +158,7 @@ def test_quadratic_viscous_damping_follows_an_independent_integration():
     m = _build(viscous_linear=tuple(b1), viscous_quadratic=tuple(b2))
     amp = math.radians(2.0)
     m.displace("crane_2000", roll=amp)
-    res = m.simulate(6.0, DT)
+    res = m.simulate(6.0, DT, record_interval=0.0)
     M6, db, C6 = _reference(m)
     big = _augmented(M6, db, C6)
     mt = np.linalg.inv(M6 + db.added_mass_infinite)
@@ -177,7 +177,7 @@ def test_quadratic_viscous_damping_follows_an_independent_integration():
     # and the damping is there: without it the amplitude after 6 s is larger
     free = _build()
     free.displace("crane_2000", roll=amp)
-    undamped = free.simulate(6.0, DT).motion[0, :, 3]
+    undamped = free.simulate(6.0, DT, record_interval=0.0).motion[0, :, 3]
     assert np.max(np.abs(roll[-200:])) < 0.8 * np.max(np.abs(undamped[-200:] - undamped[0] + amp))
 
 

@@ -173,7 +173,7 @@ def test_replay_of_a_scenario_without_tower_or_wires(tmp_path):
     m = cranes.build(sc)
     m.equilibrium()
     m.displace("crane_1200", heave=0.01)
-    res = m.simulate(2.0, 0.02)
+    res = m.simulate(2.0, 0.02, record_interval=0.02)
     geo = scene(res, sc)
     assert geo.tower is None and geo.wires == () and len(geo.hulls) == 1
     with pytest.raises(cranes.CraneInputError, match="no tower"):

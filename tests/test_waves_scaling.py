@@ -40,7 +40,8 @@ def test_scaled_moored_barge_in_waves_is_invariant():
         e = m.equilibrium()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", cranes.CraneWarning)
-            r = m.simulate(t_end * math.sqrt(f), dt * math.sqrt(f))
+            # records at the same scaled times (each scale's automatic interval would be 0.1 s)
+            r = m.simulate(t_end * math.sqrt(f), dt * math.sqrt(f), record_interval=0.1 * math.sqrt(f))
         res.append((e, r, np.sort(m.natural_periods())))
     (e0, r0, p0), (e1, r1, p1) = res
     assert np.allclose(p1, p0 * math.sqrt(S), rtol=1e-6)
