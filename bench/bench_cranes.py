@@ -176,7 +176,7 @@ m = cranes.build(sc)
 m.equilibrium()
 kw = {}
 if cfg["tol"] is not None:
-    kw["relinearisation_distance"] = cfg["tol"]
+    kw["relinearisation_tolerance"] = cfg["tol"]
 a0 = np.array(exudyn.special.InfoStat(False))
 c0 = time.process_time()
 r = m.simulate(cfg["t_end"], cfg["dt"], record_interval=cfg["rec"], **kw)
@@ -256,13 +256,13 @@ def speed_report(ref, *, t_end, dt, repeat, out, advance_lines=265.0, t_lines=20
     for (code, rec, t), runs in configs.items():
         rtfs = [r["rtf"] for r in runs]
         med = sorted(runs, key=lambda r: r["rtf"])[len(runs) // 2]
-        if code == "new":
-            dev, absolute, n = _deviation(configs[("ref", rec, None)][0]["out"], med["out"])
+        if code == "new" and t != 0.0:
+            dev, absolute, n = _deviation(configs[("new", rec, 0.0)][0]["out"], med["out"])
             acc = ", ".join(f"{k} {v:.1e} ({absolute[k]:.1e})" for k, v in dev.items())
         else:
-            acc = "(the reference)"
+            acc = "(the reference of its records)" if code == "new" else "(other physics: see below)"
         name = ("present main (reference)" if code == "ref" else
-                f"this checkout, relinearisation_distance = {'default' if t is None else f'{t:g} m'}")
+                f"this checkout, relinearisation_tolerance = {'default' if t is None else f'{t:g} (exact)'}")
         cpus = [r["cpu_rtf"] for r in runs]
         rows.append(f"| {name} | {'0.1 s' if rec else 'every step'} | **{statistics.median(rtfs):.1f}x** | "
                     f"{', '.join(f'{x:.1f}x' for x in rtfs)} | {statistics.median(cpus):.1f}x | "
@@ -297,8 +297,11 @@ def speed_report(ref, *, t_end, dt, repeat, out, advance_lines=265.0, t_lines=20
              f"{load_after[0]:.2f} after (a shared machine: compare rows of one run only). Reference: {ref} "
              f"(a `git archive` of the main before this work). The 600 s uprighting, dt = {dt:g} s, 20-element lines, "
              f"each run a fresh interpreter, the codes alternating, {repeat} runs each; accuracy: the largest "
-             "difference from the reference run with the same records, over each channel's range in that run "
-             "(records at the same times).", "",
+             "difference from this checkout's exact coupling (every line solved at every step, "
+             "relinearisation_tolerance = 0) with the same records, over each channel's range in that run "
+             "(records at the same times). The reference code's physics differ since (issue 9: the hulls' "
+             "hydrostatics from their geometry), so its runs give the speed-up only; its exact coupling is this "
+             "checkout's with tolerance 0 (tests/test_speed.py).", "",
              "| code | records | real-time factor (median) | runs | model s per CPU s of the process (median) "
              "| line solves, us/step | the rest, us/step | Exudyn allocations per step "
              "| max difference / range (largest difference) |",
