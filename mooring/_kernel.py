@@ -79,6 +79,8 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
         bcol[:, :] = 0.0
     ehat = np.empty((n_el, 3))
     length = np.empty(n_el)
+    abf = ab.reshape(ab.shape[0] * ab.shape[1])
+    st = LDAB - 1
     for e in range(n_el):
         a = e
         b = e + 1
@@ -111,36 +113,43 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
                 r[cb + k] -= lam * ehat[e, k]
         if not jacobian:
             continue
-        _add(ab, ce, ce, -1.0 / w if slack else -s0[e] * ea_inv)
+        # the element's blocks, on the flat band (entry (i, j) at j (LDAB - 1) + KV + i); each entry is
+        # touched once per element, so the order of the sums over the elements is that of _add's
+        abf[ce * st + KV + ce] += -1.0 / w if slack else -s0[e] * ea_inv
+        inner_a = a >= 1
+        inner_b = b <= n_el - 1
+        ca = _col(a)
+        cb = _col(b)
         for k in range(3):
+            ek = ehat[e, k]
             for m in range(3):
-                gkm = g * ((1.0 if k == m else 0.0) - ehat[e, k] * ehat[e, m])
-                if a >= 1:
-                    _add(ab, _col(a) + k, _col(a) + m, -gkm)
-                    if b <= n_el - 1:
-                        _add(ab, _col(a) + k, _col(b) + m, gkm)
+                gkm = g * ((1.0 if k == m else 0.0) - ek * ehat[e, m])
+                if inner_a:
+                    abf[(ca + m) * st + KV + ca + k] += -gkm
+                    if inner_b:
+                        abf[(cb + m) * st + KV + ca + k] += gkm
                     else:
-                        bcol[_col(a) + k, m] += gkm
-                if b <= n_el - 1:
-                    _add(ab, _col(b) + k, _col(b) + m, -gkm)
-                    if a >= 1:
-                        _add(ab, _col(b) + k, _col(a) + m, gkm)
+                        bcol[ca + k, m] += gkm
+                if inner_b:
+                    abf[(cb + m) * st + KV + cb + k] += -gkm
+                    if inner_a:
+                        abf[(ca + m) * st + KV + cb + k] += gkm
                     else:
-                        acol[_col(b) + k, m] += gkm
-            if a >= 1:
-                _add(ab, _col(a) + k, ce, ehat[e, k])
-            if b <= n_el - 1:
-                _add(ab, _col(b) + k, ce, -ehat[e, k])
+                        acol[cb + k, m] += gkm
+            if inner_a:
+                abf[ce * st + KV + ca + k] += ek
+            if inner_b:
+                abf[ce * st + KV + cb + k] += -ek
             if slack:
                 continue
-            if a >= 1:
-                _add(ab, ce, _col(a) + k, -ehat[e, k])
+            if inner_a:
+                abf[(ca + k) * st + KV + ce] += -ek
             else:
-                acol[ce, k] -= ehat[e, k]
-            if b <= n_el - 1:
-                _add(ab, ce, _col(b) + k, ehat[e, k])
+                acol[ce, k] -= ek
+            if inner_b:
+                abf[(cb + k) * st + KV + ce] += ek
             else:
-                bcol[ce, k] += ehat[e, k]
+                bcol[ce, k] += ek
     if zc > -np.inf:
         gt = np.empty(6)
         work = np.empty(12)
