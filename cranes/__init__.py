@@ -31,7 +31,8 @@ Example::
 from .errors import (CraneInputError, CraneWarning, EquilibriumError, ResultsFileError, SimulationError,
                      SimulationInterrupted)
 from .schedule import Schedule
-from .scenario import Barge, Hull, Hydrodynamics, Member, MooringLine, Scenario, SolverSettings, Tower, Wire, DOF_NAMES
+from .scenario import (Barge, Hull, Hydrodynamics, Member, MoorDynDeck, MooringLine, Scenario, SolverSettings, Tower, Wire,
+                       DOF_NAMES)
 from .results import Results
 from .model import BargeHydrostatics, Equilibrium, Model, build
 from .data import (advance_schedules, example_path, load_scenario, scenario_names, with_elements, with_line_options,
@@ -40,7 +41,7 @@ from .scenario_file import ScenarioFileError, dump_scenario_file, load_scenario_
 
 __all__ = ["CraneInputError", "CraneWarning", "EquilibriumError", "SimulationError", "SimulationInterrupted",
            "ResultsFileError", "Schedule", "Barge", "Hull", "Hydrodynamics", "Member",
-           "MooringLine", "Scenario", "SolverSettings", "Tower", "Wire", "DOF_NAMES", "Results",
+           "MooringLine", "MoorDynDeck", "Scenario", "SolverSettings", "Tower", "Wire", "DOF_NAMES", "Results",
            "BargeHydrostatics", "Equilibrium", "Model", "build", "load_scenario", "scenario_names", "with_elements", "with_line_options", "advance_schedules", "without_damping",
            "example_path",
            "ScenarioFileError", "dump_scenario_file", "load_scenario_document", "load_scenario_file"]

@@ -3,7 +3,8 @@
 Used by :mod:`cranes.scenario_file`; the lines come back as ``[[lines]]``-like entries that the reader
 checks like any other line. ``model = "dynamic"`` (for the deck, or a ``[[lines]]`` entry) makes the
 lines dynamic (:mod:`cranes.dynamic_lines`): a deck's own Cd, Ca, CdAx, CaAx and BA/-zeta become their
-MoorDyn coefficients; a ``[[lines]]`` entry may give them as ``hydro = {cd, ca, cd_axial, ca_axial,
+MoorDyn coefficients; a dynamic deck the importer refuses (free and connect points, clumps, EA tables,
+rods, free bodies) is run by MoorDyn as it stands (:func:`passthrough_deck`, :mod:`cranes.dynamic_deck`); a ``[[lines]]`` entry may give them as ``hydro = {cd, ca, cd_axial, ca_axial,
 damping}`` (default: studless chain, :data:`mooring.moordyn_writer.CHAIN`).
 """
 from __future__ import annotations
@@ -53,19 +54,45 @@ def read_deck(c, doc, base_dir):
             ("barge" in spec and barge_name is None):
         return None
     deck_path = Path(fname) if os.path.isabs(fname) else base_dir / fname
+    out = {"deck": None, "barge": barge_name, "barge_given": "barge" in spec, "origin": origin, "prefix": prefix,
+           "outboard": outboard, "model": model}
     try:
-        deck = mooring.read_moordyn(deck_path)
+        out["deck"] = mooring.read_moordyn(deck_path)
     except mooring.MooringInputError as exc:
-        hint = ("; with model = 'dynamic' the deck's lines still go through this importer: decks with rods, "
-                "bodies, free points or EA tables run in MoorDyn only through mooring.moordyn_engine.MoorDynEngine, "
-                "not coupled to the cranes yet") if model == "dynamic" else ""
+        if model == "dynamic":          # MoorDyn runs it as it stands (cranes.dynamic_deck)
+            out["passthrough"] = (deck_path, deck_path.read_text(encoding="utf-8"), str(exc))
+            return out
+        hint = ("; with model = 'dynamic' MoorDyn runs such a deck as it stands, coupled to the barge "
+                "(cranes.dynamic_deck)")
         c.add(f"{path}.file", f"{exc}{hint}", fname)
         return None
     except OSError as exc:
         c.add(f"{path}.file", f"cannot read the MoorDyn file: {exc.strerror or exc}", fname)
         return None
-    return {"deck": deck, "barge": barge_name, "barge_given": "barge" in spec, "origin": origin, "prefix": prefix,
-            "outboard": outboard, "model": model}
+    return out
+
+
+def passthrough_deck(c, ctx, spec):
+    """A deck the importer refuses, with ``model = "dynamic"``: a :class:`cranes.scenario.MoorDynDeck` for
+    its barge (MoorDyn runs it; the files it names beside it, e.g. an EA table, go with it), or None."""
+    from .scenario import MoorDynDeck
+
+    deck_path, text, _why = spec["passthrough"]
+    barge_name = spec["barge"]
+    if barge_name is None and not spec["barge_given"]:
+        if len(ctx["parts"]) != 1:
+            c.add("mooring_deck.barge", "missing (required when the scenario has more than one barge)")
+            return None
+        barge_name = next(iter(ctx["parts"]))
+    if barge_name not in ctx["parts"]:
+        if barge_name is not None:
+            _unknown_barge(c, "mooring_deck.barge", barge_name, ctx)
+        return None
+    named = sorted({tok for tok in text.split() if (deck_path.parent / tok).is_file() and tok != deck_path.name})
+    return _attempt(c, "mooring_deck", lambda: MoorDynDeck(
+        text=text, barge=barge_name, vessel_origin=None if spec["origin"] is None else tuple(spec["origin"]),
+        extra_files=tuple((n, str(deck_path.parent / n)) for n in named), source=str(deck_path),
+        name=f"{spec['prefix']}_deck"))
 
 
 def _deck_seabed(c, doc, ctx, deck):

@@ -26,6 +26,7 @@ from . import statics, timeloop
 from .errors import check_number
 from .assembly import Assembly, vessel_mass_properties as _vessel_mass_properties  # noqa: F401 (cranes.replay)
 from .hydrostatic_load import BargeHydrostatics, HydrostaticLoad
+from .dynamic_deck import DynamicDeck
 from .dynamic_lines import DynamicLines
 from .mooring_coupling import MooringCoupling
 from .current_load import CurrentLoad, lines_in_current
@@ -44,8 +45,11 @@ __all__ = ["Model", "build", "Equilibrium", "BargeHydrostatics", "Mode", "load_p
 def load_providers(scenario=None) -> list:
     """The load providers of a model, in the order their items are added and their hooks called (the sea's
     loads, wave excitation, drift and hull drag, only when ``scenario`` has waves or a current)."""
+    decks = [DynamicDeck(d.text, d.barge, vessel_origin=d.vessel_origin, extra_files=dict(d.extra_files), name=d.name)
+             for d in getattr(scenario, "decks", ())]
     return [Wires(), HydrostaticLoad(), MooringCoupling(), DynamicLines(), RadiationLoad(), ViscousLoad()] + [
-        p for p in (c.for_scenario(scenario) for c in (WaveExcitationLoad, DriftLoad, CurrentLoad)) if p is not None]
+        p for p in (c.for_scenario(scenario) for c in (WaveExcitationLoad, DriftLoad, CurrentLoad)) if p is not None
+    ] + decks
 
 
 class Model:

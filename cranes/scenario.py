@@ -390,6 +390,23 @@ class SolverSettings:
 
 
 @dataclass(frozen=True)
+class MoorDynDeck:
+    """A MoorDyn deck run as MoorDyn runs it, coupled to one barge every step
+    (:class:`cranes.dynamic_deck.DynamicDeck`): the decks the quasi-static importer refuses (free and
+    connect points, clumps, nonlinear EA tables, rods, free bodies) given as ``[mooring_deck]`` with
+    ``model = "dynamic"``. ``text``: the deck; ``extra_files``: (name, path) of files it names (an EA
+    table); ``vessel_origin``: its coupled points' origin in the hull frame, m (None: (0, 0, draft));
+    ``source``: the file it was read from."""
+
+    text: str
+    barge: str
+    vessel_origin: tuple | None = None
+    extra_files: tuple = ()
+    source: str = ""
+    name: str = "moordyn_deck"
+
+
+@dataclass(frozen=True)
 class Scenario:
     """Everything :func:`cranes.build` needs: bodies, lines, wires, controls, environment."""
 
@@ -405,6 +422,7 @@ class Scenario:
     # the sea (cranes.waves): a RegularWave or IrregularWave (None: still water), a Current (None: none)
     waves: object = None
     current: object = None
+    decks: tuple = ()           # MoorDynDeck: MoorDyn decks coupled as MoorDyn runs them
 
     def __post_init__(self):
         from .waves import Current, IrregularWave, RegularWave
@@ -427,6 +445,10 @@ class Scenario:
         for ln in self.lines:
             if ln.barge not in barges:
                 raise CraneInputError(f"line {ln.name!r} refers to unknown barge={ln.barge!r}")
+        object.__setattr__(self, "decks", tuple(self.decks))
+        for d in self.decks:
+            if not isinstance(d, MoorDynDeck) or d.barge not in barges:
+                raise CraneInputError(f"decks must be cranes.MoorDynDeck of this scenario's barges, got {d!r:.200}")
         for w in self.wires:
             if w.barge not in barges:
                 raise CraneInputError(f"wire {w.name!r} refers to unknown barge={w.barge!r}")

@@ -98,7 +98,8 @@ from mooring import catalogue
 
 from ._scenario_checks import (HALF_TURN_LIMIT, Problem, ScenarioFileError, ScenarioFileWarning, _attempt,
                                _Checker, _unknown_barge)
-from ._scenario_deck import deck_lines as _deck_lines, dynamic_fields as _dynamic_fields, read_deck as _read_deck
+from ._scenario_deck import (deck_lines as _deck_lines, dynamic_fields as _dynamic_fields, passthrough_deck as _passthrough,
+                             read_deck as _read_deck)
 from ._scenario_environment import read_environment as _read_environment     # [waves], [current]
 from ._scenario_hydro import hull_table as _hull, hydrodynamics as _hydrodynamics
 from .schedule import Schedule
@@ -632,8 +633,10 @@ def load_scenario_document(path) -> ScenarioDocument:
         c.add("barges", "a scenario needs at least one barge", doc["barges"])
     ctx = {"barges": barges, "parts": parts, "types": types, "bad_types": bad_types,
            "seabed": seabed, "rho": rho, "depth": _raw_depth(doc)}
-    entries = list(c.tables(doc, "lines"))
-    if deck_spec is not None:
+    entries, decks = list(c.tables(doc, "lines")), []
+    if deck_spec is not None and "passthrough" in deck_spec:
+        decks = [d for d in (_passthrough(c, ctx, deck_spec),) if d is not None]
+    elif deck_spec is not None:
         entries += _deck_lines(c, doc, ctx, deck_spec)
     lines = []
     for lp, lt in entries:
@@ -655,7 +658,8 @@ def load_scenario_document(path) -> ScenarioDocument:
         raise ScenarioFileError(file, c.problems)
     scenario = _attempt(c, "", lambda: Scenario(name=name, barges=tuple(barge_list), lines=tuple(lines), tower=tower,
                                                  wires=tuple(wires), water_density=rho, gravity=g, solver=solver,
-                                                 description=description or "", waves=waves, current=current))
+                                                 description=description or "", waves=waves, current=current,
+                                                 decks=tuple(decks)))
     if c.problems:
         raise ScenarioFileError(file, c.problems)
     return ScenarioDocument(path=file, scenario=scenario, run=run, outputs=outputs)

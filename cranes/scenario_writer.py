@@ -253,6 +253,26 @@ def scenario_to_toml(scenario: Scenario, *, run=None, outputs=None, header: str 
                 from ._scenario_deck import _HYDRO_KEYS
 
                 out.append(_kv("hydro", {k: float(getattr(ln.hydro, k)) for k in _HYDRO_KEYS}, unit=""))
+    out += _deck_toml(scenario)
     from ._scenario_environment import environment_toml      # [waves], [current] (issue 10)
     env = environment_toml(scenario)
     return "\n".join(out + ([""] + env[:-1] if env else [])) + "\n"
+
+
+def _deck_toml(scenario) -> list:
+    """``[mooring_deck]`` of a MoorDyn deck run as it stands (cranes.MoorDynDeck), naming its source file."""
+    decks = getattr(scenario, "decks", ())
+    if not decks:
+        return []
+    if len(decks) > 1 or not decks[0].source:
+        raise CraneInputError(f"a scenario file holds one [mooring_deck] read from a file; scenario "
+                              f"{scenario.name!r} has {len(decks)} MoorDyn deck(s)"
+                              f"{'' if decks[0].source else ' without a source file'}")
+    d = decks[0]
+    out = ["", "[mooring_deck]", _kv("file", str(Path(d.source).resolve())), _kv("barge", d.barge),
+           _kv("model", "dynamic", "MoorDyn runs the deck as it stands (cranes.dynamic_deck)")]
+    if d.vessel_origin is not None:
+        out.append(_kv("vessel_origin", [float(x) for x in d.vessel_origin], unit="m, hull frame"))
+    if d.name.endswith("_deck") and d.name != "line_deck":
+        out.append(_kv("name_prefix", d.name[:-len("_deck")]))
+    return out

@@ -214,3 +214,38 @@ def test_refused_decks_are_clear_errors(tmp_path):
                             "---------------------- OPTIONS")
     with pytest.raises(cranes.CraneInputError, match="joined through the deck"):
         _coupled(joined)
+
+
+def test_a_scenario_file_runs_a_refused_deck_dynamic_as_the_python_api_does(tmp_path):
+    """[mooring_deck] with model = "dynamic" naming a deck the importer refuses (an EA table here): the file's
+    scenario carries it (cranes.MoorDynDeck, with the table it names) and builds the same DynamicDeck model as
+    Model(extra_loads=[DynamicDeck(...)]): the same equilibrium. Quasi-static, the file is refused with a hint;
+    the scenario writer names the deck and reads back to the same scenario."""
+    from cranes.scenario_file import ScenarioFileError, dump_scenario_file, load_scenario_file
+
+    strains = np.linspace(0.0, 0.006, 31)
+    (tmp_path / "ea.txt").write_text("strain tension\n(-) (N)\n"
+                                     + "\n".join(f"{float(e)!r} {float(2 * EA * e)!r}" for e in strains))
+    text = _deck()
+    row = next(r for r in text.split("\n") if r.startswith("type1"))
+    parts = row.split()
+    parts[3], parts[4] = "ea.txt", repr(float(0.8 * LENGTH / LINE.n_elements * np.sqrt(2 * EA * MASS)))
+    text = text.replace(row, " ".join(parts))
+    (tmp_path / "deck.dat").write_text(text)
+    base = dump_scenario_file(replace(SC, lines=SC.lines[1:]), tmp_path / "base.toml")
+    scen = tmp_path / "s.toml"
+    scen.write_text(base.read_text() + '\n[mooring_deck]\nfile = "deck.dat"\nbarge = "crane_2000"\nmodel = "dynamic"\n')
+    sc = load_scenario_file(scen)
+    assert len(sc.decks) == 1 and sc.decks[0].barge == "crane_2000"
+    assert sc.decks[0].extra_files == (("ea.txt", str(tmp_path / "ea.txt")),)
+    m = cranes.build(sc)
+    assert [type(p).__name__ for p in m._loads].count("DynamicDeck") == 1
+    eq = m.equilibrium()
+    _, _, eq_api = _coupled(text, extra_files={"ea.txt": tmp_path / "ea.txt"})
+    np.testing.assert_allclose(eq.motion, eq_api.motion, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(eq.fairlead_tension, eq_api.fairlead_tension, rtol=1e-12)
+    scen.write_text(scen.read_text().replace('model = "dynamic"\n', ""))
+    with pytest.raises(ScenarioFileError, match="model = 'dynamic' MoorDyn runs such a deck"):
+        load_scenario_file(scen)
+    again = load_scenario_file(dump_scenario_file(sc, tmp_path / "again.toml"))
+    assert again == sc

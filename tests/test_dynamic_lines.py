@@ -269,8 +269,13 @@ def test_scenario_file_dynamic_line_and_deck(tmp_path):
     assert ln.model == "dynamic" and ln.hydro == LineHydro(cd=1.7, ca=0.9, cd_axial=0.3, ca_axial=0.2, damping=-0.6)
     (tmp_path / "free.dat").write_text(deck.replace("Coupled", "Vessel").replace("1    Fixed", "1    Free"))
     (tmp_path / "deck3.toml").write_text(head + '[mooring_deck]\nfile = "free.dat"\nmodel = "dynamic"\n')
-    with pytest.raises(ScenarioFileError, match="free.*not coupled to the cranes yet"):
-        load_scenario_file(tmp_path / "deck3.toml")
+    # a deck the importer refuses (a free point) goes to MoorDyn as it stands when dynamic (tests/test_dynamic_deck.py
+    # runs one), and is refused with that hint when quasi-static
+    sc3 = load_scenario_file(tmp_path / "deck3.toml")
+    assert sc3.lines == () and len(sc3.decks) == 1 and sc3.decks[0].text == (tmp_path / "free.dat").read_text()
+    (tmp_path / "deck4.toml").write_text(head + '[mooring_deck]\nfile = "free.dat"\n')
+    with pytest.raises(ScenarioFileError, match="free.*with model = 'dynamic' MoorDyn runs such a deck"):
+        load_scenario_file(tmp_path / "deck4.toml")
     (tmp_path / "deck2.toml").write_text(head + '[mooring_deck]\nfile = "lines.dat"\nmodel = "fast"\n')
     with pytest.raises(ScenarioFileError, match="mooring_deck.model"):
         load_scenario_file(tmp_path / "deck2.toml")
