@@ -79,6 +79,7 @@ def _touchdown(force, ex, xf, length, ea_inv, w, friction, k):
 
 # columns of LineBatch.out (one row per line)
 _FF, _FA, _K, _G, _IT, _STRAIN, _STATUS, _NOUT = 0, 3, 6, 15, 16, 17, 18, 19
+_NPARAM = 13          # columns of LineBatch.params
 
 
 @njit(cache=True)
@@ -169,16 +170,17 @@ def _solve_all(anchors, fairleads, active, states, offs, geom, params, out, node
 
 
 @njit(cache=True)
-def _solve_one(a, b, st, geom, params, buf):
+def _solve_one(a, b, st, consts, buf):
     """CatenaryLine.solve's warm path for a one-line batch: the solution from the warm state ``st`` at
-    the ends ``a``, ``b`` into ``buf`` (layout: LineBatch._one_views); False for the public path."""
-    n_el = (geom.shape[0] - 1) // 2
+    the ends ``a``, ``b`` into ``buf`` (layout: LineBatch.solve_one); ``consts``: the line's row of
+    LineBatch.params, then its geom. False for the public path."""
+    n_el = (consts.shape[0] - _NPARAM - 1) // 2
     n_st = _kernel.state_size(4 * n_el - 3)
     o_t = 3 * (n_el + 1)
     o_r = o_t + n_el
     o_s = o_r + _NOUT
-    return _solve_line(a, b, st, geom[:n_el], geom[n_el:], params[0], buf[o_s:o_s + n_st],
-                       buf[:o_t].reshape((n_el + 1, 3)), buf[o_t:o_r], buf[o_r:o_s])
+    return _solve_line(a, b, st, consts[_NPARAM:_NPARAM + n_el], consts[_NPARAM + n_el:], consts[:_NPARAM],
+                       buf[o_s:o_s + n_st], buf[:o_t].reshape((n_el + 1, 3)), buf[o_t:o_r], buf[o_r:o_s])
 
 
 class LineBatch:
@@ -204,7 +206,7 @@ class LineBatch:
         self.el_off, self.st_off = self.offs[0], self.offs[1]
         self.geom = np.concatenate([ln._s0 for ln in self.lines] + [ln._contact_parameters[1] for ln in self.lines]) \
             if n else np.zeros(0)
-        self.params = np.zeros((n, 13))
+        self.params = np.zeros((n, _NPARAM))
         for j, ln in enumerate(self.lines):
             zc, _, onset, mu, ks, tol = ln._contact_parameters
             floor, rest = ln._seabed_limits if ln.seabed is not None else (-np.inf, -np.inf)
@@ -223,11 +225,14 @@ class LineBatch:
         self.iterations = self.out[:, _IT]
         self.strained = self.out[:, _STRAIN]
         self.status = self.out[:, _STATUS]
-        if n == 1:                                     # the one-line buffer of solve_one
-            self._n_el = int(n_el[0])
-            self._o_r = 4 * self._n_el + 3
-            self._o_s = self._o_r + _NOUT
-            self._one_size = self._o_s + int(st_off[1])
+        if n == 1:                 # solve_one's constants, its buffer's size and the LineSolution's slices in it
+            self._consts = np.concatenate([self.params[0], self.geom])
+            m = int(n_el[0])
+            o_t, o_r = 3 * (m + 1), 4 * m + 3
+            self._one_size = o_r + _NOUT + int(st_off[1])
+            self._views = (slice(0, o_t), (m + 1, 3), slice(o_t, o_r), slice(o_r + _FF, o_r + _FF + 3),
+                           slice(o_r + _FA, o_r + _FA + 3), slice(o_r + _K, o_r + _K + 9), o_r + _G, o_r + _IT,
+                           slice(o_r + _NOUT, None), o_r + _STRAIN)
 
     def forget(self):
         """Drop every warm state (the next solve of each line goes the public way)."""
@@ -252,16 +257,14 @@ class LineBatch:
 
         The solution's arrays are read-only views of one new buffer that the compiled call fills."""
         buf = np.empty(self._one_size)
-        o_r = self._o_r
-        if not _solve_one(anchor, fairlead, state, self.geom, self.params, buf) or buf.item(o_r + _STRAIN) != 0.0:
+        nodes, shape, tens, ff, fa, k, g, it, st, strain = self._views
+        if not _solve_one(anchor, fairlead, state, self._consts, buf) or buf.item(strain) != 0.0:
             return None
         buf.flags.writeable = False
-        n_el, o_t = self._n_el, o_r - self._n_el
         sol = object.__new__(LineSolution)              # LineSolution._own without its per-array flag calls
-        sol.__dict__.update(nodes=buf[:o_t].reshape(n_el + 1, 3), tensions=buf[o_t:o_r],
-                            fairlead_force=buf[o_r + _FF:o_r + _FF + 3], anchor_force=buf[o_r + _FA:o_r + _FA + 3],
-                            stiffness=buf[o_r + _K:o_r + _K + 9].reshape(3, 3), grounded_length=buf.item(o_r + _G),
-                            iterations=int(buf.item(o_r + _IT)), state=buf[self._o_s:])
+        sol.__dict__.update(nodes=buf[nodes].reshape(shape), tensions=buf[tens], fairlead_force=buf[ff],
+                            anchor_force=buf[fa], stiffness=buf[k].reshape(3, 3), grounded_length=buf.item(g),
+                            iterations=int(buf.item(it)), state=buf[st])
         return sol
 
     def store(self, j, sol: LineSolution):

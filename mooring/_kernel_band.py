@@ -127,7 +127,12 @@ def band_solve3(ab, ipiv, s):
     without the branch: U is 60 % zeros)."""
     n = s.shape[0]
     a = ab.reshape(n * LDAB)
-    for j in range(n - 1):
+    first = n                      # rows above the first nonzero one stay zero through the first
+    for i in range(n):             # KL - 1 steps below it (the fairlead's columns: the last rows)
+        if s[i, 0] != 0.0 or s[i, 1] != 0.0 or s[i, 2] != 0.0:
+            first = i
+            break
+    for j in range(max(0, first - KL), n - 1):
         lm = min(KL, n - 1 - j)
         p = ipiv[j]
         jd = j * LDAB + KV
