@@ -258,14 +258,18 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
 
 @njit(cache=True)
 def scaled_norm(r, f_scale, l_scale):
-    """Max-norm of the residual with force rows / f_scale and constraint rows / l_scale."""
-    m = 0.0
+    """Max-norm of the residual with force rows / f_scale and constraint rows / l_scale (the largest of
+    each kind divided once: a correctly rounded division by a positive scale keeps the order)."""
+    ml = 0.0
+    mf = 0.0
     for i in range(r.shape[0]):
-        s = l_scale if i % 4 == 0 else f_scale
-        v = abs(r[i]) / s
-        if v > m:
-            m = v
-    return m
+        v = abs(r[i])
+        if i % 4 == 0:
+            if v > ml:
+                ml = v
+        elif v > mf:
+            mf = v
+    return max(ml / l_scale, mf / f_scale)
 
 
 @njit(cache=True)
@@ -445,19 +449,25 @@ def end_force(lam, x_end, x_next, weight_share, friction_cap, ex):
     the end node toward its neighbour and ex the friction direction. Returns F (3,),
     dF/dx_next (3, 3) (dF/dx_end is its negative), dF/dlam (3,) and dF/dex (3, 3).
     """
-    d = x_next - x_end
-    length = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
-    e = d / length
-    g = np.empty((3, 3))
+    d0 = x_next[0] - x_end[0]
+    d1 = x_next[1] - x_end[1]
+    d2 = x_next[2] - x_end[2]
+    length = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+    d_lam = np.empty(3)                       # = e, the unit vector (one array for e and its copies)
+    d_lam[0] = d0 / length
+    d_lam[1] = d1 / length
+    d_lam[2] = d2 / length
+    d_next = np.empty((3, 3))                 # = g, the geometric stiffness lam / l (I - e e^T)
+    force = np.empty(3)
     for k in range(3):
         for m in range(3):
-            g[k, m] = lam / length * ((1.0 if k == m else 0.0) - e[k] * e[m])
-    force = lam * e
+            d_next[k, m] = lam / length * ((1.0 if k == m else 0.0) - d_lam[k] * d_lam[m])
+        force[k] = lam * d_lam[k]
     force[2] -= weight_share
-    d_next = g.copy()
-    d_lam = e.copy()
     d_ex = np.zeros((3, 3))
     if friction_cap > 0.0:
+        e = d_lam.copy()
+        g = d_next.copy()
         ep = e[0] * ex[0] + e[1] * ex[1] + e[2] * ex[2]
         if -friction_cap <= lam * ep <= friction_cap:     # friction takes the whole pull along ex
             for k in range(3):
