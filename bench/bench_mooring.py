@@ -76,6 +76,124 @@ def batch_round(n_lines=1):
     return (time.perf_counter() - t0) / MOTION / n_lines
 
 
+def _pieces_jit():
+    """Compiled loops over the kernel's pieces (built once: numba compiles them on first use)."""
+    from numba import njit
+
+    from mooring import _batch, _kernel
+
+    @njit
+    def whole(anchor, fairleads, states, consts, buf):     # the one-line warm solve, without the call
+        for k in range(fairleads.shape[0]):
+            _batch._solve_one(anchor, fairleads[k], states[k], consts, buf)
+
+    @njit
+    def assemble(reps, u, rel, s0, w, eai, zc, kc, onset, mu, ex, xf, ks, r, ab, acol, bcol, jac):
+        o = np.zeros(3)
+        for _ in range(reps):
+            _kernel.assemble(u, o, rel, s0, w, eai, zc, kc, onset, mu, ex, xf, ks, r, ab, acol, bcol, jac)
+
+    @njit
+    def lu(reps, ab0, ab, ipiv):
+        for _ in range(reps):
+            ab[:, :] = ab0
+            _kernel.band_lu(ab, ipiv)
+
+    @njit
+    def copy(reps, ab0, ab):
+        for _ in range(reps):
+            ab[:, :] = ab0
+
+    @njit
+    def solve1(reps, ab, ipiv, b0, b):
+        for _ in range(reps):
+            b[:] = b0
+            _kernel.band_solve(ab, ipiv, b)
+
+    @njit
+    def sens(reps, ab, ipiv, bcol):
+        for _ in range(reps):
+            _kernel.sensitivity(ab, ipiv, bcol)
+
+    @njit
+    def predict(reps, state, lo, hi):
+        for _ in range(reps):
+            _kernel.predict(state, lo, hi, False)
+
+    return dict(whole=whole, assemble=assemble, lu=lu, copy=copy, solve1=solve1, sens=sens, predict=predict)
+
+
+_JIT = {}
+
+
+def pieces_round(reps=2000):
+    """Where a warm solve of the 20-element line goes: per-call times of the compiled pieces (kernel
+    loops, no Python in between) and of the Python layers around them, us."""
+    from mooring import _batch, _kernel
+    if not _JIT:
+        _JIT.update(_pieces_jit())
+    j = _JIT
+    line = mooring.CatenaryLine(mooring.LineType(ea=LINE["ea"], submerged_weight=LINE["w"]), LINE["length"], 20,
+                                mooring.Seabed(depth=300.0))
+    a = LINE["anchor"]
+    sols = [line.solve(a, motion(0))]
+    for k in range(1, MOTION + 1):
+        sols.append(line.solve(a, motion(k), initial=sols[-1]))
+    fairleads = np.array([motion(k) for k in range(1, MOTION + 1)])
+    states = np.array([s.state for s in sols[:-1]])
+    fast = line._fast
+    buf = np.empty(fast._one_size)
+    out = {"iterations": float(np.mean([s.iterations for s in sols[1:]]))}
+    j["whole"](a, fairleads[:1], states[:1], fast._consts, buf)     # compiled on the first round
+    t0 = time.perf_counter()
+    j["whole"](a, fairleads, states, fast._consts, buf)
+    out["compiled warm solve"] = (time.perf_counter() - t0) / MOTION
+    t0 = time.perf_counter()
+    for k in range(MOTION):
+        _batch._solve_one(a, fairleads[k], states[k], fast._consts, buf)
+    out["compiled call from Python"] = (time.perf_counter() - t0) / MOTION
+    t0 = time.perf_counter()
+    for k in range(MOTION):
+        fast.solve_one(states[k], a, fairleads[k])
+    out["LineBatch.solve_one"] = (time.perf_counter() - t0) / MOTION
+    t0 = time.perf_counter()
+    for k in range(MOTION):
+        line.solve(a, fairleads[k], initial=sols[k])
+    out["CatenaryLine.solve"] = (time.perf_counter() - t0) / MOTION
+    # the pieces, at the last solution
+    zc, kc, onset, mu, ks, _ = line._contact_parameters
+    n = line._n_unknowns
+    u = sols[-1].state[7:7 + n].copy()
+    rel = fairleads[-1] - a
+    xf = math.hypot(rel[0], rel[1])
+    ex = np.array([rel[0] / xf, rel[1] / xf, 0.0])
+    r, ab, acol, bcol = np.empty(n), np.empty((n, _kernel.LDAB)), np.empty((n, 3)), np.empty((n, 3))
+    ipiv = np.empty(n, dtype=np.int64)
+    args = (u, rel, line._s0, line._weight, line._ea_inv, zc - a[2], kc, onset, mu, ex, xf, ks, r, ab, acol, bcol)
+    for name, jac in (("residual assembly", False), ("tangent assembly", True)):
+        j["assemble"](1, *args, jac)
+        t0 = time.perf_counter()
+        j["assemble"](reps, *args, jac)
+        out[name] = (time.perf_counter() - t0) / reps
+    ab0 = ab.copy()
+    work = ab.copy()
+    for name, f, fargs in (("band LU", j["lu"], (ab0, work, ipiv)), ("(its copy)", j["copy"], (ab0, work))):
+        f(1, *fargs)
+        t0 = time.perf_counter()
+        f(reps, *fargs)
+        out[name] = (time.perf_counter() - t0) / reps
+    out["band LU"] -= out["(its copy)"]
+    b0, b = -r, np.empty(n)
+    for name, f, fargs in (("one band solve", j["solve1"], (work, ipiv, b0, b)),
+                           ("sensitivity (3 columns)", j["sens"], (work, ipiv, bcol)),
+                           ("predictor", j["predict"], (sols[-1].state, a, fairleads[-1]))):
+        f(1, *fargs)
+        t0 = time.perf_counter()
+        f(reps, *fargs)
+        out[name] = (time.perf_counter() - t0) / reps
+    return out
+
+
 def moorpy_round(warm=True):
     from moorpy.Catenary import catenary
     a = LINE["anchor"]
@@ -127,6 +245,7 @@ def main():
     moorpy_round()
     rows = {"ours warm": [], "ours cold": [], "moorpy warm": [], "moorpy cold": [],
             "sweep ours": [], "sweep moorpy": [], "static warm": [], "batch 1": [], "batch 4": []}
+    pieces = []
     ns = [10, 20, 50, 100, 200, 500, 1000]
     scale = {n: [] for n in ns}
     for _ in range(args.rounds):
@@ -141,7 +260,13 @@ def main():
         rows["batch 4"].append(batch_round(4))
         for n in ns:
             scale[n].append(ours_round(n_elements=n, warm=True))
+        pieces.append(pieces_round())
     med = {k: statistics.median(v) for k, v in rows.items()}
+    pmed = {k: statistics.median(p[k] for p in pieces) for k in pieces[0]}
+    per_solve = (pmed["predictor"] + (1.0 + pmed["iterations"]) * pmed["residual assembly"]
+                 + pmed["iterations"] * pmed["one band solve"] + pmed["tangent assembly"] + pmed["band LU"]
+                 + pmed["sensitivity (3 columns)"])
+    rest = pmed["compiled warm solve"] - per_solve
     smed = {n: statistics.median(v) for n, v in scale.items()}
     import moorpy
     import numba
@@ -169,9 +294,29 @@ def main():
         f"| the compiled call, 4 lines per call (the coupling's hot path), per line | {med['batch 4'] * 1e6:.1f} | "
         f"{med['moorpy warm'] * 1e6:.1f} | {med['batch 4'] / med['moorpy warm']:.2f} |",
         "",
-        f"Where a warm `CatenaryLine.solve` goes: the compiled Newton (prediction, assembly, banded LU, "
-        f"sensitivities, the touchdown tangent) {med['batch 1'] * 1e6:.1f} us, the Python wrapper "
-        f"(input checks, argument set-up, the LineSolution) {(med['ours warm'] - med['batch 1']) * 1e6:.1f} us.",
+        "Where a warm `CatenaryLine.solve` of the 20-element line goes (same run, medians of the rounds; the "
+        f"motion above, {pmed['iterations']:.2f} chord/Newton iterations per solve on average):",
+        "",
+        "| layer | us per solve | its own share (us) |",
+        "|---|---|---|",
+        f"| `CatenaryLine.solve` (warm, public) | {pmed['CatenaryLine.solve'] * 1e6:.2f} | "
+        f"{(pmed['CatenaryLine.solve'] - pmed['LineBatch.solve_one']) * 1e6:.2f} (type checks, the cached line data) |",
+        f"| `LineBatch.solve_one` (the LineSolution as views of one buffer) | {pmed['LineBatch.solve_one'] * 1e6:.2f} | "
+        f"{(pmed['LineBatch.solve_one'] - pmed['compiled call from Python']) * 1e6:.2f} (buffer, views, the object) |",
+        f"| the compiled call `_batch._solve_one` from Python | {pmed['compiled call from Python'] * 1e6:.2f} | "
+        f"{(pmed['compiled call from Python'] - pmed['compiled warm solve']) * 1e6:.2f} (numba's dispatch of 5 arguments) |",
+        f"| the compiled warm solve (in a compiled loop) | {pmed['compiled warm solve'] * 1e6:.2f} | see below |",
+        "",
+        "| compiled piece (20 elements, 77 unknowns) | us per call |",
+        "|---|---|",
+        f"| predictor (u + du/dx dx) | {pmed['predictor'] * 1e6:.2f} |",
+        f"| residual assembly (1 at the prediction, 1 per chord step) | {pmed['residual assembly'] * 1e6:.2f} |",
+        f"| band solve (one per chord step) | {pmed['one band solve'] * 1e6:.2f} |",
+        f"| tangent assembly (once, at the solution) | {pmed['tangent assembly'] * 1e6:.2f} |",
+        f"| band LU (once, at the solution) | {pmed['band LU'] * 1e6:.2f} |",
+        f"| sensitivity solve, 3 columns (stiffness and next predictor) | {pmed['sensitivity (3 columns)'] * 1e6:.2f} |",
+        f"| the rest: end forces, weight transfer and stiffness, the warm state's and outputs' writes (the "
+        f"factorisation kept for the next chord steps), norms, small allocations | {rest * 1e6:.2f} |",
         "",
         "Warm solve time against the number of elements (same motion):",
         "",
