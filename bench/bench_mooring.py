@@ -282,17 +282,17 @@ def main():
         "| case | ours (us/solve) | MoorPy (us/solve) | ratio ours/MoorPy |",
         "|---|---|---|---|",
         f"| 20 elements, warm start | {med['ours warm'] * 1e6:.1f} | {med['moorpy warm'] * 1e6:.1f} "
-        f"| {med['ours warm'] / med['moorpy warm']:.2f} |",
+        f"| {med['ours warm'] / med['moorpy warm']:.3f} |",
         f"| 20 elements, cold start | {med['ours cold'] * 1e6:.1f} | {med['moorpy cold'] * 1e6:.1f} "
-        f"| {med['ours cold'] / med['moorpy cold']:.2f} |",
+        f"| {med['ours cold'] / med['moorpy cold']:.3f} |",
         f"| pulling sweep, 111 positions x 2 lines (ms) | {med['sweep ours'] * 1e3:.2f} | "
-        f"{med['sweep moorpy'] * 1e3:.2f} | {med['sweep ours'] / med['sweep moorpy']:.2f} |",
+        f"{med['sweep moorpy'] * 1e3:.2f} | {med['sweep ours'] / med['sweep moorpy']:.3f} |",
         f"| `solve_static`, warm start (a line built per call) | {med['static warm'] * 1e6:.1f} | "
-        f"{med['moorpy warm'] * 1e6:.1f} | {med['static warm'] / med['moorpy warm']:.2f} |",
+        f"{med['moorpy warm'] * 1e6:.1f} | {med['static warm'] / med['moorpy warm']:.3f} |",
         f"| the compiled call alone (`mooring._batch`, 1 line per call) | {med['batch 1'] * 1e6:.1f} | "
-        f"{med['moorpy warm'] * 1e6:.1f} | {med['batch 1'] / med['moorpy warm']:.2f} |",
+        f"{med['moorpy warm'] * 1e6:.1f} | {med['batch 1'] / med['moorpy warm']:.3f} |",
         f"| the compiled call, 4 lines per call (the coupling's hot path), per line | {med['batch 4'] * 1e6:.1f} | "
-        f"{med['moorpy warm'] * 1e6:.1f} | {med['batch 4'] / med['moorpy warm']:.2f} |",
+        f"{med['moorpy warm'] * 1e6:.1f} | {med['batch 4'] / med['moorpy warm']:.3f} |",
         "",
         "Where a warm `CatenaryLine.solve` of the 20-element line goes (same run, medians of the rounds; the "
         f"motion above, {pmed['iterations']:.2f} chord/Newton iterations per solve on average):",
@@ -301,10 +301,12 @@ def main():
         "|---|---|---|",
         f"| `CatenaryLine.solve` (warm, public) | {pmed['CatenaryLine.solve'] * 1e6:.2f} | "
         f"{(pmed['CatenaryLine.solve'] - pmed['LineBatch.solve_one']) * 1e6:.2f} (type checks, the cached line data) |",
-        f"| `LineBatch.solve_one` (the LineSolution as views of one buffer) | {pmed['LineBatch.solve_one'] * 1e6:.2f} | "
+        "| `LineBatch.solve_one` (the LineSolution as views of one buffer) | "
+        f"{pmed['LineBatch.solve_one'] * 1e6:.2f} | "
         f"{(pmed['LineBatch.solve_one'] - pmed['compiled call from Python']) * 1e6:.2f} (buffer, views, the object) |",
         f"| the compiled call `_batch._solve_one` from Python | {pmed['compiled call from Python'] * 1e6:.2f} | "
-        f"{(pmed['compiled call from Python'] - pmed['compiled warm solve']) * 1e6:.2f} (numba's dispatch of 5 arguments) |",
+        f"{(pmed['compiled call from Python'] - pmed['compiled warm solve']) * 1e6:.2f} "
+        "(numba's dispatch of 5 arguments) |",
         f"| the compiled warm solve (in a compiled loop) | {pmed['compiled warm solve'] * 1e6:.2f} | see below |",
         "",
         "| compiled piece (20 elements, 77 unknowns) | us per call |",
@@ -314,7 +316,8 @@ def main():
         f"| band solve (one per chord step) | {pmed['one band solve'] * 1e6:.2f} |",
         f"| tangent assembly (once, at the solution) | {pmed['tangent assembly'] * 1e6:.2f} |",
         f"| band LU (once, at the solution) | {pmed['band LU'] * 1e6:.2f} |",
-        f"| sensitivity solve, 3 columns (stiffness and next predictor) | {pmed['sensitivity (3 columns)'] * 1e6:.2f} |",
+        "| sensitivity solve, 3 columns (stiffness and next predictor) | "
+        f"{pmed['sensitivity (3 columns)'] * 1e6:.2f} |",
         f"| the rest: end forces, weight transfer and stiffness, the warm state's and outputs' writes (the "
         f"factorisation kept for the next chord steps), norms, small allocations | {rest * 1e6:.2f} |",
         "",

@@ -123,7 +123,8 @@ def _solve_line(a, b, st, s0, kc, prm, state_out, nodes_out, tens_out, res):
     result = _kernel.solve(u, np.zeros(3), rel_hi, s0, w, ea_inv, zc - lo[2], kc, onset, mu_j, ex, max(xf, 1e-300),
                            ks, w * L, L, tol, MAX_ITERATIONS, np.inf, flip, lower_grounded, upper_grounded, lo, hi, st,
                            state_out)
-    st_status, it, nodes_j, f_hi, f_lo, k, g = result[0], result[1], result[3], result[4], result[5], result[6], result[8]
+    st_status, it, nodes_j, f_hi, f_lo, k, g = (result[0], result[1], result[3], result[4], result[5], result[6],
+                                                result[8])
     if st_status != _kernel.CONVERGED:
         return False
     if g > 0.0 and lower_grounded and not upper_grounded and not flip and xf > 0.0 and closed_form:

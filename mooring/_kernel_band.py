@@ -5,7 +5,6 @@ factorisation (state_size). Written for numba; runs as plain Python with NUMBA_D
 """
 from __future__ import annotations
 
-import numpy as np
 from numba import njit
 
 KL = 6

@@ -57,8 +57,9 @@ TOLERANCE = 1e-11
 """Newton tolerance on the scaled residual (forces / total weight, lengths / line length)."""
 MAX_ITERATIONS = 100
 MAX_ELEMENTS = 100_000
-"""Largest accepted number of elements. A warm solve costs about 2 us per element and the banded
-tangent 0.6 kB per element: 1e5 elements take ~0.2 s and 60 MB, far beyond any convergence need
+"""Largest accepted number of elements. A warm solve costs about 0.6 us per element, the banded
+tangent 0.6 kB per element (a warm state keeps its factorisation: 0.8 kB per element): 1e5 elements
+take ~0.1 s and 140 MB, far beyond any convergence need
 (0.1 % at 40 elements on a suspended line); larger counts are typing errors (issue 8)."""
 INEXTENSIBLE_STRAIN = float(np.finfo(float).eps)
 """EA is treated as infinite when the strain of the line under its own submerged weight,
@@ -160,7 +161,7 @@ class CatenaryLine:
             raise MooringInputError(f"n_elements must be a positive integer, got {self.n_elements!r}")
         if self.n_elements > MAX_ELEMENTS:
             raise MooringInputError(f"n_elements={self.n_elements!r} is more than the {MAX_ELEMENTS} elements "
-                                    "a line may have (about 2 us and 0.6 kB per element and solve)")
+                                    "a line may have (about 0.6 us and 1.4 kB per element and solve)")
         if self.seabed is not None and not isinstance(self.seabed, Seabed):
             raise MooringInputError(f"seabed must be a mooring.Seabed or None, got {self.seabed!r}")
         check_finite("water_density", self.water_density, nonnegative=True)
