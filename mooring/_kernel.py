@@ -13,6 +13,11 @@ free node and one constraint row per element,
 The tangent is the consistent one: the geometric block of an element is
 lam / l (I - e e^T) (= 2 lam C of the paper's Eq. 14 with l = l0 (J+1)/2, docs/architecture.md, section 4).
 
+A warm solve (issue 13) predicts the unknowns from the previous solution's sensitivity, then takes chord
+steps with the previous solution's factorised tangent, which its warm state keeps (state_size), before
+any Newton step; the tangent is assembled and factorised once, at the solution, for the stiffness and
+the next prediction (newton_chord).
+
 Written for numba; runs as plain Python with NUMBA_DISABLE_JIT=1.
 """
 from __future__ import annotations
