@@ -335,14 +335,11 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
     per iteration. Returns (status, iterations, scaled residual norm, ab, ipiv, acol, bcol) with
     the factorised tangent at the converged point and the end columns, for the sensitivity solves.
 
-    ``prev``: a previous solution's warm state (see state_size; empty for none), whose stored
-    factorisation of the tangent at that solution serves first as a chord (simplified Newton) matrix:
-    a full chord step is taken if it lowers the merit function as a Newton step must, and a second one
-    if the first one's contraction predicts convergence with it; then Newton goes on from there with
-    its own tangent as usual. Over a time step's small motion a chord step lands as close to the
-    solution as a Newton step does (both errors are of third order in the step or smaller), without
-    a tangent assembly and factorisation at the predicted point. The convergence test is the same:
-    the true residual below ``tol``, with the tangent factorised there.
+    ``prev``: a previous warm state (state_size; empty for none): its factorised tangent first serves as
+    a chord matrix, a full chord step taken where it lowers the merit function as a Newton step must (a
+    second one where the first one's contraction predicts convergence); then Newton as usual. Over a
+    time step's motion one chord step converges, saving a tangent assembly and factorisation at the
+    prediction; the convergence test is the same (the true residual below ``tol``, tangent factorised).
     """
     n = u.shape[0]
     r = np.empty(n)
