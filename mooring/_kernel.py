@@ -689,14 +689,8 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
         for m in range(3):
             nodes[i, m] += lo_abs[m]
     state[7:7 + n] = u
-    o = 7 + n
-    for i in range(n):
-        for m in range(3):
-            state[o + 3 * i + m] = sens[i, m]
-    o = 7 + 4 * n
-    for i in range(n):
-        for m in range(LDAB):
-            state[o + i * LDAB + m] = ab[i, m]
+    state[7 + n:7 + 4 * n] = sens.reshape(3 * n)
+    state[7 + 4 * n:7 + (4 + LDAB) * n] = ab.reshape(LDAB * n)
     o = 7 + (4 + LDAB) * n
     for i in range(n):
         state[o + i] = ipiv[i]
