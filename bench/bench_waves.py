@@ -43,11 +43,12 @@ def one_run(path, advance, t_end, dt, hs_factor=1.0, **kw):
         warnings.simplefilter("ignore")
         m = cranes.build(sc)
         m.equilibrium()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         r = m.simulate(t_end, dt, record_interval=0.1, **kw)
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     steps = round(t_end / dt)
-    return wall / steps * 1e6, t_end / wall, r.line_solve_seconds, m._mooring.solves / steps, r
+    newton = m._asm.mbs.sys["dynamicSolver"].it.newtonStepsCount / steps      # Exudyn's Newton iterations
+    return wall / steps * 1e6, t_end / wall, r.line_solve_seconds, m._mooring.solves / steps, r, cpu / steps * 1e6, newton
 
 
 def deviation(r, ref):
@@ -139,18 +140,23 @@ def main(argv=None):
         "each, alternating in one process (models built and in equilibrium before the clock starts).", "",
         "Waves: uprighting_waves.toml (JONSWAP Hs 1.25 m, Tp 7 s full scale at 1:40; 400 components; first-order "
         "excitation and Newman slow drift on both barges).", "",
-        "| run | wall per step (us), median | runs (us) | real-time factor, median | line solves per step (us), median "
-        "| lines solved per step |",
-        "|---|---|---|---|---|---|",
+        "| run | wall per step (us), median | runs (us) | real-time factor, median | CPU per step (us), median "
+        "| line solves per step (us), median | lines solved per step | Newton iterations per step |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     steps = round(a.t_end / a.dt)
     for k in res:
         ls = statistics.median(x[2] for x in res[k]) / steps * 1e6
-        lines.append(f"| {k} | {med[k]:.0f} | {', '.join(f'{x[0]:.0f}' for x in res[k])} | {rtf[k]:.2f} | {ls:.0f} "
-                     f"| {res[k][0][3]:.2f} |")
+        cpu = statistics.median(x[5] for x in res[k])
+        lines.append(f"| {k} | {med[k]:.0f} | {', '.join(f'{x[0]:.0f}' for x in res[k])} | {rtf[k]:.2f} | {cpu:.0f} "
+                     f"| {ls:.0f} | {res[k][0][3]:.2f} | {res[k][0][6]:.2f} |")
+    cpu_pairs = [w[5] / c[5] for c, w in zip(res["calm"], res["waves"])]
+    cpu_med = {k: statistics.median(x[5] for x in v) for k, v in res.items()}
     tiny = [w[0] / c[0] for c, w in zip(res["calm"], res["waves_hs_1_100"])]
     lines += ["", f"Waves / calm per step: median of the medians {med['waves'] / med['calm']:.3f}; paired ratios "
-              f"{', '.join(f'{p:.3f}' for p in pairs)} (median {statistics.median(pairs):.3f}). Budget: 1.30.", "",
+              f"{', '.join(f'{p:.3f}' for p in pairs)} (median {statistics.median(pairs):.3f}); in CPU time "
+              f"{cpu_med['waves'] / cpu_med['calm']:.3f} of the medians, paired {', '.join(f'{p:.3f}' for p in cpu_pairs)} "
+              f"(median {statistics.median(cpu_pairs):.3f}). Budget: 1.30.", "",
               f"The sea's own loads (wave excitation and Newman drift of both barges, 400 components: their prepare() "
               f"timed alone, 3 x 3000 calls): {', '.join(f'{c:.1f}' for c in costs)} us per step, "
               f"{100 * statistics.median(costs) / med['calm']:.1f} % of the calm step.", "",
@@ -158,8 +164,10 @@ def main(argv=None):
               f"{med['waves_hs_1_100']:.0f} us per step, paired ratios to calm {', '.join(f'{p:.3f}' for p in tiny)} "
               f"(median {statistics.median(tiny):.3f}): what the sea's loads add. The rest of the full sea's cost comes "
               "with the motion: a catenary line is re-solved once its fairlead has travelled as far as the coupling's "
-              "error control allows (the line-solve columns) and the implicit step meets connectors whose tangents "
-              "change more often.", "",
+              "error control allows (the line-solve columns), and Exudyn's implicit step needs more Newton "
+              f"iterations (calm {res['calm'][0][6]:.2f}, the sea at Hs / 100 {res['waves_hs_1_100'][0][6]:.2f}, the sea "
+              f"{res['waves'][0][6]:.2f} per step: its modified Newton keeps the Jacobian of the start and meets the "
+              "relative tolerance 1e-8 later when the state changes more per step).", "",
               "Accuracy of the default coupling (the relinearisation's error control, "
               "cranes.mooring_coupling.RELINEARISATION_TOLERANCE) against the exact one (every line solved at every "
               "step), the same records; largest difference over the exact run's range: in waves "
