@@ -24,15 +24,15 @@ Example::
     eq.fairlead_tension                                 # N, one per line
     model.natural_periods()                             # s, linearised at the equilibrium
     model.displace("crane_1200", heave=0.01)            # free-decay start
-    res = model.simulate(20.0, 0.01)                    # generalized-alpha, lines coupled every step
+    res = model.simulate(20.0, 0.01)                    # generalized-alpha; records every 0.1 s
     res.body_motion("crane_1200")[:, 2]                 # heave history, m
     res.to_csv("out/")
 """
 from .errors import (CraneInputError, CraneWarning, EquilibriumError, ResultsFileError, SimulationError,
                      SimulationInterrupted)
 from .schedule import Schedule
-from .scenario import (Barge, Hull, Hydrodynamics, Member, MoorDynDeck, MooringLine, Scenario, SolverSettings, Tower, Wire,
-                       DOF_NAMES)
+from .scenario import (Barge, Hull, Hydrodynamics, Member, MoorDynDeck, MooringLine, Scenario, SolverSettings, Tower,
+                       Wire, DOF_NAMES)
 from .results import Results
 from .model import BargeHydrostatics, Equilibrium, Model, build
 from .data import (advance_schedules, example_path, load_scenario, scenario_names, with_elements, with_line_options,

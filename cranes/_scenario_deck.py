@@ -3,9 +3,10 @@
 Used by :mod:`cranes.scenario_file`; the lines come back as ``[[lines]]``-like entries that the reader
 checks like any other line. ``model = "dynamic"`` (for the deck, or a ``[[lines]]`` entry) makes the
 lines dynamic (:mod:`cranes.dynamic_lines`): a deck's own Cd, Ca, CdAx, CaAx and BA/-zeta become their
-MoorDyn coefficients; a dynamic deck the importer refuses (free and connect points, clumps, EA tables,
-rods, free bodies) is run by MoorDyn as it stands (:func:`passthrough_deck`, :mod:`cranes.dynamic_deck`); a ``[[lines]]`` entry may give them as ``hydro = {cd, ca, cd_axial, ca_axial,
-damping}`` (default: studless chain, :data:`mooring.moordyn_writer.CHAIN`).
+MoorDyn coefficients; a ``[[lines]]`` entry may give them as ``hydro = {cd, ca, cd_axial, ca_axial,
+damping}`` (default: studless chain, :data:`mooring.moordyn_writer.CHAIN`). A dynamic deck the importer
+refuses (free and connect points, clumps, EA tables, rods, free bodies) is run by MoorDyn as it stands
+(:func:`passthrough_deck`, :mod:`cranes.dynamic_deck`).
 """
 from __future__ import annotations
 
@@ -60,7 +61,7 @@ def read_deck(c, doc, base_dir):
         out["deck"] = mooring.read_moordyn(deck_path)
     except mooring.MooringInputError as exc:
         if model == "dynamic":          # MoorDyn runs it as it stands (cranes.dynamic_deck)
-            out["passthrough"] = (deck_path, deck_path.read_text(encoding="utf-8"), str(exc))
+            out["passthrough"] = (deck_path, deck_path.read_text(encoding="utf-8"))
             return out
         hint = ("; with model = 'dynamic' MoorDyn runs such a deck as it stands, coupled to the barge "
                 "(cranes.dynamic_deck)")
@@ -77,7 +78,7 @@ def passthrough_deck(c, ctx, spec):
     its barge (MoorDyn runs it; the files it names beside it, e.g. an EA table, go with it), or None."""
     from .scenario import MoorDynDeck
 
-    deck_path, text, _why = spec["passthrough"]
+    deck_path, text = spec["passthrough"]
     barge_name = spec["barge"]
     if barge_name is None and not spec["barge_given"]:
         if len(ctx["parts"]) != 1:

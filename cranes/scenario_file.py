@@ -98,8 +98,8 @@ from mooring import catalogue
 
 from ._scenario_checks import (HALF_TURN_LIMIT, Problem, ScenarioFileError, ScenarioFileWarning, _attempt,
                                _Checker, _unknown_barge)
-from ._scenario_deck import (deck_lines as _deck_lines, dynamic_fields as _dynamic_fields, passthrough_deck as _passthrough,
-                             read_deck as _read_deck)
+from ._scenario_deck import (deck_lines as _deck_lines, dynamic_fields as _dynamic_fields,
+                             passthrough_deck as _passthrough, read_deck as _read_deck)
 from ._scenario_environment import read_environment as _read_environment     # [waves], [current]
 from ._scenario_hydro import hull_table as _hull, hydrodynamics as _hydrodynamics
 from .schedule import Schedule
