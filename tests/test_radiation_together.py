@@ -123,7 +123,7 @@ def test_heave_decay_of_one_barge_moves_the_other_as_the_exact_linear_response(m
     amp = 0.005
     model.equilibrium()
     model.displace("a", heave=amp)
-    res = model.simulate(6.0, DT)
+    res = model.simulate(6.0, DT, record_interval=0.0)      # every step: the exact response's grid
     n, a, b, c = 12, db.fit.a, db.fit.b, db.fit.c
     nr = a.shape[0]
     mt = np.linalg.inv(M + db.added_mass_infinite)
