@@ -157,9 +157,12 @@ def adapt_reach(F, pred, x, x_lin, mask, rtol, growth, reach):
     d = |x - x_lin|; the error is second order, e ~ c d^2, so the travel at which it reaches
     rtol |F| is d sqrt(rtol |F| / e). reach[j] becomes that, at most ``growth`` times
     max(d, reach[j]); 0 (solve at the next step) where the line had no linearisation (NaN x_lin) or
-    moved nowhere."""
+    moved nowhere; 0 everywhere for rtol <= 0 (the exact coupling)."""
     for j in range(x.shape[0]):
         if not mask[j]:
+            continue
+        if rtol <= 0.0:
+            reach[j] = 0.0
             continue
         d2 = (x[j, 0] - x_lin[j, 0]) ** 2 + (x[j, 1] - x_lin[j, 1]) ** 2 + (x[j, 2] - x_lin[j, 2]) ** 2
         if not (d2 > 0.0):            # NaN: first solve

@@ -282,8 +282,6 @@ class MooringCoupling(Load):
             self._reach[:] = 0.0
         elif self.relinearisation_distance is not None:
             self._reach[:] = self.relinearisation_distance
-        elif self.relinearisation_tolerance == 0.0:
-            self._reach[:] = 0.0
         mask = self._mask
         n_due = _jit.due(q, *self._cat_bodies, self._xc, self._x_lin, self._reach, mask)
         self._solved = mask.copy() if n_due < mask.shape[0] else self._all_solved()

@@ -217,6 +217,11 @@ def test_the_error_control_reach_is_the_closed_form_for_a_quadratic_force():
     jit.adapt_reach(np.ones((2, 3)), np.zeros((2, 3)), np.zeros((2, 3)), np.array([[np.nan] * 3, [0.0] * 3]),
                     np.array([True, False]), rtol, 2.0, reach)
     assert reach.tolist() == [0.0, 7e-3]
+    # tolerance 0: every solved line is due again at the next step, even where its estimate vanished
+    reach = np.array([5e-3])
+    jit.adapt_reach(np.ones((1, 3)), np.ones((1, 3)), np.full((1, 3), 1e-3), np.zeros((1, 3)), np.array([True]),
+                    0.0, 2.0, reach)
+    assert reach.tolist() == [0.0]
 
 
 def test_records_do_not_change_the_exact_dynamics():
