@@ -28,7 +28,7 @@ part the error of A relative to max |A - A_inf| over the band (the criterion the
 Unstable poles are reflected into the left half plane and the numerator refitted (as Perez & Fossen's
 toolbox does). The order is the lowest n = 2, 3, ... whose reconstruction error of both A and B is at
 most ``tol`` (2 %) of that scale over the band and, for a diagonal term, whose fitted B(omega) stays
-above -0.1 % of its band maximum everywhere (checked on omega_1/30 .. 4 omega_N): passivity of each mode.
+above -1e-5 of its band maximum everywhere (checked on omega_1/30 .. 4 omega_N): passivity of each mode.
 The terms are fitted separately, so the fitted B matrix is not guaranteed positive semi-definite where the
 database's is nearly singular (low frequencies: surge and pitch, sway and roll radiate nearly the same
 wave) and beyond the tabulated range; :func:`passivity_margin` reports its smallest eigenvalue. The frequency-domain method is chosen over a
@@ -45,10 +45,8 @@ Band of interest (default ``BAND`` = 0.3 .. 8 rad/s): the moored barges' free-de
 fastest decay, so that the decays and their first harmonic content lie inside it. Above it, the fit
 still follows the data (all tabulated frequencies are fitted) but is not held to the 2 % bound.
 
-Why 2 % (it was 5 % until the waves study): the regular-wave RAO of the time domain (which follows
-the fit to 0.2 %) against the RAO from the database's tables differed by up to 2.45 % in head seas at
-1.25-1.35 s with a 5 % fit (surge-pitch radiation); with 2 % the largest difference over 16 checked
-points is 1.92 %. Cost: 55 and 58 states for the paper's hulls instead of 42 and 52.
+Why 2 %, not 5 %: with 5 % the regular-wave RAO differed from the tables' by up to 2.45 % (validation
+waves study; 1.92 % with 2 %), at 55 / 58 states for the paper's hulls instead of 42 / 52.
 
 Time stepping (:func:`discretise`, :func:`advance`): exact discretisation of the linear ODE with the
 velocity linear over the step (first-order hold), by one matrix exponential computed once per dt.
@@ -389,7 +387,7 @@ def fit_term(omegas, damping, added_mass_minus_inf, *, order: int | None = None,
     ``order`` fixes the number of poles (>= 2); by default it is the lowest order 2 .. ``max_order``
     whose stable fit reconstructs A - A_inf and B within ``tol`` of their max over ``band`` and, if
     ``passive`` (default: a diagonal term, ``dofs[0] == dofs[1]``), whose fitted B(omega) nowhere dips below
-    -``PASSIVITY_TOL`` (0.1 %) of that maximum (``TermFit.min_b``): a negative B would feed energy into the
+    -``PASSIVITY_TOL`` (1e-5) of that maximum (``TermFit.min_b``): a negative B would feed energy into the
     body at those frequencies. For a coupling, ``pair`` = (TermFit of i-i, of j-j) makes the criterion the
     2x2 block's smallest eigenvalue >= -``BLOCK_PASSIVITY_TOL`` (0.5 %) of sqrt(max B_ii max B_jj). If no
     order meets both, the most accurate passive one (else the least

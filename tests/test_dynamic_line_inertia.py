@@ -67,6 +67,7 @@ def test_moordyn_feels_that_mass_without_the_fairlead_node():
     inertia to the host): within 0.5 %; with the node it would be 8 % off."""
     pytest.importorskip("moordyn")
     from mooring.moordyn_engine import MoorDynEngine
+    from validation.dynamic_lines import line_dynamic_stiffness     # MoorDyn forced, first harmonic
 
     line, a, b = _taut()
     text = write_deck([DeckLine(LT, 10.0, N, tuple(a), tuple(b), HYDRO)], water_density=RHO, depth=None)
@@ -81,19 +82,9 @@ def test_moordyn_feels_that_mass_without_the_fairlead_node():
 
     h = 1e-5
     k_static = -(static(b + h * e) - static(b - h * e)) / (2 * h)
-    w, steps, n_periods, amp = 2 * math.pi / period, 200, 16, 1e-3
-    dt = period / steps
-    t = np.arange(steps * n_periods + 1) * dt
-    xs = b + amp * np.sin(w * t)[:, None] * e
-    f = np.zeros(t.size)
-    with MoorDynEngine(text) as eng:
-        f[0] = eng.initialise(xs[:1])[0] @ e
-        for k in range(t.size - 1):
-            f[k + 1] = eng.advance(xs[k:k + 1], xs[k + 1:k + 2], dt)[0] @ e
-    sel = t >= t[-1] - 2 * period - 1e-9
-    coef = np.linalg.lstsq(np.column_stack([np.ones(sel.sum()), np.sin(w * t[sel]), np.cos(w * t[sel])]), f[sel],
-                           rcond=None)[0]
-    measured = (k_static + coef[1] / amp) / w ** 2
+    w, amp = 2 * math.pi / period, 1e-3
+    k_dynamic = line_dynamic_stiffness(line, a, b, e, period, amp, hydro=HYDRO, n_periods=16, steps_per_period=200)
+    measured = (k_static - k_dynamic) / w ** 2
     kl = w * 10.0 / c
     predicted = line_effective_mass(line, a, b, HYDRO)[1, 1] * (1.0 + kl * kl / 15.0)
     assert measured == pytest.approx(predicted, rel=5e-3)
