@@ -29,6 +29,8 @@ from .types import STRAIN_WARNING, LineSolution
 
 __all__ = ["LineBatch", "batchable", "OK", "SKIPPED", "FALLBACK"]
 
+_new, _set = object.__new__, object.__setattr__
+
 OK, SKIPPED, FALLBACK = 0, 1, 2
 """Per-line status of :meth:`LineBatch.solve`: solved, not re-solved (moved less than the
 tolerance), to be solved by the public ``CatenaryLine.solve``."""
@@ -174,14 +176,16 @@ def _solve_all(anchors, fairleads, active, states, offs, geom, params, out, node
 def _solve_one(a, b, st, consts, buf):
     """CatenaryLine.solve's warm path for a one-line batch: the solution from the warm state ``st`` at
     the ends ``a``, ``b`` into ``buf`` (layout: LineBatch.solve_one); ``consts``: the line's row of
-    LineBatch.params, then its geom. False for the public path."""
+    LineBatch.params, then its geom. False for the public path (also for a strained line, whose
+    warning the public path gives)."""
     n_el = (consts.shape[0] - _NPARAM - 1) // 2
     n_st = _kernel.state_size(4 * n_el - 3)
     o_t = 3 * (n_el + 1)
     o_r = o_t + n_el
     o_s = o_r + _NOUT
     return _solve_line(a, b, st, consts[_NPARAM:_NPARAM + n_el], consts[_NPARAM + n_el:], consts[:_NPARAM],
-                       buf[o_s:o_s + n_st], buf[:o_t].reshape((n_el + 1, 3)), buf[o_t:o_r], buf[o_r:o_s])
+                       buf[o_s:o_s + n_st], buf[:o_t].reshape((n_el + 1, 3)), buf[o_t:o_r],
+                       buf[o_r:o_s]) and buf[o_r + _STRAIN] == 0.0
 
 
 class LineBatch:
@@ -233,7 +237,7 @@ class LineBatch:
             self._one_size = o_r + _NOUT + int(st_off[1])
             self._views = (slice(0, o_t), (m + 1, 3), slice(o_t, o_r), slice(o_r + _FF, o_r + _FF + 3),
                            slice(o_r + _FA, o_r + _FA + 3), slice(o_r + _K, o_r + _K + 9), o_r + _G, o_r + _IT,
-                           slice(o_r + _NOUT, None), o_r + _STRAIN)
+                           slice(o_r + _NOUT, None))
 
     def forget(self):
         """Drop every warm state (the next solve of each line goes the public way)."""
@@ -258,14 +262,15 @@ class LineBatch:
 
         The solution's arrays are read-only views of one new buffer that the compiled call fills."""
         buf = np.empty(self._one_size)
-        nodes, shape, tens, ff, fa, k, g, it, st, strain = self._views
-        if not _solve_one(anchor, fairlead, state, self._consts, buf) or buf.item(strain) != 0.0:
+        if not _solve_one(anchor, fairlead, state, self._consts, buf):
             return None
-        buf.flags.writeable = False
-        sol = object.__new__(LineSolution)              # LineSolution._own without its per-array flag calls
-        sol.__dict__.update(nodes=buf[nodes].reshape(shape), tensions=buf[tens], fairlead_force=buf[ff],
-                            anchor_force=buf[fa], stiffness=buf[k].reshape(3, 3), grounded_length=buf.item(g),
-                            iterations=int(buf.item(it)), state=buf[st])
+        buf.setflags(write=False)
+        nodes, shape, tens, ff, fa, k, g, it, st = self._views
+        sol = _new(LineSolution)              # LineSolution._own without its per-array flag calls; its
+        _set(sol, "__dict__", {"nodes": buf[nodes].reshape(shape), "tensions": buf[tens],     # fields in
+                               "fairlead_force": buf[ff], "anchor_force": buf[fa],          # a new dict
+                               "stiffness": buf[k].reshape(3, 3), "grounded_length": buf.item(g),
+                               "iterations": int(buf.item(it)), "state": buf[st]})
         return sol
 
     def store(self, j, sol: LineSolution):

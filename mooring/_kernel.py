@@ -18,6 +18,10 @@ steps with the previous solution's factorised tangent, which its warm state keep
 any Newton step; the tangent is assembled and factorised once, at the solution, for the stiffness and
 the next prediction (newton_chord).
 
+The band LU and the layouts are in mooring/_kernel_band.py, the end forces and stiffness in
+mooring/_kernel_ends.py, the seabed's weight transfer in mooring/_kernel_seabed.py and the distributed
+loads in mooring/_kernel_current.py (their names imported back here).
+
 Written for numba; runs as plain Python with NUMBA_DISABLE_JIT=1.
 """
 from __future__ import annotations
@@ -27,8 +31,10 @@ import math
 import numpy as np
 from numba import njit
 
-from ._kernel_band import KL, KU, KV, LDAB, band_lu, band_solve, band_solve3, band_solve_flat, state_size  # noqa: F401
-from ._kernel_current import add_loads, end_loads
+from ._kernel_band import (KL, KU, KV, LDAB, _col, band_lu, band_solve, band_solve3, band_solve_flat,  # noqa: F401
+                           nodes_from, state_size)
+from ._kernel_current import add_loads
+from ._kernel_ends import _end_loads, end_force, postprocess  # noqa: F401
 from ._kernel_seabed import RESTING_BAND, SLACK_BLEND, resting_share, weight_transfer  # noqa: F401
 
 
@@ -40,29 +46,14 @@ LINE_SEARCH = 3
 
 
 @njit(cache=True)
-def _col(i):
-    """Column of node i's x coordinate (node must be free: 1 <= i <= N-1)."""
-    return 4 * i - 3
-
-
-@njit(cache=True)
 def _add(ab, i, j, val):
     ab[j, KV + i - j] += val
 
 
 @njit(cache=True)
-def nodes_from(u, xa, xb):
-    n_el = (u.shape[0] + 3) // 4
-    x = np.empty((n_el + 1, 3))
-    x[0] = xa
-    x[n_el] = xb
-    for i in range(1, n_el):
-        c = _col(i)
-        x[i, 0] = u[c]
-        x[i, 1] = u[c + 1]
-        x[i, 2] = u[c + 2]
-    return x
-
+def workspace_size(n):
+    """Length of the scratch array assemble_ws needs for n unknowns."""
+    return 7 * ((n + 3) // 4) + 21
 
 
 @njit(cache=True)
@@ -72,18 +63,35 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
 
     zc = -inf disables the seabed. kc (N+1,) is the contact stiffness of each node,
     contact_onset the penetration over which it ramps up quadratically, mu the friction coefficient
-    acting along the unit horizontal direction ex from anchor to fairlead (horizontal span xf), ks the tangent-only sideways stiffness of slack grounded nodes.
+    acting along the unit horizontal direction ex from anchor to fairlead (horizontal span xf), ks the
+    tangent-only sideways stiffness of slack grounded nodes.
     """
+    assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, jacobian,
+                np.empty(workspace_size(u.shape[0])))
+
+
+@njit(cache=True)
+def assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, jacobian, ws):
+    """assemble with its scratch arrays (the nodes, the elements' unit vectors and lengths) in ``ws``
+    (workspace_size(n); Newton's iterations share one)."""
     n = u.shape[0]
     n_el = (n + 3) // 4
-    x = nodes_from(u, xa, xb)
+    x = ws[:3 * (n_el + 1)].reshape((n_el + 1, 3))
+    x[0] = xa
+    x[n_el] = xb
+    for i in range(1, n_el):
+        c = _col(i)
+        x[i, 0] = u[c]
+        x[i, 1] = u[c + 1]
+        x[i, 2] = u[c + 2]
     r[:] = 0.0
     if jacobian:
         ab[:, :] = 0.0
         acol[:, :] = 0.0
         bcol[:, :] = 0.0
-    ehat = np.empty((n_el, 3))
-    length = np.empty(n_el)
+    o = 3 * (n_el + 1)
+    ehat = ws[o:o + 3 * n_el].reshape((n_el, 3))
+    length = ws[o + 3 * n_el:o + 4 * n_el]
     abf = ab.reshape(ab.shape[0] * ab.shape[1])
     st = LDAB - 1
     for e in range(n_el):
@@ -156,8 +164,8 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
             else:
                 bcol[ce, k] += ek
     if zc > -np.inf:
-        gt = np.empty(6)
-        work = np.empty(12)
+        gt = ws[o + 4 * n_el:o + 4 * n_el + 6]
+        work = ws[o + 4 * n_el + 6:o + 4 * n_el + 18]
         for e in range(n_el):
             za = x[e, 2]
             zb = x[e + 1, 2]
@@ -298,7 +306,7 @@ def newton_loaded(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, k
                   max_step, load):
     """newton_chord without a stored factorisation."""
     return newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol,
-                        max_iter, max_step, load, np.empty(0))
+                        max_iter, max_step, load, np.empty(0), np.empty((u.shape[0], LDAB)))
 
 
 @njit(cache=True)
@@ -327,7 +335,7 @@ def _step_limit(u, du, alpha, zc, contact_onset):
 
 @njit(cache=True)
 def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
-                 max_step, load, prev):
+                 max_step, load, prev, ab):
     """Safeguarded Newton-Raphson on u (modified in place); ``load``: the distributed loads
     (mooring._kernel_current; empty for none).
 
@@ -340,23 +348,30 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
     second one where the first one's contraction predicts convergence); then Newton as usual. Over a
     time step's motion one chord step converges, saving a tangent assembly and factorisation at the
     prediction; the convergence test is the same (the true residual below ``tol``, tangent factorised).
+
+    ``ab`` (n, LDAB), C-contiguous: where the tangent is assembled and factorised (the caller's: a new warm
+    state's slot for it, so that the factorisation need not be copied there; it must not overlap ``prev``).
     """
     n = u.shape[0]
-    r = np.empty(n)
-    ab = np.empty((n, LDAB))
-    bcol = np.empty((n, 3))
+    vec = np.empty(4 * n)                   # one allocation for the work vectors (views of it)
+    r = vec[:n]
+    du = vec[n:2 * n]
+    trial = vec[2 * n:3 * n]
+    rt = vec[3 * n:]
+    cols = np.empty((2, n, 3))
+    acol = cols[0]
+    bcol = cols[1]
     ipiv = np.empty(n, dtype=np.int64)
-    du = np.empty(n)
-    trial = np.empty(n)
-    rt = np.empty(n)
-    acol = np.empty((n, 3))
     dummy_ab = np.empty((1, 1))
-    dummy_c = np.empty((1, 3))
+    dummy_c = cols[0, :1]
+    ws = np.empty(workspace_size(n))
     it = 0
+    tangent_at_u = False            # ab, acol, bcol hold the tangent at u (a chord step's trial, accepted)
     if prev.shape[0] == state_size(n) and max_iter > 0:
         lu = prev[7 + 4 * n:7 + (4 + LDAB) * n]
         piv = prev[7 + (4 + LDAB) * n:]
-        assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, dummy_ab, dummy_c, dummy_c, False)
+        assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, dummy_ab, dummy_c, dummy_c,
+                    False, ws)
         if load.shape[0] > 0:
             add_loads(u, xa, xb, s0, load, zc, r, dummy_ab, dummy_c, dummy_c, False)
         fs = _force_scale(u, f_scale)
@@ -375,16 +390,20 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
                 break                             # a step Newton would shorten: leave it to Newton
             for i in range(n):
                 trial[i] = u[i] + du[i]
-            assemble(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, dummy_ab, dummy_c,
-                     dummy_c, False)
+            # the trial's tangent too: where the step is accepted and converges (the rule over a time step's
+            # motion) it is the tangent at the solution, which is then not assembled again
+            assemble_ws(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, ab, acol, bcol, True,
+                        ws)
             if load.shape[0] > 0:
-                add_loads(trial, xa, xb, s0, load, zc, rt, dummy_ab, dummy_c, dummy_c, False)
+                add_loads(trial, xa, xb, s0, load, zc, rt, ab, acol, bcol, True)
+            tangent_at_u = False
             if not (_merit(rt, fs, l_scale) <= (1.0 - 1e-4) * _merit(r, fs, l_scale)
                     or scaled_norm(rt, fs, l_scale) < tol):
                 break                             # not a descent: back to Newton from u
             for i in range(n):
                 u[i] = trial[i]
                 r[i] = rt[i]
+            tangent_at_u = True
             it += 1
             fs = _force_scale(u, f_scale)
             last = norm
@@ -392,9 +411,11 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
             if not norm * (norm / last) < tol:
                 break                             # a second chord step would not converge: Newton
     while True:
-        assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True)
-        if load.shape[0] > 0:
-            add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, True)
+        if not tangent_at_u:
+            assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True, ws)
+            if load.shape[0] > 0:
+                add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, True)
+        tangent_at_u = False
         fs = _force_scale(u, f_scale)
         norm = scaled_norm(r, fs, l_scale)
         if not band_lu(ab, ipiv):
@@ -420,7 +441,8 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
         for _ls in range(30):
             for i in range(n):
                 trial[i] = u[i] + alpha * du[i]
-            assemble(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, dummy_ab, dummy_c, dummy_c, False)
+            assemble_ws(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, dummy_ab, dummy_c,
+                        dummy_c, False, ws)
             if load.shape[0] > 0:
                 add_loads(trial, xa, xb, s0, load, zc, rt, dummy_ab, dummy_c, dummy_c, False)
             m = _merit(rt, fs, l_scale)
@@ -444,137 +466,6 @@ def sensitivity(ab, ipiv, bcol):
 
 
 @njit(cache=True)
-def end_force(lam, x_end, x_next, weight_share, friction_cap, ex):
-    """Force of the line on an end node and its partials.
-
-    F = lam e - weight_share z_hat - min(friction_cap, lam e.ex) ex, with e the unit vector from
-    the end node toward its neighbour and ex the friction direction. Returns F (3,),
-    dF/dx_next (3, 3) (dF/dx_end is its negative), dF/dlam (3,) and dF/dex (3, 3).
-    """
-    d0 = x_next[0] - x_end[0]
-    d1 = x_next[1] - x_end[1]
-    d2 = x_next[2] - x_end[2]
-    length = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
-    d_lam = np.empty(3)                       # = e, the unit vector (one array for e and its copies)
-    d_lam[0] = d0 / length
-    d_lam[1] = d1 / length
-    d_lam[2] = d2 / length
-    d_next = np.empty((3, 3))                 # = g, the geometric stiffness lam / l (I - e e^T)
-    force = np.empty(3)
-    for k in range(3):
-        for m in range(3):
-            d_next[k, m] = lam / length * ((1.0 if k == m else 0.0) - d_lam[k] * d_lam[m])
-        force[k] = lam * d_lam[k]
-    force[2] -= weight_share
-    d_ex = np.zeros((3, 3))
-    if friction_cap > 0.0:
-        e = d_lam.copy()
-        g = d_next.copy()
-        ep = e[0] * ex[0] + e[1] * ex[1] + e[2] * ex[2]
-        if -friction_cap <= lam * ep <= friction_cap:     # friction takes the whole pull along ex
-            for k in range(3):
-                force[k] -= lam * ep * ex[k]
-                d_lam[k] -= ep * ex[k]
-                for m in range(3):
-                    exg = ex[0] * g[0, m] + ex[1] * g[1, m] + ex[2] * g[2, m]
-                    d_next[k, m] -= ex[k] * exg
-                    d_ex[k, m] = -(lam * ex[k] * e[m] + (lam * ep if k == m else 0.0))
-        else:                                 # friction fully mobilised: mu N against the pull
-            sg = 1.0 if lam * ep > 0.0 else -1.0
-            for k in range(3):
-                force[k] -= sg * friction_cap * ex[k]
-                d_ex[k, k] = -sg * friction_cap
-    return force, d_next, d_lam, d_ex
-
-
-@njit(cache=True)
-def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, ex, xf, zc, onset, hi_share):
-    """End forces of both ends and the stiffness of the moving end (hi, or lo if ``flip``).
-
-    The stiffness is the explicit partial of the end force plus the chain rule through the
-    interior unknowns, whose sensitivity to the moving end comes from one 3-column solve with
-    the factorised tangent. Returns nodes, f_hi, f_lo, stiffness, sensitivity.
-    """
-    n = u.shape[0]
-    n_el = (n + 3) // 4
-    nodes = nodes_from(u, lo, hi)
-    # the end elements' weight transfer (see weight_transfer) changes the ends' weight shares
-    work = np.empty(12)
-    t_hi, g_hi = weight_transfer(nodes[n_el - 1], nodes[n_el], s0[n_el - 1], w, zc, onset, not flip, np.empty(6),
-                                 work)
-    t_lo, g_lo = weight_transfer(nodes[0], nodes[1], s0[0], w, zc, onset, flip, np.empty(6), work)
-    if lo_share == 0.0:
-        t_lo = 0.0                  # the seabed carries the anchor's share, whatever it is
-        g_lo[:] = 0.0
-    if hi_share == 0.0:
-        t_hi = 0.0
-        g_hi[:] = 0.0
-    f_hi, dhi_next, dhi_lam, _ = end_force(u[4 * (n_el - 1)], nodes[n_el], nodes[n_el - 1],
-                                           hi_share + t_hi, 0.0, ex)
-    f_lo, dlo_next, dlo_lam, dlo_ex = end_force(u[0], nodes[0], nodes[1], lo_share - t_lo, lo_cap, ex)
-    k = np.empty((3, 3))
-    if flip:
-        sens = sensitivity(ab, ipiv, acol)
-        # d ex / d lo = -(I_h - ex ex^T) / xf
-        for i in range(3):
-            for j in range(3):
-                v = -dlo_next[i, j] + dlo_lam[i] * sens[0, j]
-                for m in range(2):
-                    dex = -((1.0 if m == j else 0.0) - ex[m] * ex[j]) / xf if j < 2 else 0.0
-                    v += dlo_ex[i, m] * dex
-                if n_el > 1:
-                    for m in range(3):
-                        v += dlo_next[i, m] * sens[1 + m, j]
-                if i == 2:
-                    v += g_lo[j]
-                    if n_el > 1:
-                        for m in range(3):
-                            v += g_lo[3 + m] * sens[1 + m, j]
-                k[i, j] = v
-    else:
-        sens = sensitivity(ab, ipiv, bcol)
-        c = 4 * (n_el - 1) - 3
-        for i in range(3):
-            for j in range(3):
-                v = -dhi_next[i, j] + dhi_lam[i] * sens[4 * (n_el - 1), j]
-                if n_el > 1:
-                    for m in range(3):
-                        v += dhi_next[i, m] * sens[c + m, j]
-                if i == 2:
-                    v -= g_hi[3 + j]
-                    if n_el > 1:
-                        for m in range(3):
-                            v -= g_hi[m] * sens[c + m, j]
-                k[i, j] = v
-    return nodes, f_hi, f_lo, k, sens
-
-
-@njit(cache=True)
-def _end_loads(nodes, s0, load, flip, sens, f_hi, f_lo, k):
-    """Add the end nodes' shares of the distributed loads to f_hi, f_lo and their derivative, through
-    the moving end's neighbour (sensitivity ``sens``), to the stiffness k (all in place)."""
-    n_el = nodes.shape[0] - 1
-    for end in range(2):
-        i_end, i_next = (n_el, n_el - 1) if end == 0 else (0, 1)
-        force, d_end, d_next = end_loads(nodes[i_end], nodes[i_next], s0[min(i_end, i_next)], load)
-        for m in range(3):
-            if end == 0:
-                f_hi[m] += force[m]
-            else:
-                f_lo[m] += force[m]
-        if (end == 1) != flip:
-            continue                         # the fixed end: no stiffness term
-        c = _col(i_next)
-        for i in range(3):
-            for j in range(3):
-                v = d_end[i, j]
-                if n_el > 1:
-                    for m in range(3):
-                        v += d_next[i, m] * sens[c + m, j]
-                k[i, j] += v
-
-
-@njit(cache=True)
 def predict(state, lo, hi, flip):
     """Warm-start prediction from a previous solution's state (see fem._warm_start for the rules).
 
@@ -592,7 +483,9 @@ def predict(state, lo, hi, flip):
     else:
         dm = hi - hi_prev
         df = lo - lo_prev
-    u = u_prev + sens @ dm
+    u = np.empty(n)
+    for i in range(n):
+        u[i] = u_prev[i] + sens[i, 0] * dm[0] + sens[i, 1] * dm[1] + sens[i, 2] * dm[2]
     min_new = np.inf
     min_prev = np.inf
     for e in range(0, n, 4):
@@ -651,10 +544,22 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
     and the warm-start state.
     Returns (status, iterations, residual, nodes, f_hi, f_lo, stiffness, state, grounded_length).
     """
-    status, it, norm, ab, ipiv, acol, bcol = newton_chord(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex,
-                                                          xf, ks, f_scale, l_scale, tol, max_iter, max_step, load, prev)
     n = u.shape[0]
     n_el = (n + 3) // 4
+    # the tangent is factorised, and the sensitivity solved, right in the new state's slots for them, unless
+    # that state is ``prev`` (the batch's in-place update: its factorisation serves the chord steps, and a
+    # failed solve must leave it intact) or must be made
+    size = state_size(n)
+    in_place = state.shape[0] == size and not (prev.shape[0] == size and state.ctypes.data == prev.ctypes.data)
+    if in_place:
+        ab_store = state[7 + 4 * n:7 + (4 + LDAB) * n].reshape((n, LDAB))
+        sens = state[7 + n:7 + 4 * n].reshape((n, 3))
+    else:
+        ab_store = np.empty((n, LDAB))
+        sens = np.empty((n, 3))
+    status, it, norm, ab, ipiv, acol, bcol = newton_chord(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex,
+                                                          xf, ks, f_scale, l_scale, tol, max_iter, max_step, load, prev,
+                                                          ab_store)
     if status != CONVERGED:
         return status, it, norm, np.empty((0, 3)), np.empty(3), np.empty(3), np.empty((3, 3)), np.empty(0), 0.0
     on_bed = lower_grounded and n_el > 1 and u[3] < zc
@@ -662,8 +567,8 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
     cap = mu * w * s0[0] / 2.0 if on_bed else 0.0
     hi_on_bed = upper_grounded and n_el > 1 and u[4 * (n_el - 1) - 1] < zc
     hi_share = 0.0 if hi_on_bed else w * s0[n_el - 1] / 2.0
-    nodes, f_hi, f_lo, k, sens = postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, share, cap, ex, xf, zc,
-                                             contact_onset, hi_share)
+    nodes, f_hi, f_lo, k = postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, share, cap, ex, xf, zc,
+                                       contact_onset, hi_share, sens)
     if load.shape[0] > 0:
         _end_loads(nodes, s0, load, flip, sens, f_hi, f_lo, k)
     for i in range(3):
@@ -680,8 +585,8 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
             if prev and cur:
                 grounded += s0[e]
             prev = cur
-    if state.shape[0] != state_size(n):
-        state = np.empty(state_size(n))
+    if state.shape[0] != size:
+        state = np.empty(size)
     state[0] = 1.0 if flip else 0.0
     state[1:4] = lo_abs
     state[4:7] = hi_abs
@@ -689,8 +594,9 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
         for m in range(3):
             nodes[i, m] += lo_abs[m]
     state[7:7 + n] = u
-    state[7 + n:7 + 4 * n] = sens.reshape(3 * n)
-    state[7 + 4 * n:7 + (4 + LDAB) * n] = ab.reshape(LDAB * n)
+    if not in_place:
+        state[7 + n:7 + 4 * n] = sens.reshape(3 * n)
+        state[7 + 4 * n:7 + (4 + LDAB) * n] = ab.reshape(LDAB * n)
     o = 7 + (4 + LDAB) * n
     for i in range(n):
         state[o + i] = ipiv[i]

@@ -1,10 +1,11 @@
 """Compiled band LU of the Kim FEM line's tangent (split out of mooring/_kernel.py, which imports these
 names back): 6 sub- and 6 super-diagonals in the LAPACK band layout, entry (i, j) of the matrix at
-ab[j, KV + i - j] (ab: (n, LDAB), C-contiguous), and the layout of a warm state, which keeps the
-factorisation (state_size). Written for numba; runs as plain Python with NUMBA_DISABLE_JIT=1.
+ab[j, KV + i - j] (ab: (n, LDAB), C-contiguous), the layout of a warm state, which keeps the
+factorisation (state_size), and that of the unknowns (_col, nodes_from). Written for numba; runs as plain Python with NUMBA_DISABLE_JIT=1.
 """
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
 KL = 6
@@ -166,3 +167,23 @@ def state_size(n):
     """Length of a warm state for n unknowns: [flip, lo (3), hi (3), u (n), du/dx_moving (n x 3), the band
     factorisation of the tangent at u (n x LDAB) and its pivots (n)] (see solve_loaded, predict)."""
     return 7 + (4 + LDAB + 1) * n
+
+
+@njit(cache=True)
+def _col(i):
+    """Column of node i's x coordinate (node must be free: 1 <= i <= N-1)."""
+    return 4 * i - 3
+
+
+@njit(cache=True)
+def nodes_from(u, xa, xb):
+    n_el = (u.shape[0] + 3) // 4
+    x = np.empty((n_el + 1, 3))
+    x[0] = xa
+    x[n_el] = xb
+    for i in range(1, n_el):
+        c = _col(i)
+        x[i, 0] = u[c]
+        x[i, 1] = u[c + 1]
+        x[i, 2] = u[c + 2]
+    return x
