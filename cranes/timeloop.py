@@ -33,6 +33,23 @@ records: at every record when records are this far apart or more (the default), 
 record after each interval (a record every step would otherwise pay ~50 us per step for them)."""
 
 
+JACOBIAN_REFRESH = 10
+"""Newton iterations a stale Jacobian may cost before the time loop asks Exudyn for a fresh one.
+
+Exudyn's modified Newton keeps the Jacobian (and its factorisation) of the run's first step until a
+step fails to contract. Its Euler-parameter bodies make that Jacobian depend on their orientation
+(the rotational mass matrix 4 G^T J G and the joints' constraint Jacobians turn with the bodies), so
+as the barges roll and pitch each Newton iteration contracts the residual less: the spectral radius of
+J^-1 (J' - J) measured on the uprighting in the example sea is 1.2e-3 one step after a Jacobian,
+1.1e-2 after ten and 3.3e-2 after fifty (calm water: 1.1e-5, 1.1e-4, 5.7e-4), and a step then needs
+5.6 iterations instead of 2.4 (calm: 3.0 instead of 1.0). After each accepted step the loop adds
+the step's iterations beyond those of the first step after the last update; when the sum reaches
+this number the next step starts with a fresh Jacobian (``mbs.solverSignalJacobianUpdate``), which
+costs about five iterations (its computation and a sparse factorisation reusing the analysed
+pattern). The converged steps meet the same Newton tolerance either way. 0: never (Exudyn's own
+rule alone). Measured: bench/bench_waves.py."""
+
+
 class _Recorder:
     """The records of a run: body poses and the providers' channels, turned into Results."""
 
@@ -151,6 +168,7 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
     refreshers = _overriding(loads, "refresh")
     state = dict(next_record=0.0, next_shape=0.0, next_check=0.0, next_progress=0.0, last_post=0.0, wall0=_time.perf_counter(),
                  failure=None, interrupted=None, warned=set())
+    jacobian = dict(solver=None, first=None, excess=0)      # the stale Jacobian's cost so far (JACOBIAN_REFRESH)
     writer = CheckpointWriter(checkpoint, first=min(2.0, checkpoint_interval), interval=checkpoint_interval)
     stop = StopSignals()
     tty = progress and bool(getattr(sys.stderr, "isatty", lambda: False)())
@@ -205,6 +223,22 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
             p.prepare(asm, t)
         return True
 
+    def refresh_jacobian():
+        """Count the iterations the kept Jacobian cost this step; ask for a fresh one once they add up to
+        JACOBIAN_REFRESH beyond those of the first step after the last update."""
+        solver = jacobian["solver"]
+        if solver is None:                  # exudyn.SolveDynamic stores the running solver before it starts
+            solver = jacobian["solver"] = mbs.sys.get("dynamicSolver")
+            if solver is None:
+                return
+        n = solver.it.newtonSteps
+        if jacobian["first"] is None:
+            jacobian["first"] = n
+        jacobian["excess"] += n - jacobian["first"]
+        if jacobian["excess"] >= JACOBIAN_REFRESH:
+            mbs.solverSignalJacobianUpdate = True
+            jacobian["first"], jacobian["excess"] = None, 0
+
     def poststep(mbs_, t):
         # an accepted step: update every load at the new state (for the next step) and record.
         # Exudyn also calls this for the initial state, and it ends with one extra step of the
@@ -212,6 +246,8 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
         # (a wire damper force of +40 N was seen): skip steps much shorter than dt.
         if t <= state["last_post"] + 1e-6 * dt:
             return True
+        if JACOBIAN_REFRESH > 0:
+            refresh_jacobian()
         try:
             for p in updaters:
                 p.update(asm, t)
@@ -249,6 +285,9 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
     # Eigen's sparse LU: the same Newton iterations, ~10-15 % less CPU per step than the dense default on
     # the two-crane system (bench/results_cranes.md, issue 13); round-off-level differences only
     ss.linearSolver.solverType = exu.LinearSolverType.EigenSparse
+    # a refreshed Jacobian (JACOBIAN_REFRESH) has the same sparsity: Eigen's analysed pattern is kept
+    # (Exudyn analyses it again when the number of nonzeros changes); 86 -> 58 us per factorisation
+    ss.linearSolver.reuseAnalyzedPattern = True
     for p in loads:
         p.update(asm, 0.0)
         p.refresh(asm)

@@ -1,0 +1,71 @@
+"""What the sea costs a step of the uprighting (issue 10): the time loop's Jacobian refresh.
+
+Exudyn's modified Newton keeps the Jacobian of the first step; on the barges rolling and pitching in
+the example sea it goes stale and each step needs more iterations (cranes.timeloop.JACOBIAN_REFRESH).
+Iteration counts are deterministic: they are what these tests check, with the records of the run
+against the same run without the refresh (both meet the same Newton tolerance).
+"""
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import cranes
+import cranes.timeloop as tl
+
+SCEN = Path(__file__).resolve().parents[1] / "validation" / "data" / "scenarios"
+T_END, DT = 4.0, 0.01
+REFRESH = tl.JACOBIAN_REFRESH          # the default (the tests monkeypatch it)
+
+
+def _deviation(r, ref):
+    """Largest |r - ref| over ref's range per channel (tensions; motions per kind), as bench_waves."""
+    out = {}
+    for key in ("fairlead_tension", "wire_tension"):
+        a, b = np.asarray(getattr(ref, key)), np.asarray(getattr(r, key))
+        out[key] = float(np.max(np.abs(b - a).max(axis=1) / np.ptp(a, axis=1)))
+    a, b = np.asarray(ref.motion), np.asarray(r.motion)
+    d = np.abs(b - a)
+    out["motion"] = max(float(np.max(d[..., s])) / float(np.max(np.ptp(a[..., s], axis=1)))
+                        for s in (slice(0, 3), slice(3, 6)))
+    return out
+
+
+@pytest.fixture(scope="module")
+def sea_model():
+    sc = cranes.advance_schedules(cranes.load_scenario_file(SCEN / "uprighting_waves.toml"), 175.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = cranes.build(sc)
+        m.equilibrium()
+    return m
+
+
+def _run(m, refresh, monkeypatch):
+    monkeypatch.setattr(tl, "JACOBIAN_REFRESH", refresh)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        r = m.simulate(T_END, DT, record_interval=0.1)
+    it = m._asm.mbs.sys["dynamicSolver"].it
+    steps = round(T_END / DT)
+    return r, it.newtonStepsCount / steps, it.newtonJacobiCount / steps
+
+
+def test_jacobian_refresh_saves_iterations_in_the_sea(sea_model, monkeypatch):
+    r0, n0, j0 = _run(sea_model, 0, monkeypatch)
+    r1, n1, j1 = _run(sea_model, REFRESH, monkeypatch)
+    # measured: 3.41 -> 2.71 iterations per step over these 4 s (5.60 -> 3.81 over the bench's 30 s)
+    assert j0 < 0.01 and 0.02 < j1 < 0.2
+    assert n1 < n0 - 0.5, (n0, n1)
+    dev = _deviation(r1, r0)
+    assert max(dev.values()) < 1e-5, dev          # both runs meet the same Newton tolerance
+
+
+def test_jacobian_refresh_off_is_exudyns_own_rule(sea_model, monkeypatch):
+    """JACOBIAN_REFRESH = 0: the first step's Jacobian is kept (Exudyn refreshes it only where a step fails
+    to contract), as before the refresh existed."""
+    _, n0, j0 = _run(sea_model, 0, monkeypatch)
+    assert j0 * round(T_END / DT) <= 2 and n0 > 3.0
