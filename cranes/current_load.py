@@ -117,9 +117,9 @@ def mooring_current(current):
 
 
 def lines_in_current(scenario):
-    """``scenario`` with its quasi-static catenary lines carrying the scenario's current (Morison drag per
-    element, :mod:`mooring.current`); unchanged without a current. Spring lines have no drag; dynamic
-    (MoorDyn) lines run in still water, with a CraneWarning naming them."""
+    """``scenario`` with its catenary lines carrying the scenario's current (Morison drag per element,
+    :mod:`mooring.current`); unchanged without a current. Spring lines have no drag; dynamic (MoorDyn)
+    lines carry it too: :mod:`cranes.dynamic_lines` passes it to MoorDyn."""
     import dataclasses
 
     import mooring
@@ -127,14 +127,7 @@ def lines_in_current(scenario):
     cur = mooring_current(getattr(scenario, "current", None))
     if cur is None:
         return scenario
-    dynamic = [ln.name for ln in scenario.lines if getattr(ln, "model", "quasi_static") == "dynamic"]
-    if dynamic:
-        import warnings
-
-        from .errors import CraneWarning
-        warnings.warn(f"the current does not reach the dynamic lines {dynamic!r} (MoorDyn runs them in still water "
-                      f"here); the hulls and the quasi-static lines feel it", CraneWarning, stacklevel=3)
     lines = tuple(dataclasses.replace(ln, line=dataclasses.replace(ln.line, current=cur))
-                  if isinstance(ln.line, mooring.CatenaryLine) and ln.name not in dynamic else ln
+                  if isinstance(ln.line, mooring.CatenaryLine) else ln
                   for ln in scenario.lines)
     return dataclasses.replace(scenario, lines=lines)

@@ -14,6 +14,17 @@ Start
     FEM's there: a difference above :data:`IC_TOLERANCE` (0.5 %) is a warning quoting both
     (``ic_differences`` holds them). Its files go into ``folder`` (the run's output folder), or a
     temporary folder removed when the provider is garbage-collected: never the current directory.
+Current
+    The scenario's current (given to every catenary line by :func:`cranes.current_load.lines_in_current`)
+    goes to MoorDyn as a steady profile (``Currents = 1``, :func:`mooring.moordyn_writer.current_profile`).
+    MoorDyn's initial-condition solve leaves the current out, so after it the lines are stepped with
+    the fairleads held until their forces change by less than ``settle_tolerance`` (1e-6) of the
+    tension over a window of sqrt(L / g) (:meth:`mooring.moordyn_engine.MoorDynEngine.settle`), and the
+    comparison with the FEM (which carries the current) is made there. One MoorDyn drag model: a
+    dynamic line's FEM (its statics and tangent) takes MoorDyn's drag coefficients (its ``hydro``,
+    :func:`mooring.moordyn_writer.line_type_with_hydro_drag`); where the line type's own coefficients
+    (those a quasi-static line uses) differ, a CraneWarning quotes both
+    (:func:`mooring.moordyn_writer.hydro_from_line_type` gives a ``hydro`` with the line type's drag).
 The exchange, per accepted step t_n -> t_n+1 (:meth:`DynamicLines.update`)
     1. MoorDyn advances from t_n to t_n+1 with each fairlead moving linearly from x_n to x_n+1 (the
        positions the multibody step accepted; MoorDyn sub-steps at its own dtM): force F_n+1;
@@ -53,7 +64,8 @@ import weakref
 import numpy as np
 
 import mooring
-from mooring.moordyn_writer import CHAIN, DeckLine, write_deck
+from mooring.moordyn_writer import (CHAIN, CURRENT_FILE, DeckLine, current_profile, hydro_from_line_type,
+                                    line_type_with_hydro_drag, write_deck)
 
 from . import sanity
 from .loads import Load, set_linear_force
@@ -86,6 +98,34 @@ def with_dynamic_lines(scenario, names=None, *, hydro=None):
     return replace(scenario, lines=lines)
 
 
+def _with_moordyn_drag(ln):
+    """The dynamic line ``ln`` (a MooringLine) whose FEM, in a current, has MoorDyn's drag (module docstring)."""
+    line = ln.line
+    cur = getattr(line, "current", None)
+    if cur is None or cur.is_zero:
+        return ln
+    from dataclasses import replace
+
+    hydro = ln.hydro or CHAIN
+    lt = line.line_type
+    rho = line.water_density
+    own = hydro_from_line_type(lt, rho, base=hydro)
+    if math.isclose(own.cd, hydro.cd, rel_tol=1e-12) and math.isclose(own.cd_axial, hydro.cd_axial, rel_tol=1e-12):
+        return ln
+    import warnings
+
+    from .errors import CraneWarning
+
+    d = line_type_with_hydro_drag(lt, hydro, rho).drag_diameter
+    warnings.warn(f"dynamic line {ln.name!r} in a current: MoorDyn's drag coefficients (hydro cd = {hydro.cd:.6g}, "
+                  f"cd_axial = {hydro.cd_axial:.6g} on d = {d:.6g} m) differ from its line type's (cd_normal = "
+                  f"{lt.cd_normal:.6g}, cd_tangential = {lt.cd_tangential:.6g} on {lt.drag_width:.6g} m, those of a "
+                  f"quasi-static line; as hydro cd = {own.cd:.6g}, cd_axial = {own.cd_axial:.6g}); the line's FEM "
+                  f"statics take MoorDyn's (mooring.moordyn_writer.hydro_from_line_type gives a hydro with the line "
+                  f"type's)", CraneWarning, stacklevel=4)
+    return replace(ln, line=replace(line, line_type=line_type_with_hydro_drag(lt, hydro, rho)))
+
+
 class DynamicLines(Load):
     """The dynamic lines of a scenario (module docstring); a no-op for a scenario without any.
 
@@ -96,6 +136,9 @@ class DynamicLines(Load):
     ``history``: dict of lists ``t``, ``dynamic`` and ``quasi_static`` tensions (per step, per line; the
     latter at the last FEM solve, see ``relinearisation``); ``fem_solves``: FEM solves since the start.
     ``moordyn_seconds``, ``line_seconds``: wall time in MoorDyn and in the FEM since the last start.
+    ``settle_tolerance``: in a current, MoorDyn's lines are stepped at rest until their forces change by
+    less than this fraction of the tension per window (module docstring); ``settle_time``: the MoorDyn
+    seconds that took at the last start (0 without a current).
     """
 
     def output_folder(self, path) -> None:
@@ -104,13 +147,19 @@ class DynamicLines(Load):
 
         self.folder = Path(path) / "moordyn"          # made when a run with dynamic lines starts
 
-    def __init__(self, folder=None, *, predictor: str = "quasi_static", relinearisation: float = 1e-3):
+    def __init__(self, folder=None, *, predictor: str = "quasi_static", relinearisation: float = 1e-3,
+                 settle_tolerance: float = 1e-6):
         if predictor not in ("quasi_static", "none"):
             raise mooring.MooringInputError(f"predictor must be 'quasi_static' or 'none', got {predictor!r}")
         self.predictor = predictor     # "none": MoorDyn's force applied explicitly (the lagged scheme, for tests)
         # during a run the FEM tangent is re-solved once the fairlead has moved this fraction of the line's
         # length since the last solve (0: every step); the force is MoorDyn's at every step regardless
         self.relinearisation = float(relinearisation)
+        # in a current: MoorDyn's lines are stepped at rest until their forces change by less than this
+        self.settle_tolerance = float(settle_tolerance)
+        if not self.settle_tolerance > 0.0:
+            raise mooring.MooringInputError(f"settle_tolerance must be > 0, got {settle_tolerance!r}")
+        self.settle_time = 0.0          # s of MoorDyn time stepped to rest in the current at the last start
         self.fem_solves = 0
         self.folder = folder
         self.lines: list[dict] = []
@@ -128,12 +177,14 @@ class DynamicLines(Load):
         for ln in asm.scenario.lines:
             if ln.model != "dynamic":
                 continue
-            for what in ("current", "distributed_load"):
-                if getattr(ln.line, what, None) is not None:
-                    from .errors import CraneInputError
+            load = getattr(ln.line, "distributed_load", None)
+            if load is not None:
+                from .errors import CraneInputError
 
-                    raise CraneInputError(f"dynamic line {ln.name!r}: its {what} is not passed to MoorDyn (its lines "
-                                          f"run in still water); make the line quasi-static or drop the {what}")
+                raise CraneInputError(f"dynamic line {ln.name!r}: distributed_load = {load!r} N/m cannot be passed "
+                                      f"to MoorDyn (it has no constant load per length); make the line quasi-static "
+                                      f"or drop the distributed_load")
+            ln = _with_moordyn_drag(ln)
             info = asm.barges[asm.barge_index(ln.barge)]
             local = np.array(ln.fairlead) - info.com
             p_nominal = info.origin + info.Rh @ np.array(ln.fairlead)
@@ -141,6 +192,7 @@ class DynamicLines(Load):
             self.lines.append(dict(spec=ln, body=info.body, local=local, p_nominal=p_nominal,
                                    anchor=np.array(ln.anchor), solution=None, force=None, x0=None, obj=conn,
                                    load=load, residual_load=False, stiffness=np.zeros((6, 6)), offset=np.zeros(6)))
+        self._current()                  # one current for all (a clear error at build otherwise)
 
     def setup(self, asm, loads):
         # the quasi-static coupling (cranes.mooring_coupling, a provider of the same layer: found, not imported)
@@ -220,20 +272,38 @@ class DynamicLines(Load):
                     f"or water densities; one MoorDyn system needs one environment")
         deck = [DeckLine(ln["spec"].line.line_type, ln["spec"].line.length, ln["spec"].line.n_elements,
                          tuple(ln["anchor"]), tuple(x), ln["spec"].hydro or CHAIN) for ln, x in zip(self.lines, xs)]
+        current = self._current()
         bed = first.seabed
         text = write_deck(deck, water_density=first.water_density, depth=None if bed is None else bed.depth,
                           friction=0.0 if bed is None else bed.friction, gravity=asm.scenario.gravity,
-                          title=f"{asm.scenario.name}: dynamic lines {', '.join(ln['spec'].name for ln in self.lines)}")
+                          title=f"{asm.scenario.name}: dynamic lines {', '.join(ln['spec'].name for ln in self.lines)}",
+                          current=current is not None)
+        texts = {}
+        if current is not None:
+            depth = bed.depth if bed is not None else 1.1 * max(-min(float(ln["anchor"][2]) for ln in self.lines), 1.0)
+            texts[CURRENT_FILE] = current_profile(current, depth)
         folder = self.folder
         if folder is not None:
             from pathlib import Path
 
             Path(folder).mkdir(parents=True, exist_ok=True)
-        self.engine = MoorDynEngine(text, folder, name="moordyn_lines")
+        self.engine = MoorDynEngine(text, folder, name="moordyn_lines", texts=texts)
         if folder is None:           # a temporary folder: removed with the provider
             weakref.finalize(self, self.engine.close)
         t0 = _time.perf_counter()
         forces = self.engine.initialise(np.array(xs))
+        self.settle_time = 0.0
+        where = "initial"
+        if current is not None:      # MoorDyn's IC solve has no current: step to rest in it, fairleads held
+            window = math.sqrt(max(ln["spec"].line.length for ln in self.lines) / asm.scenario.gravity)
+            forces, self.settle_time, change = self.engine.settle(np.array(xs), window=window,
+                                                                  rtol=self.settle_tolerance, t_max=200.0 * window)
+            where = f"at rest in the current ({self.settle_time:.4g} s of MoorDyn time)"
+            if change >= self.settle_tolerance:
+                self._problems.append(f"dynamic lines: MoorDyn's lines did not come to rest in the current within "
+                                      f"{self.settle_time:.4g} s (the fairlead forces still change by {change:.3g} of "
+                                      f"the tension per {window:.3g} s, more than settle_tolerance "
+                                      f"{self.settle_tolerance:g})")
         self.moordyn_seconds += _time.perf_counter() - t0
         diffs = []
         for ln, x, f in zip(self.lines, xs, forces):
@@ -242,12 +312,27 @@ class DynamicLines(Load):
             d = abs(t_md - t_fem) / max(t_fem, 1e-300)
             diffs.append(d)
             if d > IC_TOLERANCE:
-                self._problems.append(f"dynamic line {ln['spec'].name}: MoorDyn's initial fairlead tension "
+                self._problems.append(f"dynamic line {ln['spec'].name}: MoorDyn's {where} fairlead tension "
                                       f"{t_md:.6g} N differs from the Kim FEM's {t_fem:.6g} N by {100 * d:.3g} % "
                                       f"(more than {100 * IC_TOLERANCE:g} %)")
             ln["solution"], ln["x0"], ln["force"], ln["x_lin"] = sol, x, f, x
         self.ic_differences = tuple(diffs)
         self._xs = [np.array(x) for x in xs]
+
+    def _current(self):
+        """The dynamic lines' current (one MoorDyn system has one), or None where they have none."""
+        currents = [(ln["spec"].name, getattr(ln["spec"].line, "current", None)) for ln in self.lines]
+        active = [(n, c) for n, c in currents if c is not None and not c.is_zero]
+        if not active:
+            return None
+        name, cur = active[0]
+        for n, c in currents:
+            if c != cur:
+                from .errors import CraneInputError
+
+                raise CraneInputError(f"dynamic lines {name!r} and {n!r} have different currents ({cur!r} and "
+                                      f"{c!r}); the lines of one MoorDyn system share one current field")
+        return cur
 
     # ------------------------------------------------------------------ per step
     def _set(self, asm, ln, x0, force, sol):

@@ -90,9 +90,12 @@ class MoorDynEngine:
     extra_files : mapping, optional
         Further files the deck names (e.g. a nonlinear EA table), file name -> source path: copied
         into the folder next to the input.
+    texts : mapping, optional
+        Further files as text, file name -> content, written next to the input (e.g. the
+        ``current_profile.txt`` that ``Currents = 1`` reads).
     """
 
-    def __init__(self, text: str, folder=None, *, name: str = "moordyn", extra_files=None):
+    def __init__(self, text: str, folder=None, *, name: str = "moordyn", extra_files=None, texts=None):
         if not isinstance(text, str) or not text.strip():
             raise MooringInputError("text must be a MoorDyn input file's text")
         self._own_folder = folder is None
@@ -100,6 +103,8 @@ class MoorDynEngine:
         self.folder.mkdir(parents=True, exist_ok=True)
         for fname, src in dict(extra_files or {}).items():
             shutil.copyfile(src, self.folder / fname)
+        for fname, content in dict(texts or {}).items():
+            (self.folder / fname).write_text(content, encoding="utf-8")
         self.path = self.folder / f"{name}.dat"
         self.path.write_text(text, encoding="utf-8")
         self.console = self.folder / f"{name}.console.txt"
@@ -177,6 +182,33 @@ class MoorDynEngine:
             raise MoorDynError(f"MoorDyn step at t={self.time:.6g} s (dt={dt!r} s) failed: {exc}") from None
         self.time += float(dt)
         return self._forces(f)
+
+    def settle(self, x, *, window: float, rtol: float, t_max: float, chunk: float | None = None):
+        """Step with the coupled DOFs held at ``x`` until their forces change by less than ``rtol`` of the
+        largest force's magnitude over ``window`` seconds (or ``t_max`` seconds have passed).
+
+        For a load MoorDyn's initial-condition solve leaves out (a current): the dynamics relax to the
+        loaded rest state. Returns (forces at the end, seconds stepped, the last window's relative change).
+        """
+        window = float(window)
+        if not (window > 0.0 and t_max >= window and rtol > 0.0):
+            raise MooringInputError(f"settle needs window > 0, t_max >= window and rtol > 0, got window={window!r}, "
+                                    f"t_max={t_max!r}, rtol={rtol!r}")
+        n = max(1, int(round(window / (chunk or window / 10.0))))
+        dt = window / n
+        v = np.zeros(self.n_dof)
+        hist, t, change = [], 0.0, np.inf
+        while True:
+            f = self.step(x, v, dt)
+            t += dt
+            hist.append(f)
+            if len(hist) > n:
+                old = hist.pop(0)
+                scale = max(float(np.max(np.linalg.norm(np.reshape(f, (-1, 3)), axis=1))), 1e-300) \
+                    if np.size(f) % 3 == 0 else max(float(np.max(np.abs(f))), 1e-300)
+                change = float(np.max(np.abs(np.asarray(f) - np.asarray(old)))) / scale
+                if change < rtol or t >= t_max - 0.5 * dt:
+                    return f, t, change
 
     def advance(self, x_start, x_end, dt: float) -> np.ndarray:
         """Move the coupled DOFs linearly from ``x_start`` to ``x_end`` over ``dt``; forces at the end."""

@@ -23,16 +23,35 @@ The initial-condition solve runs to ``threshIC = 1e-6`` (MoorDyn's default 1 % l
 error of that order); MoorDyn's console progress and its main output file are switched off
 (``disableOutTime``, ``disableOutput``). The file ends with the customary closing line after the
 OPTIONS: MoorDyn-C 2.7.2 reads past a file's end and crashed at random without one.
+
+A steady current (a :class:`mooring.Current`, uniform or with a depth profile) goes to MoorDyn as
+its option ``Currents = 1`` ("steady current profile, grid approach", MoorDyn-C's
+source/Waves/WaveGrid.cpp ``constructSteadyCurrentGrid``): MoorDyn reads ``current_profile.txt`` from
+the folder of the input file, skips its first three lines, and reads rows ``z ux uy uz`` (m, m/s;
+z up, increasing), linear in z between rows and held constant beyond the first and last: the rule
+of the Current's profile, so any Current is written exactly (:func:`current_profile`). MoorDyn's drag
+per length (source/Line.cpp) is rho Cd d |v_n| v_n / 2 normal and rho CdAx pi d |v_t| v_t / 2
+tangential on the line type's diameter d, the form of :mod:`mooring.current`; the Kim FEM's
+coefficients refer to the line type's drag diameter D, so MoorDyn's equal ones are Cd_FEM D / d
+(:func:`hydro_from_line_type`), and the FEM's equal to MoorDyn's Cd d / D
+(:func:`line_type_with_hydro_drag`). MoorDyn-C 2.7.2's initial-condition solve runs without the
+current (its console says "Water kinematics for IC gen: No Waves or Currents"): the current acts
+from the first time step (:meth:`mooring.moordyn_engine.MoorDynEngine.settle`).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
 from .types import GRAVITY, LineType, MooringInputError, check_finite
 
 __all__ = ["LineHydro", "CHAIN", "WIRE", "DeckLine", "write_deck", "stable_time_step", "contact_damping",
-           "KBOT"]
+           "KBOT", "CURRENT_FILE", "current_profile", "hydro_from_line_type", "line_type_with_hydro_drag",
+           "moordyn_diameter"]
+
+CURRENT_FILE = "current_profile.txt"
+"""The file MoorDyn-C reads a steady current profile from (``Currents = 1``), next to its input file."""
 
 KBOT = 3.0e6
 """Seabed contact stiffness per unit area of line (diameter times length), Pa/m: MoorDyn's default."""
@@ -99,6 +118,56 @@ def _mass_and_diameter(lt: LineType, rho: float):
     return m, d
 
 
+def moordyn_diameter(line_type: LineType, water_density: float) -> float:
+    """The diameter d MoorDyn gets for ``line_type`` (m): its volume-equivalent diameter, or the
+    steel-equivalent one where it has none (drag, added mass and contact refer to it)."""
+    return _mass_and_diameter(line_type, check_finite("water_density", water_density, positive=True))[1]
+
+
+def hydro_from_line_type(line_type: LineType, water_density: float, base: "LineHydro | None" = None) -> "LineHydro":
+    """MoorDyn coefficients whose drag per length is the Kim FEM's for ``line_type``: Cd = cd_normal D / d,
+    CdAx = cd_tangential D / d (D the line type's drag diameter, d MoorDyn's, :func:`moordyn_diameter`); the
+    added mass and internal damping of ``base`` (default :data:`CHAIN`)."""
+    if not isinstance(line_type, LineType):
+        raise MooringInputError(f"line_type must be a mooring.LineType, got {line_type!r}")
+    base = CHAIN if base is None else base
+    ratio = line_type.drag_width / moordyn_diameter(line_type, water_density)
+    return dataclasses.replace(base, cd=line_type.cd_normal * ratio, cd_axial=line_type.cd_tangential * ratio)
+
+
+def line_type_with_hydro_drag(line_type: LineType, hydro: LineHydro, water_density: float) -> LineType:
+    """``line_type`` with the drag MoorDyn gives it with ``hydro``: cd_normal = Cd, cd_tangential = CdAx on
+    MoorDyn's diameter (``drag_diameter``); the Kim FEM then sees MoorDyn's current load."""
+    if not isinstance(hydro, LineHydro):
+        raise MooringInputError(f"hydro must be a mooring.moordyn_writer.LineHydro, got {hydro!r}")
+    d = moordyn_diameter(line_type, water_density)
+    return dataclasses.replace(line_type, cd_normal=hydro.cd, cd_tangential=hydro.cd_axial, drag_diameter=d)
+
+
+def current_profile(current, depth: float) -> str:
+    """The text of MoorDyn's ``current_profile.txt`` for ``current`` (a :class:`mooring.Current`).
+
+    Three header lines (MoorDyn skips them), then rows ``z ux uy uz`` in increasing z: the profile's
+    points with their velocities (velocity times factor), or, for a uniform current (or a one-point
+    profile), two rows at z = -``depth`` and 0 with the same velocity. MoorDyn interpolates linearly in
+    z and holds the end rows beyond them, as the Current does, so the field is the Current's everywhere
+    (points deeper than the water, or above it, included).
+    """
+    from .current import Current
+
+    if not isinstance(current, Current):
+        raise MooringInputError(f"current must be a mooring.Current, got {current!r}")
+    depth = check_finite("depth", depth, positive=True)
+    table = current.profile
+    if table is None or len(table) == 1:
+        f = 1.0 if table is None else table[0][1]
+        table = ((-depth, f), (0.0, f))
+    rows = [f"{z!r} " + " ".join(repr(f * v) for v in current.velocity) for z, f in table]
+    return "\n".join(["--------------------- MoorDyn steady currents file ----------------------------------",
+                      "written by mooring.moordyn_writer from a mooring.Current",
+                      "z (m), ux (m/s), uy (m/s), uz (m/s)", *rows]) + "\n"
+
+
 def contact_damping(lines, rho: float, kbot: float = KBOT) -> float:
     """cBot (Pa s/m) for a critically damped node on the seabed, for the line with the smallest m / d."""
     ratio = min(m / d for m, d in (_mass_and_diameter(ln.line_type, rho) for ln in lines))
@@ -117,12 +186,14 @@ def stable_time_step(lines, rho: float, kbot: float = KBOT) -> float:
 
 
 def write_deck(lines, *, water_density: float, depth: float | None, friction: float = 0.0,
-               gravity: float = GRAVITY, dt: float | None = None, title: str = "dynamic lines") -> str:
+               gravity: float = GRAVITY, dt: float | None = None, title: str = "dynamic lines",
+               current: bool = False) -> str:
     """The text of a MoorDyn v2 input file for ``lines`` (a sequence of :class:`DeckLine`).
 
     ``depth``: the flat seabed's depth (m); None for suspended lines (the seabed is then put 10 %
     below the deepest anchor, out of reach). ``dt``: MoorDyn's dtM (s); default
-    :func:`stable_time_step`.
+    :func:`stable_time_step`. ``current``: True adds the option ``Currents = 1``, for which MoorDyn
+    needs :data:`CURRENT_FILE` next to the input (:func:`current_profile`).
     """
     lines = list(lines)
     if not lines:
@@ -163,6 +234,8 @@ def write_deck(lines, *, water_density: float, depth: float | None, friction: fl
                (1, "disableOutput"), (1e-6, "threshIC"), (max(60.0, 2000 * dt), "TmaxIC")]
     if friction > 0.0:
         options.append((friction, "FrictionCoefficient"))
+    if current:
+        options.append((1, "Currents"))
     text = [
         "--------------------- MoorDyn Input File ------------------------------------",
         f"{title} (written by mooring.moordyn_writer)",

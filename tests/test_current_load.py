@@ -77,7 +77,9 @@ def test_catenary_lines_carry_the_current_with_its_profile():
     assert lines_in_current(sc) is sc
 
 
-def test_dynamic_lines_keep_still_water_with_a_warning():
+def test_dynamic_lines_carry_the_current_too():
+    """Dynamic (MoorDyn) lines get the current like the quasi-static ones (cranes.dynamic_lines passes it to
+    MoorDyn; tests/test_dynamic_current.py)."""
     import mooring
 
     from cranes.current_load import lines_in_current
@@ -86,6 +88,8 @@ def test_dynamic_lines_keep_still_water_with_a_warning():
     cat = next(ln for ln in sc.lines if isinstance(ln.line, mooring.CatenaryLine))
     lines = tuple(replace(ln, model="dynamic") if ln.name == cat.name else ln for ln in sc.lines)
     sc = replace(sc, lines=lines, current=waves.Current(0.05, 0.0))
-    with pytest.warns(cranes.CraneWarning, match=cat.name):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
         out = lines_in_current(sc)
-    assert next(ln for ln in out.lines if ln.name == cat.name).line.current is None
+    dyn = next(ln for ln in out.lines if ln.name == cat.name)
+    assert dyn.model == "dynamic" and dyn.line.current == mooring.Current.from_heading(0.05, 0.0)

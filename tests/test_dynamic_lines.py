@@ -213,14 +213,20 @@ def test_keeping_the_tangent_between_relinearisations_changes_nothing_visible():
     assert np.sqrt(np.mean((kept - every) ** 2)) < 1e-5 * np.max(every)
 
 
-def test_a_current_on_a_dynamic_line_is_refused():
+def test_a_current_reaches_the_dynamic_lines_and_a_distributed_load_is_refused():
+    """A current on every dynamic line goes to MoorDyn (tests/test_dynamic_current.py checks its forces); a
+    constant distributed load, which MoorDyn has no input for, is refused by name."""
     from dataclasses import replace
 
     from mooring.current import Current
 
-    sc = with_dynamic_lines(cranes.load_scenario("moored_2000"))
-    lines = (replace(sc.lines[0], line=replace(sc.lines[0].line, current=Current((0.1, 0.0, 0.0)))),) + sc.lines[1:]
-    with pytest.raises(cranes.CraneInputError, match="DF01.*current is not passed to MoorDyn"):
+    sc = with_dynamic_lines(cranes.load_scenario("moored_2000"), hydro=LineHydro(cd=1.2, cd_axial=0.008))
+    cur = Current((0.1, 0.0, 0.0))
+    lines = tuple(replace(ln, line=replace(ln.line, current=cur)) for ln in sc.lines)
+    p = _provider(cranes.build(replace(sc, lines=lines)))
+    assert [ln["spec"].line.current for ln in p.lines] == [cur] * 4 and p._current() == cur
+    lines = (replace(sc.lines[0], line=replace(sc.lines[0].line, distributed_load=(0.0, 0.1, 0.0))),) + sc.lines[1:]
+    with pytest.raises(cranes.CraneInputError, match="DF01.*distributed_load.*cannot be passed to MoorDyn"):
         cranes.build(replace(sc, lines=lines))
 
 
