@@ -11,7 +11,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["fairleads", "connectors", "springs", "due", "linear_prediction", "adapt_reach"]
+__all__ = ["fairleads", "connectors", "springs", "due", "linear_prediction", "adapt_reach", "relinearised"]
 
 
 @njit(cache=True)
@@ -176,6 +176,23 @@ def adapt_reach(F, pred, x, x_lin, mask, rtol, growth, reach):
             reach[j] = min(cap, d * math.sqrt(rtol * f / e))
         else:
             reach[j] = cap
+
+
+@njit(cache=True)
+def relinearised(F, K, pred, x, x_lin, p_nominal, mask, control, rtol, growth, reach, S6, off6, residual):
+    """What follows the solve of the lines where ``mask`` (cranes.mooring_coupling), in one call: under the
+    error ``control`` their allowed travel (:func:`adapt_reach`), then x_lin[j] = x[j] and their connectors
+    (:func:`connectors`). Returns the number of lines solved."""
+    if control:
+        adapt_reach(F, pred, x, x_lin, mask, rtol, growth, reach)
+    count = 0
+    for j in range(x.shape[0]):
+        if mask[j]:
+            count += 1
+            for a in range(3):
+                x_lin[j, a] = x[j, a]
+    connectors(K, F, x, p_nominal, mask, S6, off6, residual)
+    return count
 
 
 @njit(cache=True)

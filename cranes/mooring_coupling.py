@@ -226,23 +226,21 @@ class MooringCoupling(Load):
                 if not self._all_batched:
                     sol = batch.solution(b) if b >= 0 else ln["solution"]
                     self._F[j], self._K[j] = sol.fairlead_force, sol.stiffness
-        self.solves += int(np.count_nonzero(mask))
         self.line_seconds += _time.perf_counter() - t0
-        if control:
-            _jit.adapt_reach(self._F, self._pred, x, self._x_lin, mask, self.relinearisation_tolerance,
-                             RELINEARISATION_GROWTH, self._reach)
-        self._x_lin[mask] = x[mask]
-        _jit.connectors(self._K, self._F, x, self._p_nominal, mask, self._S6, self._off6, self._residual)
-        mbs = asm.mbs
-        for j, k in enumerate(self._cat):
-            if not mask[j]:
+        # the allowed travel (error control), x_lin and the connectors' linearisations in one compiled call
+        self.solves += _jit.relinearised(self._F, self._K, self._pred, x, self._x_lin, self._p_nominal, mask, control,
+                                         self.relinearisation_tolerance, RELINEARISATION_GROWTH, self._reach,
+                                         self._S6, self._off6, self._residual)
+        set_object, S6, off6 = asm.mbs.SetObjectParameter, self._S6, self._off6
+        for j, solved in enumerate(mask.tolist()):
+            if not solved:
                 continue
-            ln = self.lines[k]
-            mbs.SetObjectParameter(ln["obj"], "stiffness", self._S6[j].tolist())
-            mbs.SetObjectParameter(ln["obj"], "offset", self._off6[j].tolist())
+            ln = self._cat_lines[j][0]
+            set_object(ln["obj"], "stiffness", S6[j].tolist())
+            set_object(ln["obj"], "offset", off6[j].tolist())
             residual = bool(self._residual[j])
             if residual or ln["residual_load"]:         # slack line: no usable tangent, its force as a load
-                mbs.SetLoadParameter(ln["load"], "loadVector", self._F[j].tolist() if residual else [0.0, 0.0, 0.0])
+                asm.mbs.SetLoadParameter(ln["load"], "loadVector", self._F[j].tolist() if residual else [0.0, 0.0, 0.0])
                 ln["residual_load"] = residual
         self._sol_cache = {}
 
