@@ -195,9 +195,10 @@ def test_coupled_crane_stays_at_the_quasi_static_offset():
 @pytest.mark.slow
 def test_coupled_crane_in_a_uniform_current_differs_by_the_grounded_drag():
     """A current down to the seabed: MoorDyn drags the nodes resting on its frictionless seabed, the FEM sheds
-    their drag to the seabed (docs/current.md). The lines' net force on the barge differs by at most the
-    drag on the FEM's grounded length (0.041 N measured against that bound), which moves the barge by
-    that over the stiffness (0.5 of 11.6 mm); with the current vanishing at the seabed it is 10 times less."""
+    their drag to the seabed (docs/current.md). The lines' net horizontal force on the barge differs by at
+    most the drag on the FEM's grounded length (0.041 N measured; that loose bound is 0.42 N), which moves the
+    barge by that over the stiffness (0.5 of 11.6 mm). The cause is the seabed's current: with the current
+    vanishing over the lowest 0.4 m the difference is 0.0009 N (2 %)."""
     forces = {}
     for name, cur in (("uniform", waves.Current(0.1, math.radians(60.0))), ("boundary layer", BOUNDARY_LAYER)):
         _, sc, dyn_sc = _scenarios(cur)
@@ -210,8 +211,9 @@ def test_coupled_crane_in_a_uniform_current_differs_by_the_grounded_drag():
             lt = p.lines[0]["spec"].line.line_type
             per_length = 0.5 * sc.water_density * max(lt.cd_normal, math.pi * lt.cd_tangential) * lt.drag_width * 0.01
             bound = sum(ln["solution"].grounded_length for ln in p.lines) * per_length
-            assert np.linalg.norm(forces[name]) < bound
-    assert np.linalg.norm(forces["boundary layer"]) < 0.1 * np.linalg.norm(forces["uniform"])
+            assert np.linalg.norm(forces[name][:2]) < bound
+    # horizontal (what moves the barge; the vertical differences, 5e-3 N, are the still-water IC's 7e-5)
+    assert np.linalg.norm(forces["boundary layer"][:2]) < 0.1 * np.linalg.norm(forces["uniform"][:2])
 
 
 # ------------------------------------------------------------------ what MoorDyn cannot take
