@@ -111,9 +111,12 @@ def _solve_line(a, b, st, s0, kc, prm, state_out, nodes_out, tens_out, res):
     lo = b if flip else a
     hi = a if flip else b
     u = _kernel.predict(st, lo, hi, flip)
-    rel_hi = hi - lo
+    small = np.zeros(9)                                # rel_hi, ex and the kernel's origin (lo = 0)
+    rel_hi = small[:3]
+    for m in range(3):
+        rel_hi[m] = hi[m] - lo[m]
     xf = math.hypot(rel_hi[0], rel_hi[1])
-    ex = np.zeros(3)
+    ex = small[3:6]
     if xf > 0.0:
         ex[0] = rel_hi[0] / xf
         ex[1] = rel_hi[1] / xf
@@ -122,7 +125,7 @@ def _solve_line(a, b, st, s0, kc, prm, state_out, nodes_out, tens_out, res):
     mu_j = mu if xf != 0.0 else 0.0
     lower_grounded = has_seabed and lo[2] <= rest
     upper_grounded = has_seabed and hi[2] <= rest
-    result = _kernel.solve(u, np.zeros(3), rel_hi, s0, w, ea_inv, zc - lo[2], kc, onset, mu_j, ex, max(xf, 1e-300),
+    result = _kernel.solve(u, small[6:], rel_hi, s0, w, ea_inv, zc - lo[2], kc, onset, mu_j, ex, max(xf, 1e-300),
                            ks, w * L, L, tol, MAX_ITERATIONS, np.inf, flip, lower_grounded, upper_grounded, lo, hi, st,
                            state_out)
     st_status, it, nodes_j, f_hi, f_lo, k, g = (result[0], result[1], result[3], result[4], result[5], result[6],
@@ -235,9 +238,10 @@ class LineBatch:
             m = int(n_el[0])
             o_t, o_r = 3 * (m + 1), 4 * m + 3
             self._one_size = o_r + _NOUT + int(st_off[1])
-            self._views = (slice(0, o_t), (m + 1, 3), slice(o_t, o_r), slice(o_r + _FF, o_r + _FF + 3),
-                           slice(o_r + _FA, o_r + _FA + 3), slice(o_r + _K, o_r + _K + 9), o_r + _G, o_r + _IT,
-                           slice(o_r + _NOUT, None))
+            self._views = (slice(o_r + _FF, o_r + _FF + 3), slice(o_r + _K, o_r + _K + 9), o_r + _G, o_r + _IT,
+                           slice(o_r + _NOUT, None),
+                           {"nodes": (slice(0, o_t), (m + 1, 3)), "tensions": (slice(o_t, o_r), (m,)),
+                            "anchor_force": (slice(o_r + _FA, o_r + _FA + 3), (3,))})
 
     def forget(self):
         """Drop every warm state (the next solve of each line goes the public way)."""
@@ -265,12 +269,11 @@ class LineBatch:
         if not _solve_one(anchor, fairlead, state, self._consts, buf):
             return None
         buf.setflags(write=False)
-        nodes, shape, tens, ff, fa, k, g, it, st = self._views
-        sol = _new(LineSolution)              # LineSolution._own without its per-array flag calls; its
-        _set(sol, "__dict__", {"nodes": buf[nodes].reshape(shape), "tensions": buf[tens],     # fields in
-                               "fairlead_force": buf[ff], "anchor_force": buf[fa],          # a new dict
-                               "stiffness": buf[k].reshape(3, 3), "grounded_length": buf.item(g),
-                               "iterations": int(buf.item(it)), "state": buf[st]})
+        ff, k, g, it, st, deferred = self._views
+        sol = _new(LineSolution)     # LineSolution._own without its per-array flag calls; its fields in a new
+        _set(sol, "__dict__", {"fairlead_force": buf[ff], "stiffness": buf[k].reshape(3, 3),      # dict, the
+                               "grounded_length": buf.item(g), "iterations": int(buf.item(it)),   # less used
+                               "state": buf[st], "_deferred": (buf, deferred)})        # arrays on first use
         return sol
 
     def store(self, j, sol: LineSolution):

@@ -116,8 +116,22 @@ def band_solve_flat(a, ipiv, b):
         jd = j * LDAB + KV
         t = b[j] / a[jd]
         b[j] = t
-        for i in range(max(0, j - KV), j):
-            b[i] -= a[jd + i - j] * t
+        if j >= KV:                                  # KV == 12: the full column of U, unrolled
+            b[j - 1] -= a[jd - 1] * t
+            b[j - 2] -= a[jd - 2] * t
+            b[j - 3] -= a[jd - 3] * t
+            b[j - 4] -= a[jd - 4] * t
+            b[j - 5] -= a[jd - 5] * t
+            b[j - 6] -= a[jd - 6] * t
+            b[j - 7] -= a[jd - 7] * t
+            b[j - 8] -= a[jd - 8] * t
+            b[j - 9] -= a[jd - 9] * t
+            b[j - 10] -= a[jd - 10] * t
+            b[j - 11] -= a[jd - 11] * t
+            b[j - 12] -= a[jd - 12] * t
+        else:
+            for i in range(j):
+                b[i] -= a[jd + i - j] * t
 
 
 @njit(cache=True)

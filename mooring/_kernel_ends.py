@@ -27,18 +27,20 @@ def end_force(lam, x_end, x_next, weight_share, friction_cap, ex):
     d1 = x_next[1] - x_end[1]
     d2 = x_next[2] - x_end[2]
     length = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
-    d_lam = np.empty(3)                       # = e, the unit vector (one array for e and its copies)
+    block = np.empty(24)                      # the four results, views of one allocation
+    d_lam = block[:3]                         # = e, the unit vector (one array for e and its copies)
     d_lam[0] = d0 / length
     d_lam[1] = d1 / length
     d_lam[2] = d2 / length
-    d_next = np.empty((3, 3))                 # = g, the geometric stiffness lam / l (I - e e^T)
-    force = np.empty(3)
+    d_next = block[3:12].reshape((3, 3))      # = g, the geometric stiffness lam / l (I - e e^T)
+    force = block[12:15]
     for k in range(3):
         for m in range(3):
             d_next[k, m] = lam / length * ((1.0 if k == m else 0.0) - d_lam[k] * d_lam[m])
         force[k] = lam * d_lam[k]
     force[2] -= weight_share
-    d_ex = np.zeros((3, 3))
+    d_ex = block[15:].reshape((3, 3))
+    d_ex[:, :] = 0.0
     if friction_cap > 0.0:
         e = d_lam.copy()
         g = d_next.copy()
@@ -71,10 +73,11 @@ def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, 
     n_el = (n + 3) // 4
     nodes = nodes_from(u, lo, hi)
     # the end elements' weight transfer (see weight_transfer) changes the ends' weight shares
-    work = np.empty(12)
-    t_hi, g_hi = weight_transfer(nodes[n_el - 1], nodes[n_el], s0[n_el - 1], w, zc, onset, not flip, np.empty(6),
+    scratch = np.empty(24)
+    work = scratch[:12]
+    t_hi, g_hi = weight_transfer(nodes[n_el - 1], nodes[n_el], s0[n_el - 1], w, zc, onset, not flip, scratch[12:18],
                                  work)
-    t_lo, g_lo = weight_transfer(nodes[0], nodes[1], s0[0], w, zc, onset, flip, np.empty(6), work)
+    t_lo, g_lo = weight_transfer(nodes[0], nodes[1], s0[0], w, zc, onset, flip, scratch[18:], work)
     if lo_share == 0.0:
         t_lo = 0.0                  # the seabed carries the anchor's share, whatever it is
         g_lo[:] = 0.0

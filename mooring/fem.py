@@ -94,6 +94,7 @@ _NO_STATE = np.zeros(0)
 _NO_STATE.setflags(write=False)
 _POINT = (3,)
 _F8 = np.dtype(np.float64)
+_NDARRAY = np.ndarray
 
 
 def _direction(d: np.ndarray):
@@ -189,7 +190,7 @@ class CatenaryLine:
         ``initial`` is a previous solution of this line (warm start). Raises
         MooringInputError for bad geometry, ConvergenceError if Newton fails.
         """
-        if type(initial) is LineSolution and type(anchor) is np.ndarray and type(fairlead) is np.ndarray \
+        if type(initial) is LineSolution and type(anchor) is _NDARRAY and type(fairlead) is _NDARRAY \
                 and anchor.shape == _POINT and fairlead.shape == _POINT and anchor.dtype is _F8 \
                 and fairlead.dtype is _F8:
             fast = self._fast

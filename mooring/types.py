@@ -297,6 +297,19 @@ class LineSolution:
         obj.__dict__.update(fields)          # a frozen dataclass: bypass its __setattr__
         return obj
 
+    def __getattr__(self, name):
+        """Called only for an attribute the instance does not hold yet: a solution of the compiled warm path
+        (mooring._batch.LineBatch.solve_one) holds its less used arrays (nodes, tensions, anchor_force) as
+        ``_deferred`` = (its read-only buffer, {name: (slice, shape)}) and makes each view on first use
+        (a view costs about as much as a tenth of the solve)."""
+        deferred = object.__getattribute__(self, "__dict__").get("_deferred")
+        if deferred is None or name not in deferred[1]:
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        where, shape = deferred[1][name]
+        view = deferred[0][where].reshape(shape)
+        self.__dict__[name] = view
+        return view
+
     @property
     def fairlead_tension(self) -> float:
         """Magnitude of the fairlead force, N."""

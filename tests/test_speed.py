@@ -98,6 +98,32 @@ def test_the_public_warm_solve_takes_the_compiled_path_with_the_same_result():
         assert line._fast is not None and plain._fast is None
 
 
+def test_a_compiled_warm_solution_makes_its_less_used_arrays_on_first_use_and_behaves_as_any_other():
+    import copy
+    import dataclasses
+    import pickle
+
+    line, a, b = _lines()[0]
+    plain = _python_path(line)
+    f = b + [0.3, -0.2, 0.1]
+    fast, ref = line.solve(a, f, initial=line.solve(a, b)), plain.solve(a, f, initial=plain.solve(a, b))
+    assert "_deferred" in vars(fast) and "nodes" not in vars(fast)          # the compiled path's solution
+    scale = np.abs(ref.fairlead_force).max()
+    for got in (fast, pickle.loads(pickle.dumps(fast)), copy.deepcopy(fast), dataclasses.replace(fast)):
+        np.testing.assert_allclose(got.nodes, ref.nodes, rtol=0, atol=1e-12 * 700.0)
+        np.testing.assert_allclose(got.tensions, ref.tensions, rtol=0, atol=1e-12 * scale)
+        np.testing.assert_allclose(got.anchor_force, ref.anchor_force, rtol=0, atol=1e-12 * scale)
+        assert got.nodes.shape == ref.nodes.shape and got.tensions.shape == ref.tensions.shape
+        assert got.fairlead_tension == pytest.approx(ref.fairlead_tension, rel=1e-12)
+    assert not (fast.nodes.flags.writeable or fast.tensions.flags.writeable or fast.anchor_force.flags.writeable)
+    assert fast.nodes is fast.nodes                                          # made once
+    with pytest.raises(AttributeError, match="no attribute 'nodez'"):
+        fast.nodez
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        fast.nodes = ref.nodes
+    assert "LineSolution(nodes=array(" in repr(fast)
+
+
 class _Public:
     """A catenary line that the coupling cannot batch: every solve goes through CatenaryLine.solve,
     one line at a time (the coupling as it was before issue 13)."""
