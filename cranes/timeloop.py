@@ -41,13 +41,19 @@ step fails to contract. Its Euler-parameter bodies make that Jacobian depend on 
 (the rotational mass matrix 4 G^T J G and the joints' constraint Jacobians turn with the bodies), so
 as the barges roll and pitch each Newton iteration contracts the residual less: the spectral radius of
 J^-1 (J' - J) measured on the uprighting in the example sea is 1.2e-3 one step after a Jacobian,
-1.1e-2 after ten and 3.3e-2 after fifty (calm water: 1.1e-5, 1.1e-4, 5.7e-4), and a step then needs
+1.1e-2 after ten and 3.3e-2 after fifty (calm water: 1.1e-5, 1.1e-4, 5.7e-4; of the 1.1e-2 the joints'
+blocks alone give 6.9e-3, the barges' Euler-parameter blocks 4.1e-3 and 2.0e-3, the mooring lines'
+tangents in the translations 8e-9: refreshing where the coupling relinearises a line does no better
+than as often at a fixed interval), and a step then needs
 5.6 iterations instead of 2.4 (calm: 3.0 instead of 1.0). After each accepted step the loop adds
 the step's iterations beyond those of the first step after the last update; when the sum reaches
-this number the next step starts with a fresh Jacobian (``mbs.solverSignalJacobianUpdate``), which
-costs about five iterations (its computation and a sparse factorisation reusing the analysed
-pattern). The converged steps meet the same Newton tolerance either way. 0: never (Exudyn's own
-rule alone). Measured: bench/bench_waves.py."""
+this number the next step starts with a fresh Jacobian (``mbs.solverSignalJacobianUpdate``). A
+Jacobian with its sparse factorisation (the analysed pattern reused) costs about 140 us, seven or eight
+residual evaluations of about 18 us (Exudyn's timers, the uprighting); the cost of a refresh every R
+iterations is least near R = 140 / 18. Measured on the uprighting, 30 s: iterations per step calm
+2.96 -> 1.91, sea 5.60 -> 3.81 with 0.09 and 0.11 Jacobians per step; CPU time a few per cent less
+(paired medians 0.96-0.99, within the noise of a shared machine; bench/bench_waves.py). The converged
+steps meet the same Newton tolerance either way. 0: never (Exudyn's own rule alone)."""
 
 
 class _Recorder:
