@@ -69,3 +69,38 @@ def test_jacobian_refresh_off_is_exudyns_own_rule(sea_model, monkeypatch):
     to contract), as before the refresh existed."""
     _, n0, j0 = _run(sea_model, 0, monkeypatch)
     assert j0 * round(T_END / DT) <= 2 and n0 > 3.0
+
+
+def test_relinearised_is_adapt_reach_then_connectors():
+    """The coupling's fused call after a line solve (cranes._coupling_jit.relinearised) against its parts
+    called one after the other (adapt_reach, x_lin[mask] = x[mask], connectors): the same arrays to the bit,
+    with and without the error control, on random lines (a singular tangent among them: a slack line)."""
+    from cranes import _coupling_jit as jit
+
+    rng = np.random.default_rng(7)
+    n = 6
+    for control in (True, False):
+        F = rng.normal(size=(n, 3)) * 10.0
+        A = rng.normal(size=(n, 3, 3))
+        K = -(A @ np.transpose(A, (0, 2, 1))) * 20.0
+        K[2] = 0.0                                          # no usable tangent: the residual-load case
+        pred = F + rng.normal(size=(n, 3)) * 1e-3
+        x = rng.normal(size=(n, 3))
+        x_lin = x + rng.normal(size=(n, 3)) * 1e-3
+        x_lin[4] = np.nan                                   # never solved before
+        p_nom = rng.normal(size=(n, 3))
+        mask = np.array([True, False, True, True, True, False])
+        reach = rng.uniform(0.0, 1e-3, n)
+        a = dict(x_lin=x_lin.copy(), reach=reach.copy(), S6=np.zeros((n, 6, 6)), off6=np.zeros((n, 6)),
+                 residual=np.zeros(n, dtype=np.bool_))
+        b = {k: v.copy() for k, v in a.items()}
+        count = jit.relinearised(F, K, pred, x, a["x_lin"], p_nom, mask, control, 3e-5, 2.0, a["reach"], a["S6"],
+                                 a["off6"], a["residual"])
+        if control:
+            jit.adapt_reach(F, pred, x, b["x_lin"], mask, 3e-5, 2.0, b["reach"])
+        b["x_lin"][mask] = x[mask]
+        jit.connectors(K, F, x, p_nom, mask, b["S6"], b["off6"], b["residual"])
+        assert count == int(mask.sum())
+        for key in a:
+            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} (control={control})")
+        assert a["residual"][2] and not a["residual"][0]
