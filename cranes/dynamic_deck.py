@@ -142,6 +142,16 @@ class DynamicDeck(Load):
     def add(self, asm):
         from mooring.moordyn_engine import MoorDynEngine
 
+        current = asm.scenario.current
+        if current is not None and current.speed > 0.0:
+            import warnings
+
+            from .errors import CraneWarning
+
+            warnings.warn(f"deck {self.name!r} on barge {self.barge!r} runs as MoorDyn runs it: the scenario's current "
+                          f"(speed {current.speed:g} m/s) acts on the hulls and the scenario's lines, not on this deck's "
+                          f"lines (give the deck MoorDyn's own Currents option and current file for that)",
+                          CraneWarning, stacklevel=3)
         info = asm.barges[asm.barge_index(self.barge)]
         with MoorDynEngine(self.text, name=self.name, extra_files=self.extra_files) as probe:
             kinds, positions = probe.point_kinds(), probe.point_positions()

@@ -24,7 +24,8 @@ Current
     dynamic line's FEM (its statics and tangent) takes MoorDyn's drag coefficients (its ``hydro``,
     :func:`mooring.moordyn_writer.line_type_with_hydro_drag`); where the line type's own coefficients
     (those a quasi-static line uses) differ, a CraneWarning quotes both
-    (:func:`mooring.moordyn_writer.hydro_from_line_type` gives a ``hydro`` with the line type's drag).
+    (:func:`mooring.moordyn_writer.hydro_from_line_type` gives a ``hydro`` with the line type's drag;
+    cranes/_dynamic_current.py).
 The exchange, per accepted step t_n -> t_n+1 (:meth:`DynamicLines.update`)
     1. MoorDyn advances from t_n to t_n+1 with each fairlead moving linearly from x_n to x_n+1 (the
        positions the multibody step accepted; MoorDyn sub-steps at its own dtM): force F_n+1;
@@ -64,10 +65,10 @@ import weakref
 import numpy as np
 
 import mooring
-from mooring.moordyn_writer import (CHAIN, CURRENT_FILE, DeckLine, current_profile, hydro_from_line_type,
-                                    line_type_with_hydro_drag, write_deck)
+from mooring.moordyn_writer import CHAIN, DeckLine, write_deck
 
 from . import sanity
+from ._dynamic_current import current_files, shared_current, with_moordyn_drag
 from .loads import Load, set_linear_force
 
 __all__ = ["DynamicLines", "IC_TOLERANCE", "with_dynamic_lines", "dynamic_line_names"]
@@ -96,34 +97,6 @@ def with_dynamic_lines(scenario, names=None, *, hydro=None):
                   if (names is None and isinstance(ln.line, mooring.CatenaryLine)) or (names and ln.name in names)
                   else ln for ln in scenario.lines)
     return replace(scenario, lines=lines)
-
-
-def _with_moordyn_drag(ln):
-    """The dynamic line ``ln`` (a MooringLine) whose FEM, in a current, has MoorDyn's drag (module docstring)."""
-    line = ln.line
-    cur = getattr(line, "current", None)
-    if cur is None or cur.is_zero:
-        return ln
-    from dataclasses import replace
-
-    hydro = ln.hydro or CHAIN
-    lt = line.line_type
-    rho = line.water_density
-    own = hydro_from_line_type(lt, rho, base=hydro)
-    if math.isclose(own.cd, hydro.cd, rel_tol=1e-12) and math.isclose(own.cd_axial, hydro.cd_axial, rel_tol=1e-12):
-        return ln
-    import warnings
-
-    from .errors import CraneWarning
-
-    d = line_type_with_hydro_drag(lt, hydro, rho).drag_diameter
-    warnings.warn(f"dynamic line {ln.name!r} in a current: MoorDyn's drag coefficients (hydro cd = {hydro.cd:.6g}, "
-                  f"cd_axial = {hydro.cd_axial:.6g} on d = {d:.6g} m) differ from its line type's (cd_normal = "
-                  f"{lt.cd_normal:.6g}, cd_tangential = {lt.cd_tangential:.6g} on {lt.drag_width:.6g} m, those of a "
-                  f"quasi-static line; as hydro cd = {own.cd:.6g}, cd_axial = {own.cd_axial:.6g}); the line's FEM "
-                  f"statics take MoorDyn's (mooring.moordyn_writer.hydro_from_line_type gives a hydro with the line "
-                  f"type's)", CraneWarning, stacklevel=4)
-    return replace(ln, line=replace(line, line_type=line_type_with_hydro_drag(lt, hydro, rho)))
 
 
 class DynamicLines(Load):
@@ -184,7 +157,7 @@ class DynamicLines(Load):
                 raise CraneInputError(f"dynamic line {ln.name!r}: distributed_load = {load!r} N/m cannot be passed "
                                       f"to MoorDyn (it has no constant load per length); make the line quasi-static "
                                       f"or drop the distributed_load")
-            ln = _with_moordyn_drag(ln)
+            ln = with_moordyn_drag(ln)
             info = asm.barges[asm.barge_index(ln.barge)]
             local = np.array(ln.fairlead) - info.com
             p_nominal = info.origin + info.Rh @ np.array(ln.fairlead)
@@ -192,7 +165,7 @@ class DynamicLines(Load):
             self.lines.append(dict(spec=ln, body=info.body, local=local, p_nominal=p_nominal,
                                    anchor=np.array(ln.anchor), solution=None, force=None, x0=None, obj=conn,
                                    load=load, residual_load=False, stiffness=np.zeros((6, 6)), offset=np.zeros(6)))
-        self._current()                  # one current for all (a clear error at build otherwise)
+        shared_current([ln["spec"] for ln in self.lines])     # one for all (else a clear error at build)
 
     def setup(self, asm, loads):
         # the quasi-static coupling (cranes.mooring_coupling, a provider of the same layer: found, not imported)
@@ -272,16 +245,13 @@ class DynamicLines(Load):
                     f"or water densities; one MoorDyn system needs one environment")
         deck = [DeckLine(ln["spec"].line.line_type, ln["spec"].line.length, ln["spec"].line.n_elements,
                          tuple(ln["anchor"]), tuple(x), ln["spec"].hydro or CHAIN) for ln, x in zip(self.lines, xs)]
-        current = self._current()
+        current = shared_current([ln["spec"] for ln in self.lines])
         bed = first.seabed
         text = write_deck(deck, water_density=first.water_density, depth=None if bed is None else bed.depth,
                           friction=0.0 if bed is None else bed.friction, gravity=asm.scenario.gravity,
                           title=f"{asm.scenario.name}: dynamic lines {', '.join(ln['spec'].name for ln in self.lines)}",
                           current=current is not None)
-        texts = {}
-        if current is not None:
-            depth = bed.depth if bed is not None else 1.1 * max(-min(float(ln["anchor"][2]) for ln in self.lines), 1.0)
-            texts[CURRENT_FILE] = current_profile(current, depth)
+        texts = current_files(current, bed, [ln["anchor"] for ln in self.lines])
         folder = self.folder
         if folder is not None:
             from pathlib import Path
@@ -318,21 +288,6 @@ class DynamicLines(Load):
             ln["solution"], ln["x0"], ln["force"], ln["x_lin"] = sol, x, f, x
         self.ic_differences = tuple(diffs)
         self._xs = [np.array(x) for x in xs]
-
-    def _current(self):
-        """The dynamic lines' current (one MoorDyn system has one), or None where they have none."""
-        currents = [(ln["spec"].name, getattr(ln["spec"].line, "current", None)) for ln in self.lines]
-        active = [(n, c) for n, c in currents if c is not None and not c.is_zero]
-        if not active:
-            return None
-        name, cur = active[0]
-        for n, c in currents:
-            if c != cur:
-                from .errors import CraneInputError
-
-                raise CraneInputError(f"dynamic lines {name!r} and {n!r} have different currents ({cur!r} and "
-                                      f"{c!r}); the lines of one MoorDyn system share one current field")
-        return cur
 
     # ------------------------------------------------------------------ per step
     def _set(self, asm, ln, x0, force, sol):

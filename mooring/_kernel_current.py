@@ -14,8 +14,9 @@ empty array is the neutral value (no load: the kernel then runs exactly its old 
 
 Each element's drag is evaluated with the current at its midpoint's height and its direction
 e = d / |d| (d = x_b - x_a): v_t = (v . e) e, v_n = v - v_t; half of it is lumped on each end node
-(the weight's rule). Drag acts per stretched length |d| (the exposed length), MoorPy's and MoorDyn's
-convention; the constant load per unstretched length, like the weight. Written for numba; runs as
+(the weight's rule). Drag acts per stretched length |d| (the exposed length; MoorDyn-C applies it per
+unstretched segment length, which makes its current load smaller by the strain, docs/dynamic_lines.md); the
+constant load per unstretched length, like the weight. Written for numba; runs as
 plain Python with NUMBA_DISABLE_JIT=1.
 """
 from __future__ import annotations

@@ -7,7 +7,8 @@ with the element's direction and the current at its midpoint's height, lumps hal
 node, and carries the drag's derivative with respect to the node positions in the Newton tangent and
 the fairlead stiffness (docs/current.md).
 
-Drag per stretched length of a line with tangent e in a current v (MoorPy's and MoorDyn's form):
+Drag per stretched length of a line with tangent e in a current v (MoorPy's and MoorDyn's form; MoorDyn-C
+takes it per unstretched length):
 
     f = rho Cd_n D |v_n| v_n / 2 + rho Cd_t pi D |v_t| v_t / 2,   v_t = (v . e) e,  v_n = v - v_t
 

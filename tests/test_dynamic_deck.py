@@ -11,6 +11,7 @@ a dynamic line of cranes.dynamic_lines (the same MoorDyn line, the FEM's tangent
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import replace
 
 import numpy as np
@@ -249,3 +250,15 @@ def test_a_scenario_file_runs_a_refused_deck_dynamic_as_the_python_api_does(tmp_
         load_scenario_file(scen)
     again = load_scenario_file(dump_scenario_file(sc, tmp_path / "again.toml"))
     assert again == sc
+
+
+def test_a_deck_run_as_it_stands_warns_that_the_scenario_current_does_not_reach_its_lines():
+    from cranes.waves import Current
+
+    sc = replace(SC, lines=SC.lines[1:], current=Current(speed=0.05, heading=0.3))
+    with pytest.warns(cranes.CraneWarning, match=r"current \(speed 0.05 m/s\) acts on the hulls"):
+        cranes.Model(sc, extra_loads=[DynamicDeck(_deck(), "crane_2000")])
+    with warnings.catch_warnings(record=True) as caught:           # in still water: no such warning
+        warnings.simplefilter("always")
+        cranes.Model(replace(SC, lines=SC.lines[1:]), extra_loads=[DynamicDeck(_deck(), "crane_2000")])
+    assert not [w for w in caught if "acts on the hulls" in str(w.message)]

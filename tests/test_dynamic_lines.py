@@ -224,7 +224,10 @@ def test_a_current_reaches_the_dynamic_lines_and_a_distributed_load_is_refused()
     cur = Current((0.1, 0.0, 0.0))
     lines = tuple(replace(ln, line=replace(ln.line, current=cur)) for ln in sc.lines)
     p = _provider(cranes.build(replace(sc, lines=lines)))
-    assert [ln["spec"].line.current for ln in p.lines] == [cur] * 4 and p._current() == cur
+    from cranes._dynamic_current import shared_current
+
+    assert [ln["spec"].line.current for ln in p.lines] == [cur] * 4
+    assert shared_current([ln["spec"] for ln in p.lines]) == cur
     lines = (replace(sc.lines[0], line=replace(sc.lines[0].line, distributed_load=(0.0, 0.1, 0.0))),) + sc.lines[1:]
     with pytest.raises(cranes.CraneInputError, match="DF01.*distributed_load.*cannot be passed to MoorDyn"):
         cranes.build(replace(sc, lines=lines))
