@@ -19,7 +19,8 @@ errors (a typo must not silently fall back to a default).
 ``[line_types.NAME]``     ``ea`` (N; ``inf`` for inextensible) with ``mass_per_length`` (kg/m in air)
                           and ``diameter`` (volume-equivalent, m, default 0), or ``submerged_weight``
                           (N/m) instead of the mass; or ``catalogue = {kind, diameter, grade}``
-                          (:func:`mooring.catalogue.line_type`, nominal diameter in m).
+                          (:func:`mooring.catalogue.line_type`, nominal diameter in m); either
+                          with ``cd_normal``, ``cd_tangential``, ``drag_diameter`` (the current's drag).
 ``[[barges]]``            ``name``, ``position = [x, y]`` (m), ``heading`` or ``heading_deg``;
   ``[barges.hull]``       the fields of :class:`cranes.Hull` (``length``, ``breadth``, ``depth``,
                           ``draft``, ``displacement``, ``waterplane_area``, ``kg``,
@@ -94,7 +95,6 @@ except ImportError:          # Python 3.10: the tomli backport (same API)
 import numpy as np
 
 import mooring
-from mooring import catalogue
 
 from ._scenario_checks import (HALF_TURN_LIMIT, Problem, ScenarioFileError, ScenarioFileWarning, _attempt,
                                _Checker, _unknown_barge)
@@ -102,6 +102,7 @@ from ._scenario_deck import (deck_lines as _deck_lines, dynamic_fields as _dynam
                              passthrough_deck as _passthrough, read_deck as _read_deck)
 from ._scenario_environment import read_environment as _read_environment     # [waves], [current]
 from ._scenario_hydro import hull_table as _hull, hydrodynamics as _hydrodynamics
+from ._scenario_lines import line_type as _line_type
 from .schedule import Schedule
 from .scenario import Barge, Hull, Hydrodynamics, Member, MooringLine, Scenario, SolverSettings, Tower, Wire
 
@@ -211,36 +212,6 @@ def _raw_depth(doc):
     d = doc.get("seabed", {}).get("depth") if isinstance(doc.get("seabed"), dict) else None
     ok = isinstance(d, (int, float)) and not isinstance(d, bool) and math.isfinite(d) and d > 0
     return float(d) if ok else None
-
-
-def _line_type(c, t, path, rho):
-    if not isinstance(t, dict):
-        return c.add(path, "must be a table", t)
-    if "catalogue" in t:
-        if not c.keys(t, path, ("catalogue",)):
-            return None
-        cat, cp = t["catalogue"], f"{path}.catalogue"
-        if not c.keys(cat, cp, ("kind", "diameter", "grade"), ("kind", "diameter")):
-            return None
-        kind = c.string(cat, "kind", cp)
-        d = c.number(cat, "diameter", cp, positive=True)
-        grade = c.string(cat, "grade", cp, default=None)
-        if kind is None or d is None or ("grade" in cat and grade is None):
-            return None
-        lt = _attempt(c, cp, lambda: catalogue.line_type(kind, d, grade=grade))
-    else:
-        if not c.keys(t, path, ("ea", "mass_per_length", "diameter", "submerged_weight"), ("ea",)):
-            return None
-        ea = c.number(t, "ea", path, positive=True, allow_inf=True)
-        weight_key = c.either(t, path, ("mass_per_length", "submerged_weight"))
-        w = c.number(t, weight_key, path, positive=True) if weight_key else None
-        d = c.number(t, "diameter", path, default=0.0, nonnegative=True)
-        if None in (ea, w, d):
-            return None
-        lt = _attempt(c, path, lambda: mooring.LineType(ea=ea, diameter=d, **{weight_key: w}))
-    if lt is not None and _attempt(c, path, lambda: lt.weight_in_water(rho)) is None:
-        return None
-    return lt
 
 
 def _member(c, t, path):

@@ -6,12 +6,14 @@ file written here loads back to an equal scenario.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 import re
 
 import mooring
 
+from ._scenario_lines import DRAG_KEYS
 from .errors import CraneInputError
 from .scenario import Scenario
 from .schedule import Schedule
@@ -19,8 +21,10 @@ from .schedule import Schedule
 __all__ = ["scenario_to_toml"]
 
 _BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")
+_LT_DEFAULTS = {f.name: f.default for f in dataclasses.fields(mooring.LineType)}
 _UNITS = {"water_density": "kg/m^3", "gravity": "m/s^2", "depth": "m", "penetration": "m", "ea": "N",
           "mass_per_length": "kg/m in air", "diameter": "m, volume-equivalent", "submerged_weight": "N/m",
+          "drag_diameter": "m, the drag coefficients' reference",
           "position": "m, global x, y", "length": "m", "breadth": "m", "draft": "m", "displacement": "m^3",
           "waterplane_area": "m^2", "gm_transverse": "m", "kg": "m above the keel", "kb": "m above the keel",
           "radii_of_gyration": "m: roll, pitch, yaw", "damping_ratio": "fraction of critical, surge..yaw",
@@ -189,6 +193,8 @@ def scenario_to_toml(scenario: Scenario, *, run=None, outputs=None, header: str 
         else:
             out.append(_kv("submerged_weight", float(lt.submerged_weight)))
         out.append(_kv("diameter", float(lt.diameter)))
+        out += [_kv(k, float(getattr(lt, k))) for k in DRAG_KEYS                 # the current's drag, where set
+                if getattr(lt, k) is not None and getattr(lt, k) != _LT_DEFAULTS[k]]
     for b in scenario.barges:
         out += ["", "[[barges]]", _kv("name", b.name), _kv("position", list(b.position))]
         out += _angle_items("heading", float(b.heading))
