@@ -34,13 +34,17 @@ def motion(k):
     return np.array([0.05 * math.sin(0.05 * k), 0.03 * math.cos(0.07 * k), 0.02 * math.sin(0.11 * k)])
 
 
-def ours_round(n_elements=20, warm=True):
+def ours_round(n_elements=20, warm=True, read=False):
+    """Warm (or cold) solves along the motion; ``read``: each solution's fairlead force, stiffness and
+    tensions read too (a warm solution makes its tensions, nodes and anchor force on first use)."""
     line = mooring.CatenaryLine(mooring.LineType(ea=LINE["ea"], submerged_weight=LINE["w"]), LINE["length"],
                                 n_elements, mooring.Seabed(depth=300.0))
     sol = line.solve(LINE["anchor"], motion(0))
     t0 = time.perf_counter()
     for k in range(1, MOTION + 1):
         sol = line.solve(LINE["anchor"], motion(k), initial=sol if warm else None)
+        if read:
+            sol.fairlead_force, sol.stiffness, sol.tensions
     return (time.perf_counter() - t0) / MOTION
 
 
@@ -97,6 +101,12 @@ def _pieces_jit():
     def lu(reps, ab0, ab, ipiv):
         for _ in range(reps):
             ab[:, :] = ab0
+            _kernel.band_lu_nopivot(ab, ipiv)
+
+    @njit
+    def lu_pivoted(reps, ab0, ab, ipiv):
+        for _ in range(reps):
+            ab[:, :] = ab0
             _kernel.band_lu(ab, ipiv)
 
     @njit
@@ -120,7 +130,8 @@ def _pieces_jit():
         for _ in range(reps):
             _kernel.predict(state, lo, hi, False)
 
-    return dict(whole=whole, assemble=assemble, lu=lu, copy=copy, solve1=solve1, sens=sens, predict=predict)
+    return dict(whole=whole, assemble=assemble, lu=lu, lu_pivoted=lu_pivoted, copy=copy, solve1=solve1, sens=sens,
+                predict=predict)
 
 
 _JIT = {}
@@ -177,12 +188,14 @@ def pieces_round(reps=2000):
         out[name] = (time.perf_counter() - t0) / reps
     ab0 = ab.copy()
     work = ab.copy()
-    for name, f, fargs in (("band LU", j["lu"], (ab0, work, ipiv)), ("(its copy)", j["copy"], (ab0, work))):
+    for name, f, fargs in (("band LU", j["lu"], (ab0, work, ipiv)),
+                           ("band LU pivoted", j["lu_pivoted"], (ab0, work, ipiv)), ("(its copy)", j["copy"], (ab0, work))):
         f(1, *fargs)
         t0 = time.perf_counter()
         f(reps, *fargs)
         out[name] = (time.perf_counter() - t0) / reps
     out["band LU"] -= out["(its copy)"]
+    out["band LU pivoted"] -= out["(its copy)"]
     b0, b = -r, np.empty(n)
     for name, f, fargs in (("one band solve", j["solve1"], (work, ipiv, b0, b)),
                            ("sensitivity (3 columns)", j["sens"], (work, ipiv, bcol)),
@@ -243,7 +256,7 @@ def main():
     args = parser.parse_args()
     ours_round()                       # compile / warm caches
     moorpy_round()
-    rows = {"ours warm": [], "ours cold": [], "moorpy warm": [], "moorpy cold": [],
+    rows = {"ours warm": [], "ours warm read": [], "ours cold": [], "moorpy warm": [], "moorpy cold": [],
             "sweep ours": [], "sweep moorpy": [], "static warm": [], "batch 1": [], "batch 4": []}
     pieces = []
     ns = [10, 20, 50, 100, 200, 500, 1000]
@@ -251,6 +264,7 @@ def main():
     for _ in range(args.rounds):
         rows["ours warm"].append(ours_round(warm=True))
         rows["moorpy warm"].append(moorpy_round(warm=True))
+        rows["ours warm read"].append(ours_round(warm=True, read=True))
         rows["ours cold"].append(ours_round(warm=False))
         rows["moorpy cold"].append(moorpy_round(warm=False))
         rows["sweep ours"].append(sweep_ours())
@@ -283,6 +297,9 @@ def main():
         "|---|---|---|---|",
         f"| 20 elements, warm start | {med['ours warm'] * 1e6:.1f} | {med['moorpy warm'] * 1e6:.1f} "
         f"| {med['ours warm'] / med['moorpy warm']:.3f} |",
+        f"| 20 elements, warm start, the fairlead force, stiffness and tensions read each solve | "
+        f"{med['ours warm read'] * 1e6:.1f} | {med['moorpy warm'] * 1e6:.1f} | "
+        f"{med['ours warm read'] / med['moorpy warm']:.3f} |",
         f"| 20 elements, cold start | {med['ours cold'] * 1e6:.1f} | {med['moorpy cold'] * 1e6:.1f} "
         f"| {med['ours cold'] / med['moorpy cold']:.3f} |",
         f"| pulling sweep, 111 positions x 2 lines (ms) | {med['sweep ours'] * 1e3:.2f} | "
@@ -301,7 +318,8 @@ def main():
         "|---|---|---|",
         f"| `CatenaryLine.solve` (warm, public) | {pmed['CatenaryLine.solve'] * 1e6:.2f} | "
         f"{(pmed['CatenaryLine.solve'] - pmed['LineBatch.solve_one']) * 1e6:.2f} (type checks, the cached line data) |",
-        "| `LineBatch.solve_one` (the LineSolution as views of one buffer) | "
+        "| `LineBatch.solve_one` (the LineSolution: force, stiffness and state as views of one buffer, the "
+        "other arrays made on first use) | "
         f"{pmed['LineBatch.solve_one'] * 1e6:.2f} | "
         f"{(pmed['LineBatch.solve_one'] - pmed['compiled call from Python']) * 1e6:.2f} (buffer, views, the object) |",
         f"| the compiled call `_batch._solve_one` from Python | {pmed['compiled call from Python'] * 1e6:.2f} | "
@@ -315,7 +333,9 @@ def main():
         f"| residual assembly (1 at the prediction, 1 per chord step) | {pmed['residual assembly'] * 1e6:.2f} |",
         f"| band solve (one per chord step) | {pmed['one band solve'] * 1e6:.2f} |",
         f"| tangent assembly (once, at the solution) | {pmed['tangent assembly'] * 1e6:.2f} |",
-        f"| band LU (once, at the solution) | {pmed['band LU'] * 1e6:.2f} |",
+        f"| band LU (once, at the solution; without row exchanges, `band_lu_nopivot`) | {pmed['band LU'] * 1e6:.2f} |",
+        f"| (band LU with partial pivoting, `band_lu`: the fallback, not in this solve) | "
+        f"{pmed['band LU pivoted'] * 1e6:.2f} |",
         "| sensitivity solve, 3 columns (stiffness and next predictor) | "
         f"{pmed['sensitivity (3 columns)'] * 1e6:.2f} |",
         f"| the rest: end forces, weight transfer and stiffness, the warm state's and outputs' writes (the "

@@ -238,10 +238,10 @@ class LineBatch:
             m = int(n_el[0])
             o_t, o_r = 3 * (m + 1), 4 * m + 3
             self._one_size = o_r + _NOUT + int(st_off[1])
-            self._views = (slice(o_r + _FF, o_r + _FF + 3), slice(o_r + _K, o_r + _K + 9), o_r + _G, o_r + _IT,
-                           slice(o_r + _NOUT, None),
-                           {"nodes": (slice(0, o_t), (m + 1, 3)), "tensions": (slice(o_t, o_r), (m,)),
-                            "anchor_force": (slice(o_r + _FA, o_r + _FA + 3), (3,))})
+            self._views = (slice(o_r + _FF, o_r + _FF + 3), slice(o_r + _K, o_r + _K + 9), slice(o_t, o_r), o_r + _G,
+                           o_r + _IT, slice(o_r + _NOUT, None),
+                           {"nodes": (slice(0, o_t), (m + 1, 3)),
+                            "anchor_force": (slice(o_r + _FA, o_r + _FA + 3), None)})
 
     def forget(self):
         """Drop every warm state (the next solve of each line goes the public way)."""
@@ -269,11 +269,12 @@ class LineBatch:
         if not _solve_one(anchor, fairlead, state, self._consts, buf):
             return None
         buf.setflags(write=False)
-        ff, k, g, it, st, deferred = self._views
+        ff, k, tens, g, it, st, deferred = self._views
         sol = _new(LineSolution)     # LineSolution._own without its per-array flag calls; its fields in a new
         _set(sol, "__dict__", {"fairlead_force": buf[ff], "stiffness": buf[k].reshape(3, 3),      # dict, the
-                               "grounded_length": buf.item(g), "iterations": int(buf.item(it)),   # less used
-                               "state": buf[st], "_deferred": (buf, deferred)})        # arrays on first use
+                               "tensions": buf[tens], "grounded_length": buf.item(g),             # nodes and
+                               "iterations": int(buf.item(it)), "state": buf[st],                 # the anchor
+                               "_deferred": (buf, deferred)})                   # force on first use
         return sol
 
     def store(self, j, sol: LineSolution):

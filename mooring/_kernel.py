@@ -31,8 +31,8 @@ import math
 import numpy as np
 from numba import njit
 
-from ._kernel_band import (KL, KU, KV, LDAB, _col, band_lu, band_solve, band_solve3, band_solve_flat,  # noqa: F401
-                           nodes_from, state_size)
+from ._kernel_band import (KL, KU, KV, LDAB, _col, band_lu, band_lu_nopivot, band_solve, band_solve3,  # noqa: F401
+                           band_solve_flat, nodes_from, state_size)
 from ._kernel_current import add_loads
 from ._kernel_ends import _end_loads, end_force, postprocess  # noqa: F401
 from ._kernel_seabed import RESTING_BAND, SLACK_BLEND, resting_share, weight_transfer  # noqa: F401
@@ -418,8 +418,13 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
         tangent_at_u = False
         fs = _force_scale(u, f_scale)
         norm = scaled_norm(r, fs, l_scale)
-        if not band_lu(ab, ipiv):
-            return SINGULAR, it, norm, ab, ipiv, acol, bcol
+        if not band_lu_nopivot(ab, ipiv):
+            # a pivot too small for the factorisation without exchanges: the tangent again, with pivoting
+            assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True, ws)
+            if load.shape[0] > 0:
+                add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, True)
+            if not band_lu(ab, ipiv):
+                return SINGULAR, it, norm, ab, ipiv, acol, bcol
         if norm < tol:
             return CONVERGED, it, norm, ab, ipiv, acol, bcol
         if it >= max_iter:

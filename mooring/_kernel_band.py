@@ -1,7 +1,9 @@
 """Compiled band LU of the Kim FEM line's tangent (split out of mooring/_kernel.py, which imports these
 names back): 6 sub- and 6 super-diagonals in the LAPACK band layout, entry (i, j) of the matrix at
-ab[j, KV + i - j] (ab: (n, LDAB), C-contiguous), the layout of a warm state, which keeps the
-factorisation (state_size), and that of the unknowns (_col, nodes_from). Written for numba; runs as plain Python with NUMBA_DISABLE_JIT=1.
+ab[j, KV + i - j] (ab: (n, LDAB), C-contiguous), factorised without row exchanges where its pivots allow
+(band_lu_nopivot, the rule for a line's tangent) or with partial pivoting (band_lu); the layout of a warm
+state, which keeps the factorisation (state_size), and that of the unknowns (_col, nodes_from). Written
+for numba; runs as plain Python with NUMBA_DISABLE_JIT=1.
 """
 from __future__ import annotations
 
@@ -49,6 +51,75 @@ def band_lu(ab, ipiv):
                 a[o] = t
         rpiv = 1.0 / a[jd]
         if km == KL:                            # KL == 6
+            m1 = a[jd + 1] * rpiv
+            m2 = a[jd + 2] * rpiv
+            m3 = a[jd + 3] * rpiv
+            m4 = a[jd + 4] * rpiv
+            m5 = a[jd + 5] * rpiv
+            m6 = a[jd + 6] * rpiv
+            a[jd + 1] = m1
+            a[jd + 2] = m2
+            a[jd + 3] = m3
+            a[jd + 4] = m4
+            a[jd + 5] = m5
+            a[jd + 6] = m6
+            for c in range(j + 1, ju + 1):
+                o = c * stride + KV + j
+                t = a[o]
+                a[o + 1] -= m1 * t
+                a[o + 2] -= m2 * t
+                a[o + 3] -= m3 * t
+                a[o + 4] -= m4 * t
+                a[o + 5] -= m5 * t
+                a[o + 6] -= m6 * t
+        else:
+            for rr in range(1, km + 1):
+                a[jd + rr] *= rpiv
+            for c in range(j + 1, ju + 1):
+                o = c * stride + KV + j
+                t = a[o]
+                for rr in range(1, km + 1):
+                    a[o + rr] -= a[jd + rr] * t
+    return True
+
+
+NO_PIVOT_RATIO = 1e-12
+"""band_lu_nopivot's bound: a pivot must exceed this fraction of the largest entry of its column (at its
+elimination), else the factorisation is refused (and done with partial pivoting, band_lu)."""
+
+
+@njit(cache=True)
+def band_lu_nopivot(ab, ipiv):
+    """In-place banded LU without row exchanges (ipiv[j] = j), in band_lu's layout and with its scaling;
+    False (``ab`` then partly overwritten) where a pivot is not above NO_PIVOT_RATIO times the largest
+    entry of its column.
+
+    The line's tangent is a saddle-point matrix, [K B; B^T -C] ordered element by element (lam_0, x_1,
+    lam_1, ...; the module docstring of mooring._kernel): eliminating lam_e first puts the element's axial
+    stiffness B C^-1 B^T (EA / s0 e e^T) into its node's block, the same sequence a displacement FEM
+    factorises, and every pivot stays away from zero unless the matrix is (nearly) singular or the line
+    inextensible (C = 0). Partial pivoting exchanges rows in nearly every constraint column instead (their
+    diagonal -s0/EA is small against the unit vectors below it) and doubles U's band (KL + KU
+    super-diagonals); without the exchanges the factorisation costs about half (bench/results.md) and the
+    solves it gives agree with band_lu's to a few 1e-12 relative (tests/test_kernel_band.py)."""
+    n = ab.shape[0]
+    a = ab.reshape(n * LDAB)
+    stride = LDAB - 1
+    for j in range(n):
+        km = min(KL, n - 1 - j)
+        jd = j * LDAB + KV
+        p = a[jd]
+        big = abs(p)
+        for rr in range(1, km + 1):
+            v = abs(a[jd + rr])
+            if v > big:
+                big = v
+        ipiv[j] = j
+        if not abs(p) > NO_PIVOT_RATIO * big:
+            return False
+        rpiv = 1.0 / p
+        ju = min(j + KU, n - 1)
+        if km == KL:                            # KL == 6, as band_lu
             m1 = a[jd + 1] * rpiv
             m2 = a[jd + 2] * rpiv
             m3 = a[jd + 3] * rpiv

@@ -299,14 +299,14 @@ class LineSolution:
 
     def __getattr__(self, name):
         """Called only for an attribute the instance does not hold yet: a solution of the compiled warm path
-        (mooring._batch.LineBatch.solve_one) holds its less used arrays (nodes, tensions, anchor_force) as
-        ``_deferred`` = (its read-only buffer, {name: (slice, shape)}) and makes each view on first use
-        (a view costs about as much as a tenth of the solve)."""
+        (mooring._batch.LineBatch.solve_one) holds its less used arrays (nodes, anchor_force) as
+        ``_deferred`` = (its read-only buffer, {name: (slice, shape or None)}) and makes each view on first
+        use (a view costs a few per cent of the solve)."""
         deferred = object.__getattribute__(self, "__dict__").get("_deferred")
         if deferred is None or name not in deferred[1]:
             raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
         where, shape = deferred[1][name]
-        view = deferred[0][where].reshape(shape)
+        view = deferred[0][where] if shape is None else deferred[0][where].reshape(shape)
         self.__dict__[name] = view
         return view
 

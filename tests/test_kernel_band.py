@@ -123,3 +123,63 @@ def test_a_warm_state_with_a_wrong_factorisation_still_converges_to_the_solution
         assert got[0] == _kernel.CONVERGED
         np.testing.assert_allclose(got[4], exact[4], rtol=0, atol=1e-9 * np.linalg.norm(exact[4]))
         np.testing.assert_allclose(got[6], exact[6], rtol=0, atol=1e-7 * np.abs(exact[6]).max())
+
+
+def _tangent(line, a, b):
+    """The tangent of ``line``'s kernel at its solution between a and b, unfactorised (band layout), and its
+    fairlead columns."""
+    sol = line.solve(a, b)
+    n = line._n_unknowns
+    zc, kc, onset, mu, ks, _ = line._contact_parameters
+    rel = b - a
+    xf = math.hypot(rel[0], rel[1])
+    ex = np.array([rel[0] / xf, rel[1] / xf, 0.0])
+    r, ab, acol, bcol = np.empty(n), np.empty((n, LDAB)), np.empty((n, 3)), np.empty((n, 3))
+    _kernel.assemble(sol.state[7:7 + n].copy(), np.zeros(3), rel, line._s0, line.weight, line._ea_inv, zc - a[2], kc,
+                     onset, mu, ex, xf, ks, r, ab, acol, bcol, True)
+    return ab, bcol
+
+
+def test_the_factorisation_without_exchanges_solves_the_line_tangents_as_partial_pivoting_does():
+    """band_lu_nopivot (the warm solve's factorisation) against band_lu on the tangents of taut, slack,
+    grounded, frictional and model-scale lines (the solves agree to 1e-10 of their size; partial pivoting
+    exchanges rows in most of these columns), and it refuses an inextensible line's tangent (a zero pivot:
+    the kernel then factorises with pivoting, and the line solves as before)."""
+    bed = mooring.Seabed(depth=300.0)
+    cases = [(mooring.LineType(ea=500e6, submerged_weight=1000.0), 690.0, 20, bed, [-600.0, 0, -300.0], [0, 0, 0]),
+             (mooring.LineType(ea=500e6, submerged_weight=1000.0), 655.0, 20, bed, [-600.0, 0, -300.0], [0, 0, 0]),
+             (mooring.LineType(ea=5e9, submerged_weight=100.0), 900.0, 40, bed, [-600.0, 0, -300.0], [0, 0, 0]),
+             (mooring.LineType(ea=500e6, submerged_weight=1000.0), 690.0, 20, mooring.Seabed(depth=300.0, friction=0.6),
+              [-600.0, 0, -300.0], [3.0, 2.0, 0]),
+             (mooring.LineType(ea=2e5, submerged_weight=2.0), 10.0, 20, mooring.Seabed(depth=1.5), [-9.0, 0, -1.5],
+              [0, 0, 0.05]),
+             (mooring.LineType(ea=3e8, submerged_weight=500.0), 400.0, 10, None, [-300.0, 50.0, -250.0], [0, 0, 0])]
+    exchanged = 0
+    for lt, length, n_el, seabed, a, b in cases:
+        line = mooring.CatenaryLine(lt, length, n_el, seabed)
+        ab, bcol = _tangent(line, np.array(a, float), np.array(b, float))
+        n = ab.shape[0]
+        piv, nopiv = ab.copy(), ab.copy()
+        ip, iq = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        assert _kernel.band_lu(piv, ip) and _kernel.band_lu_nopivot(nopiv, iq)
+        exchanged += int(np.sum(ip != np.arange(n)))
+        np.testing.assert_array_equal(iq, np.arange(n))
+        ref, got = -bcol.copy(), -bcol.copy()
+        _kernel.band_solve3(piv, ip, ref)
+        _kernel.band_solve3(nopiv, iq, got)
+        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+        one, two = bcol[:, 0].copy(), bcol[:, 0].copy()
+        _kernel.band_solve_flat(piv.ravel(), ip.astype(float), one)
+        _kernel.band_solve_flat(nopiv.ravel(), iq.astype(float), two)
+        np.testing.assert_allclose(two, one, rtol=0, atol=1e-10 * np.abs(ref).max())
+    assert exchanged > 100                      # partial pivoting does exchange rows on these matrices
+    stiff = mooring.CatenaryLine(mooring.LineType(ea=math.inf, submerged_weight=1000.0), 690.0, 20, bed)
+    a, b = np.array([-600.0, 0, -300.0]), np.zeros(3)
+    ab, _ = _tangent(stiff, a, b)
+    assert not _kernel.band_lu_nopivot(ab.copy(), np.zeros(ab.shape[0], dtype=np.int64))
+    assert _kernel.band_lu(ab.copy(), np.zeros(ab.shape[0], dtype=np.int64))
+    s = stiff.solve(a, b)
+    warm = stiff.solve(a, b + [0.1, 0.0, 0.0], initial=s)
+    cold = stiff.solve(a, b + [0.1, 0.0, 0.0])
+    np.testing.assert_allclose(warm.fairlead_force, cold.fairlead_force, rtol=1e-9)
+    np.testing.assert_allclose(warm.stiffness, cold.stiffness, rtol=1e-6, atol=1e-6 * np.abs(cold.stiffness).max())

@@ -116,6 +116,7 @@ def test_a_compiled_warm_solution_makes_its_less_used_arrays_on_first_use_and_be
         assert got.nodes.shape == ref.nodes.shape and got.tensions.shape == ref.tensions.shape
         assert got.fairlead_tension == pytest.approx(ref.fairlead_tension, rel=1e-12)
     assert not (fast.nodes.flags.writeable or fast.tensions.flags.writeable or fast.anchor_force.flags.writeable)
+    assert fast.anchor_force.shape == (3,) and fast.tensions.shape == (line.n_elements,)
     assert fast.nodes is fast.nodes                                          # made once
     with pytest.raises(AttributeError, match="no attribute 'nodez'"):
         fast.nodez
