@@ -68,22 +68,10 @@ def one_run(path, advance, t_end, dt, hs_factor=1.0, newton_tolerance=None, jaco
 
 
 def deviation(r, ref):
-    """Largest |r - ref| over ref's range: each tension channel its own range; motions (translations and
-    rotations apart) the largest channel range of the kind."""
-    import numpy as np
+    """cranes.results.difference_over_range (the records' largest difference over the reference's range)."""
+    from cranes.results import difference_over_range
 
-    out = {}
-    for key in ("fairlead_tension", "wire_tension"):
-        a, b = np.asarray(getattr(ref, key)), np.asarray(getattr(r, key))
-        out[key] = float(np.max(np.abs(b - a).max(axis=1) / np.ptp(a, axis=1)))
-    a, b = np.asarray(ref.motion), np.asarray(r.motion)
-    d = np.abs(b - a)
-    d[..., 3:] = np.abs((b[..., 3:] - a[..., 3:] + np.pi) % (2 * np.pi) - np.pi)
-    au = a.copy()
-    au[..., 3:] = np.unwrap(a[..., 3:], axis=1)
-    out["motion"] = max(float(np.max(d[..., s])) / float(np.max(np.ptp(au[..., s], axis=1)))
-                        for s in (slice(0, 3), slice(3, 6)))
-    return out
+    return difference_over_range(r, ref)
 
 
 def replace_section(path, header, text):

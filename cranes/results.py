@@ -13,7 +13,7 @@ import numpy as np
 from .errors import ResultsFileError
 from .scenario import DOF_NAMES
 
-__all__ = ["Results"]
+__all__ = ["Results", "difference_over_range"]
 
 
 _REQUIRED = ("time", "body_names", "motion", "line_names", "fairlead_tension", "anchor_tension", "fairlead_position",
@@ -225,3 +225,26 @@ class Results:
             cols.append(self.wire_tension[i] / k)
         write("wires.csv", header, cols)
         return files
+
+
+def difference_over_range(run: "Results", reference: "Results") -> dict:
+    """How far ``run`` is from ``reference`` (the same records): the largest |run - reference| over the
+    reference's range, per quantity: each tension channel (fairlead, wire) over its own range, the motions
+    (translations and rotations apart, rotations wrapped to +-pi and their range unwrapped) over the largest
+    channel range of the kind. Returns {"fairlead_tension", "wire_tension", "motion"}: fractions."""
+    if run.motion.shape != reference.motion.shape:
+        raise ValueError(f"run and reference have different records: motion shapes {run.motion.shape} and "
+                         f"{reference.motion.shape}")
+    out = {}
+    for key in ("fairlead_tension", "wire_tension"):
+        a, b = np.asarray(getattr(reference, key)), np.asarray(getattr(run, key))
+        out[key] = float(np.max(np.abs(b - a).max(axis=1) / np.ptp(a, axis=1))) if a.size else 0.0
+    a, b = np.asarray(reference.motion), np.asarray(run.motion)
+    d = np.abs(b - a)
+    d[..., 3:] = np.abs((b[..., 3:] - a[..., 3:] + np.pi) % (2 * np.pi) - np.pi)
+    unwrapped = a.copy()
+    unwrapped[..., 3:] = np.unwrap(a[..., 3:], axis=1)
+    out["motion"] = max(float(np.max(d[..., s])) / float(np.max(np.ptp(unwrapped[..., s], axis=1)))
+                        for s in (slice(0, 3), slice(3, 6)))
+    return out
+

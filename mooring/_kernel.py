@@ -76,7 +76,7 @@ def assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks,
     (workspace_size(n); Newton's iterations share one)."""
     n = u.shape[0]
     n_el = (n + 3) // 4
-    x = ws[:3 * (n_el + 1)].reshape((n_el + 1, 3))
+    x = ws[:3 * (n_el + 1)].reshape((n_el + 1, 3))      # nodes_from's nodes, in the workspace
     x[0] = xa
     x[n_el] = xb
     for i in range(1, n_el):

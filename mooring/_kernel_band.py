@@ -117,6 +117,8 @@ def band_lu_nopivot(ab, ipiv):
         ipiv[j] = j
         if not abs(p) > NO_PIVOT_RATIO * big:
             return False
+        # the elimination step as band_lu's, written out again: as a shared function (numba-inlined or
+        # not) the warm line solve was 2-10 % slower (paired runs of bench/bench_mooring.py's motion)
         rpiv = 1.0 / p
         ju = min(j + KU, n - 1)
         if km == KL:                            # KL == 6, as band_lu

@@ -8,6 +8,7 @@ against the same run without the refresh (both meet the same Newton tolerance).
 from __future__ import annotations
 
 import warnings
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -15,23 +16,11 @@ import pytest
 
 import cranes
 import cranes.timeloop as tl
+from cranes.results import difference_over_range
 
 SCEN = Path(__file__).resolve().parents[1] / "validation" / "data" / "scenarios"
 T_END, DT = 4.0, 0.01
 REFRESH = tl.JACOBIAN_REFRESH          # the default (the tests monkeypatch it)
-
-
-def _deviation(r, ref):
-    """Largest |r - ref| over ref's range per channel (tensions; motions per kind), as bench_waves."""
-    out = {}
-    for key in ("fairlead_tension", "wire_tension"):
-        a, b = np.asarray(getattr(ref, key)), np.asarray(getattr(r, key))
-        out[key] = float(np.max(np.abs(b - a).max(axis=1) / np.ptp(a, axis=1)))
-    a, b = np.asarray(ref.motion), np.asarray(r.motion)
-    d = np.abs(b - a)
-    out["motion"] = max(float(np.max(d[..., s])) / float(np.max(np.ptp(a[..., s], axis=1)))
-                        for s in (slice(0, 3), slice(3, 6)))
-    return out
 
 
 @pytest.fixture(scope="module")
@@ -60,8 +49,21 @@ def test_jacobian_refresh_saves_iterations_in_the_sea(sea_model, monkeypatch):
     # measured: 3.41 -> 2.71 iterations per step over these 4 s (5.60 -> 3.81 over the bench's 30 s)
     assert j0 < 0.01 and 0.02 < j1 < 0.2
     assert n1 < n0 - 0.5, (n0, n1)
-    dev = _deviation(r1, r0)
+    dev = difference_over_range(r1, r0)
     assert max(dev.values()) < 1e-5, dev          # both runs meet the same Newton tolerance
+    # the measure itself, on shifts of known size: a constant c on one tension channel reads c / its range,
+    # a roll offset of 2 pi (the same angle) reads nothing, a surge offset reads it over the largest range
+    ft = np.array(r0.fairlead_tension)
+    c = 0.01 * np.ptp(ft[2])
+    ft[2] += c
+    assert difference_over_range(replace(r0, fairlead_tension=ft), r0)["fairlead_tension"] == pytest.approx(0.01)
+    mo = np.array(r0.motion)
+    mo[0, :, 3] += 2.0 * np.pi
+    assert difference_over_range(replace(r0, motion=mo), r0)["motion"] < 1e-12
+    mo = np.array(r0.motion)
+    mo[1, :, 0] += 1e-3
+    ranges = np.ptp(np.asarray(r0.motion)[..., :3], axis=1).max()
+    assert difference_over_range(replace(r0, motion=mo), r0)["motion"] == pytest.approx(1e-3 / ranges)
 
 
 def test_jacobian_refresh_off_is_exudyns_own_rule(sea_model, monkeypatch):
