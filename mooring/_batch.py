@@ -264,17 +264,19 @@ class LineBatch:
         solution's) at the new ends, or None where the public path must do it (a fallback, or a
         strained line, whose warning the public path gives). ``anchor``, ``fairlead``: (3,) float arrays.
 
-        The solution's arrays are read-only views of one new buffer that the compiled call fills."""
+        The solution's arrays are read-only views of one new buffer that the compiled call fills: its
+        fairlead force, stiffness, tensions and state made here, its nodes and anchor force on first use
+        (``_deferred``, LineSolution.__getattr__). Like LineSolution._own, without the per-array flag calls;
+        its fields go into a new dict (a frozen dataclass: its __setattr__ bypassed)."""
         buf = np.empty(self._one_size)
         if not _solve_one(anchor, fairlead, state, self._consts, buf):
             return None
         buf.setflags(write=False)
         ff, k, tens, g, it, st, deferred = self._views
-        sol = _new(LineSolution)     # LineSolution._own without its per-array flag calls; its fields in a new
-        _set(sol, "__dict__", {"fairlead_force": buf[ff], "stiffness": buf[k].reshape(3, 3),      # dict, the
-                               "tensions": buf[tens], "grounded_length": buf.item(g),             # nodes and
-                               "iterations": int(buf.item(it)), "state": buf[st],                 # the anchor
-                               "_deferred": (buf, deferred)})                   # force on first use
+        sol = _new(LineSolution)
+        _set(sol, "__dict__", {"fairlead_force": buf[ff], "stiffness": buf[k].reshape(3, 3), "tensions": buf[tens],
+                               "grounded_length": buf.item(g), "iterations": int(buf.item(it)), "state": buf[st],
+                               "_deferred": (buf, deferred)})
         return sol
 
     def store(self, j, sol: LineSolution):
