@@ -66,14 +66,16 @@ def assemble(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r,
     acting along the unit horizontal direction ex from anchor to fairlead (horizontal span xf), ks the
     tangent-only sideways stiffness of slack grounded nodes.
     """
-    assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, jacobian,
-                np.empty(workspace_size(u.shape[0])))
+    assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, np.empty(0), r, ab, acol, bcol,
+                jacobian, np.empty(workspace_size(u.shape[0])))
 
 
 @njit(cache=True)
-def assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, jacobian, ws):
-    """assemble with its scratch arrays (the nodes, the elements' unit vectors and lengths) in ``ws``
-    (workspace_size(n); Newton's iterations share one)."""
+def assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, load, r, ab, acol, bcol, jacobian,
+                ws):
+    """assemble with the distributed loads ``load`` (mooring._kernel_current.add_loads; none where empty) and
+    its scratch arrays (the nodes, the elements' unit vectors and lengths) in ``ws`` (workspace_size(n);
+    Newton's iterations share one)."""
     n = u.shape[0]
     n_el = (n + 3) // 4
     x = ws[:3 * (n_el + 1)].reshape((n_el + 1, 3))      # nodes_from's nodes, in the workspace
@@ -267,6 +269,8 @@ def assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks,
                         q = sg * fn * ((1.0 if k == m else 0.0) - ex[k] * ex[m]) / xf
                         bcol[c + k, m] -= q
                         acol[c + k, m] += q
+    if load.shape[0] > 0:
+        add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, jacobian)
 
 
 @njit(cache=True)
@@ -333,6 +337,16 @@ def _step_limit(u, du, alpha, zc, contact_onset):
     return alpha
 
 
+@njit(cache=True, inline="always")
+def _largest_move(du):
+    """The largest node coordinate change of a step ``du`` (the tensions, every fourth entry, left out), m."""
+    big = 0.0
+    for i in range(du.shape[0]):
+        if i % 4 != 0 and abs(du[i]) > big:
+            big = abs(du[i])
+    return big
+
+
 @njit(cache=True)
 def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, f_scale, l_scale, tol, max_iter,
                  max_step, load, prev, ab):
@@ -370,10 +384,8 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
     if prev.shape[0] == state_size(n) and max_iter > 0:
         lu = prev[7 + 4 * n:7 + (4 + LDAB) * n]
         piv = prev[7 + (4 + LDAB) * n:]
-        assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, dummy_ab, dummy_c, dummy_c,
-                    False, ws)
-        if load.shape[0] > 0:
-            add_loads(u, xa, xb, s0, load, zc, r, dummy_ab, dummy_c, dummy_c, False)
+        assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, load, r, dummy_ab, dummy_c,
+                    dummy_c, False, ws)
         fs = _force_scale(u, f_scale)
         norm = scaled_norm(r, fs, l_scale)
         for _chord in range(2):
@@ -382,20 +394,15 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
             for i in range(n):
                 du[i] = -r[i]
             band_solve_flat(lu, piv, du)
-            big = 0.0
-            for i in range(n):
-                if i % 4 != 0 and abs(du[i]) > big:
-                    big = abs(du[i])
+            big = _largest_move(du)
             if not big <= max_step or _step_limit(u, du, 1.0, zc, contact_onset) < 1.0:
                 break                             # a step Newton would shorten: leave it to Newton
             for i in range(n):
                 trial[i] = u[i] + du[i]
             # the trial's tangent too: where the step is accepted and converges (the rule over a time step's
             # motion) it is the tangent at the solution, which is then not assembled again
-            assemble_ws(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, ab, acol, bcol, True,
-                        ws)
-            if load.shape[0] > 0:
-                add_loads(trial, xa, xb, s0, load, zc, rt, ab, acol, bcol, True)
+            assemble_ws(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, load, rt, ab, acol,
+                        bcol, True, ws)
             tangent_at_u = False
             if not (_merit(rt, fs, l_scale) <= (1.0 - 1e-4) * _merit(r, fs, l_scale)
                     or scaled_norm(rt, fs, l_scale) < tol):
@@ -412,17 +419,15 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
                 break                             # a second chord step would not converge: Newton
     while True:
         if not tangent_at_u:
-            assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True, ws)
-            if load.shape[0] > 0:
-                add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, True)
+            assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, load, r, ab, acol, bcol,
+                        True, ws)
         tangent_at_u = False
         fs = _force_scale(u, f_scale)
         norm = scaled_norm(r, fs, l_scale)
         if not band_lu_nopivot(ab, ipiv):
             # a pivot too small for the factorisation without exchanges: the tangent again, with pivoting
-            assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, r, ab, acol, bcol, True, ws)
-            if load.shape[0] > 0:
-                add_loads(u, xa, xb, s0, load, zc, r, ab, acol, bcol, True)
+            assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, load, r, ab, acol, bcol,
+                        True, ws)
             if not band_lu(ab, ipiv):
                 return SINGULAR, it, norm, ab, ipiv, acol, bcol
         if norm < tol:
@@ -433,10 +438,7 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
         for i in range(n):
             du[i] = -r[i]
         band_solve(ab, ipiv, du)
-        big = 0.0
-        for i in range(n):
-            if i % 4 != 0 and abs(du[i]) > big:
-                big = abs(du[i])
+        big = _largest_move(du)
         alpha = 1.0
         if big > max_step:
             alpha = max_step / big
@@ -446,10 +448,8 @@ def newton_chord(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
         for _ls in range(30):
             for i in range(n):
                 trial[i] = u[i] + alpha * du[i]
-            assemble_ws(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, rt, dummy_ab, dummy_c,
-                        dummy_c, False, ws)
-            if load.shape[0] > 0:
-                add_loads(trial, xa, xb, s0, load, zc, rt, dummy_ab, dummy_c, dummy_c, False)
+            assemble_ws(trial, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks, load, rt, dummy_ab,
+                        dummy_c, dummy_c, False, ws)
             m = _merit(rt, fs, l_scale)
             if m <= (1.0 - 1e-4 * alpha) * merit0 or scaled_norm(rt, fs, l_scale) < tol:
                 accepted = True
