@@ -32,7 +32,7 @@ import numpy as np
 from numba import njit
 
 from ._kernel_band import (KL, KU, KV, LDAB, _col, band_lu, band_lu_nopivot, band_solve, band_solve3,  # noqa: F401
-                           band_solve_flat, nodes_from, state_size)
+                           band_solve_flat, nodes_from, nodes_into, state_size)
 from ._kernel_current import add_loads
 from ._kernel_ends import _end_loads, end_force, postprocess  # noqa: F401
 from ._kernel_seabed import RESTING_BAND, SLACK_BLEND, resting_share, weight_transfer  # noqa: F401
@@ -78,14 +78,7 @@ def assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks,
     Newton's iterations share one)."""
     n = u.shape[0]
     n_el = (n + 3) // 4
-    x = ws[:3 * (n_el + 1)].reshape((n_el + 1, 3))      # nodes_from's nodes, in the workspace
-    x[0] = xa
-    x[n_el] = xb
-    for i in range(1, n_el):
-        c = _col(i)
-        x[i, 0] = u[c]
-        x[i, 1] = u[c + 1]
-        x[i, 2] = u[c + 2]
+    x = nodes_into(u, xa, xb, ws[:3 * (n_el + 1)].reshape((n_el + 1, 3)))
     r[:] = 0.0
     if jacobian:
         ab[:, :] = 0.0

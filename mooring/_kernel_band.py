@@ -262,10 +262,10 @@ def _col(i):
     return 4 * i - 3
 
 
-@njit(cache=True)
-def nodes_from(u, xa, xb):
+@njit(cache=True, inline="always")
+def nodes_into(u, xa, xb, x):
+    """The node positions (N+1, 3) of the unknowns ``u`` with the ends ``xa``, ``xb``, written into ``x``."""
     n_el = (u.shape[0] + 3) // 4
-    x = np.empty((n_el + 1, 3))
     x[0] = xa
     x[n_el] = xb
     for i in range(1, n_el):
@@ -274,3 +274,9 @@ def nodes_from(u, xa, xb):
         x[i, 1] = u[c + 1]
         x[i, 2] = u[c + 2]
     return x
+
+
+@njit(cache=True)
+def nodes_from(u, xa, xb):
+    """nodes_into a new array."""
+    return nodes_into(u, xa, xb, np.empty(((u.shape[0] + 3) // 4 + 1, 3)))
