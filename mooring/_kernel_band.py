@@ -49,38 +49,48 @@ def band_lu(ab, ipiv):
                 t = a[o + jp]
                 a[o + jp] = a[o]
                 a[o] = t
-        rpiv = 1.0 / a[jd]
-        if km == KL:                            # KL == 6
-            m1 = a[jd + 1] * rpiv
-            m2 = a[jd + 2] * rpiv
-            m3 = a[jd + 3] * rpiv
-            m4 = a[jd + 4] * rpiv
-            m5 = a[jd + 5] * rpiv
-            m6 = a[jd + 6] * rpiv
-            a[jd + 1] = m1
-            a[jd + 2] = m2
-            a[jd + 3] = m3
-            a[jd + 4] = m4
-            a[jd + 5] = m5
-            a[jd + 6] = m6
-            for c in range(j + 1, ju + 1):
-                o = c * stride + KV + j
-                t = a[o]
-                a[o + 1] -= m1 * t
-                a[o + 2] -= m2 * t
-                a[o + 3] -= m3 * t
-                a[o + 4] -= m4 * t
-                a[o + 5] -= m5 * t
-                a[o + 6] -= m6 * t
-        else:
-            for rr in range(1, km + 1):
-                a[jd + rr] *= rpiv
-            for c in range(j + 1, ju + 1):
-                o = c * stride + KV + j
-                t = a[o]
-                for rr in range(1, km + 1):
-                    a[o + rr] -= a[jd + rr] * t
+        _eliminate(a, j, jd, km, ju, 1.0 / a[jd])
     return True
+
+
+@njit(cache=True, inline="always")
+def _eliminate(a, j, jd, km, ju, rpiv):
+    """Column j's step of the band LU on the flat factors ``a`` (band_lu, band_lu_nopivot): its km
+    multipliers, the entries below the diagonal jd scaled by ``rpiv`` (as dgbtf2's DSCAL), applied to the
+    columns j+1..ju. Away from the last KL columns the six multipliers are held in registers and the updates
+    unrolled, without a branch (a data-dependent test for zeros cost more in mispredictions than the
+    multiplications it saved)."""
+    stride = LDAB - 1
+    if km == KL:                            # KL == 6
+        m1 = a[jd + 1] * rpiv
+        m2 = a[jd + 2] * rpiv
+        m3 = a[jd + 3] * rpiv
+        m4 = a[jd + 4] * rpiv
+        m5 = a[jd + 5] * rpiv
+        m6 = a[jd + 6] * rpiv
+        a[jd + 1] = m1
+        a[jd + 2] = m2
+        a[jd + 3] = m3
+        a[jd + 4] = m4
+        a[jd + 5] = m5
+        a[jd + 6] = m6
+        for c in range(j + 1, ju + 1):
+            o = c * stride + KV + j
+            t = a[o]
+            a[o + 1] -= m1 * t
+            a[o + 2] -= m2 * t
+            a[o + 3] -= m3 * t
+            a[o + 4] -= m4 * t
+            a[o + 5] -= m5 * t
+            a[o + 6] -= m6 * t
+    else:
+        for rr in range(1, km + 1):
+            a[jd + rr] *= rpiv
+        for c in range(j + 1, ju + 1):
+            o = c * stride + KV + j
+            t = a[o]
+            for rr in range(1, km + 1):
+                a[o + rr] -= a[jd + rr] * t
 
 
 NO_PIVOT_RATIO = 1e-12
@@ -104,7 +114,6 @@ def band_lu_nopivot(ab, ipiv):
     solves it gives agree with band_lu's to a few 1e-12 relative (tests/test_kernel_band.py)."""
     n = ab.shape[0]
     a = ab.reshape(n * LDAB)
-    stride = LDAB - 1
     for j in range(n):
         km = min(KL, n - 1 - j)
         jd = j * LDAB + KV
@@ -117,40 +126,7 @@ def band_lu_nopivot(ab, ipiv):
         ipiv[j] = j
         if not abs(p) > NO_PIVOT_RATIO * big:
             return False
-        # the elimination step as band_lu's, written out again: as a shared function (numba-inlined or
-        # not) the warm line solve was 2-10 % slower (paired runs of bench/bench_mooring.py's motion)
-        rpiv = 1.0 / p
-        ju = min(j + KU, n - 1)
-        if km == KL:                            # KL == 6, as band_lu
-            m1 = a[jd + 1] * rpiv
-            m2 = a[jd + 2] * rpiv
-            m3 = a[jd + 3] * rpiv
-            m4 = a[jd + 4] * rpiv
-            m5 = a[jd + 5] * rpiv
-            m6 = a[jd + 6] * rpiv
-            a[jd + 1] = m1
-            a[jd + 2] = m2
-            a[jd + 3] = m3
-            a[jd + 4] = m4
-            a[jd + 5] = m5
-            a[jd + 6] = m6
-            for c in range(j + 1, ju + 1):
-                o = c * stride + KV + j
-                t = a[o]
-                a[o + 1] -= m1 * t
-                a[o + 2] -= m2 * t
-                a[o + 3] -= m3 * t
-                a[o + 4] -= m4 * t
-                a[o + 5] -= m5 * t
-                a[o + 6] -= m6 * t
-        else:
-            for rr in range(1, km + 1):
-                a[jd + rr] *= rpiv
-            for c in range(j + 1, ju + 1):
-                o = c * stride + KV + j
-                t = a[o]
-                for rr in range(1, km + 1):
-                    a[o + rr] -= a[jd + rr] * t
+        _eliminate(a, j, jd, km, min(j + KU, n - 1), 1.0 / p)
     return True
 
 
