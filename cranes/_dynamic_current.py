@@ -4,10 +4,12 @@ Pure functions of the scenario's lines (cranes.scenario.MooringLine)."""
 from __future__ import annotations
 
 import math
+import warnings
+from dataclasses import replace
 
 from mooring.moordyn_writer import CHAIN, CURRENT_FILE, current_profile, hydro_from_line_type, line_type_with_hydro_drag
 
-from .errors import CraneInputError
+from .errors import CraneInputError, CraneWarning
 
 
 def shared_current(specs):
@@ -41,18 +43,12 @@ def with_moordyn_drag(ln):
     cur = getattr(line, "current", None)
     if cur is None or cur.is_zero:
         return ln
-    from dataclasses import replace
-
     hydro = ln.hydro or CHAIN
     lt = line.line_type
     rho = line.water_density
     own = hydro_from_line_type(lt, rho, base=hydro)
     if math.isclose(own.cd, hydro.cd, rel_tol=1e-12) and math.isclose(own.cd_axial, hydro.cd_axial, rel_tol=1e-12):
         return ln
-    import warnings
-
-    from .errors import CraneWarning
-
     d = line_type_with_hydro_drag(lt, hydro, rho).drag_diameter
     warnings.warn(f"dynamic line {ln.name!r} in a current: MoorDyn's drag coefficients (hydro cd = {hydro.cd:.6g}, "
                   f"cd_axial = {hydro.cd_axial:.6g} on d = {d:.6g} m) differ from its line type's (cd_normal = "
