@@ -613,50 +613,22 @@ def test_moordyn_deck_short_form(tmp_path):
 
 
 def test_line_types_take_the_current_drag_coefficients_and_keep_them_in_a_round_trip(tmp_path):
-    """[line_types.NAME] cd_normal, cd_tangential, drag_diameter reach mooring.LineType (explicit and catalogue
-    types), survive a dump, and a bad one is an error naming its key and value."""
+    """[line_types.NAME] cd_normal, cd_tangential, drag_diameter reach mooring.LineType (a catalogue type, the
+    chain, and an explicit one, the rope), survive a dump, and a bad one is an error naming its key and value."""
     text = GOOD.replace("[line_types.chain]", "[line_types.chain]\ncd_normal = 1.333\ncd_tangential = 0.639\n"
                                                "drag_diameter = 0.084")
+    text = text.replace("[line_types.rope]", "[line_types.rope]\ncd_normal = 2.4")
     doc = load_scenario_document(_write(tmp_path, text))
-    lt = next(ln.line.line_type for ln in doc.scenario.lines if isinstance(ln.line, mooring.CatenaryLine)
-              and ln.line.line_type.cd_normal != 1.2)
-    assert (lt.cd_normal, lt.cd_tangential, lt.drag_diameter, lt.drag_width) == (1.333, 0.639, 0.084, 0.084)
+    types = {ln.line.line_type.cd_normal: ln.line.line_type for ln in doc.scenario.lines
+             if isinstance(ln.line, mooring.CatenaryLine)}
+    chain, rope = types[1.333], types[2.4]
+    assert (chain.cd_tangential, chain.drag_diameter, chain.drag_width) == (0.639, 0.084, 0.084)
+    assert chain.ea == mooring.catalogue.line_type("studless_chain", 0.05, grade="R3").ea
+    assert (rope.cd_tangential, rope.drag_diameter, rope.ea) == (0.008, None, math.inf)   # the others as default
     out = dump_scenario_file(doc.scenario, tmp_path / "again.toml", run=doc.run, outputs=doc.outputs)
     assert load_scenario_document(out).scenario == doc.scenario and "cd_normal = 1.333" in out.read_text()
     plain = dump_scenario_file(load_scenario_file(_write(tmp_path, GOOD, "plain.toml")), tmp_path / "plain2.toml")
     assert "cd_normal" not in plain.read_text()                       # defaults are not written
-    cat = load_scenario_file(_write(tmp_path, """
-format_version = 1
-[scenario]
-name = "cat"
-[seabed]
-depth = 50.0
-[line_types.c]
-catalogue = { kind = "studless_chain", diameter = 0.05 }
-cd_normal = 2.4
-[[barges]]
-name = "b"
-position = [0.0, 0.0]
-[barges.hull]
-length = 10.0
-breadth = 5.0
-depth = 2.0
-draft = 1.0
-displacement = 50.0
-waterplane_area = 50.0
-kg = 1.0
-radii_of_gyration = [2.0, 3.0, 3.0]
-[[lines]]
-name = "l1"
-barge = "b"
-fairlead = [5.0, 0.0, 1.5]
-anchor = [150.0, 0.0, -50.0]
-model = "catenary"
-type = "c"
-length = 160.0
-""", "cat.toml"))
-    assert cat.lines[0].line.line_type.cd_normal == 2.4
-    assert cat.lines[0].line.line_type.ea == mooring.catalogue.line_type("studless_chain", 0.05).ea
     with pytest.raises(ScenarioFileError, match=r"line_types\.chain\.cd_tangential.*-0\.1"):
         load_scenario_file(_write(tmp_path, GOOD.replace("[line_types.chain]",
                                                          "[line_types.chain]\ncd_tangential = -0.1"), "bad.toml"))
