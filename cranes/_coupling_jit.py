@@ -1,5 +1,6 @@
-"""Compiled helpers of the mooring coupling's per-step work (issue 13): every fairlead from one copy
-of the coordinates, every connector's linearisation, every spring line's force, each in one call.
+"""Compiled helpers of the loads' per-step work (issue 13): every fairlead from one copy of the
+coordinates, every connector's linearisation, every spring line's force, the wires' lengths and the
+barges' yaws, each in one call.
 
 Plain arithmetic in the same order as the Python code it replaces (:meth:`cranes.assembly.Assembly.pose`,
 the connector offsets' 3x3 solves, :meth:`mooring.SpringLine.solve`); no Exudyn, no physics beyond that.
@@ -11,7 +12,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["fairleads", "connectors", "springs", "due", "linear_prediction", "adapt_reach", "relinearised"]
+__all__ = ["fairleads", "connectors", "springs", "due", "linear_prediction", "adapt_reach", "relinearised", "yaws"]
 
 
 @njit(cache=True)
@@ -220,3 +221,16 @@ def wire_tensions(q, qt, q_start, q_ref, local, pos, vel, law, out):
         rate = (d0 * (vel[a, 0] - vel[b, 0]) + d1 * (vel[a, 1] - vel[b, 1]) + d2 * (vel[a, 2] - vel[b, 2])) / length
         ea, damping, ref, offset = law[i, 0], law[i, 1], law[i, 2], law[i, 3]
         out[i] = max(0.0, ea / ref * (length - ref) + damping * (rate - offset))
+
+
+@njit(cache=True)
+def yaws(q, q_start, q_ref, out):
+    """out[k] = yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (cranes.hydrostatics.yaw_and_tilt) of the body whose
+    Euler-parameter coordinates start at q_start[k] + 3 (reference rotation q_ref[k] (4,)), rad."""
+    for k in range(q_start.shape[0]):
+        i = q_start[k] + 3
+        e0 = q[i] + q_ref[k, 0]
+        e1 = q[i + 1] + q_ref[k, 1]
+        e2 = q[i + 2] + q_ref[k, 2]
+        e3 = q[i + 3] + q_ref[k, 3]
+        out[k] = math.atan2(2.0 * (e1 * e2 + e0 * e3), e0 * e0 + e1 * e1 - e2 * e2 - e3 * e3)

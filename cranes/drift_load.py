@@ -107,21 +107,31 @@ def newman_force(amplitude, phase_at_body, omega, T, t) -> np.ndarray:
 
 
 class DriftLoad(Load):
-    """Wave drift on every barge with a Kochin database (module docstring). ``mode``: "newman" or "mean"."""
+    """Wave drift on every barge with a Kochin database (module docstring). ``mode``: "newman" or "mean".
 
-    def __init__(self, mode: str = "newman", kochin=None, components=None, phasor=None):
+    ``excitation``: the model's :class:`cranes.wave_load.WaveExcitationLoad` of the same sea, if known when the
+    loads are made (:func:`cranes.model.load_providers`): the Newman force then goes through that load's
+    markers and compiled step from the start and this load adds no Exudyn items of its own (each load is
+    evaluated in every Newton iteration). Without it, a wave load found at :meth:`setup` that shares the
+    phasor still computes the force, and this load's own loads stay at zero."""
+
+    def __init__(self, mode: str = "newman", kochin=None, components=None, phasor=None, excitation=None):
         if mode not in ("newman", "mean"):
             raise CraneInputError(f"DriftLoad mode must be 'newman' or 'mean', got {mode!r}")
         self.mode = mode
         self.kochin = dict(kochin or {})
+        if excitation is not None and phasor is None and components is None:
+            phasor = excitation.phasor
         self.comp = components if phasor is None else phasor.comp
         self.phasor = phasor
         self.items = []
+        self._into = excitation if excitation is not None and mode == "newman" and phasor is excitation.phasor else None
 
     @classmethod
-    def for_scenario(cls, scenario):
+    def for_scenario(cls, scenario, excitation=None):
         """The drift load of ``scenario``'s waves (``waves.drift``; "auto": Newman where a barge has a Kochin
-        database of its size), or None."""
+        database of its size), or None; ``excitation``: the model's wave excitation load of that sea (see
+        the class)."""
         if scenario is None or scenario.waves is None or scenario.waves.drift == "none":
             return None
         mode = scenario.waves.drift
@@ -130,7 +140,7 @@ class DriftLoad(Load):
             if not any(ok):
                 return None
             mode = "newman"
-        return cls(mode)
+        return cls(mode, excitation=excitation)
 
     def add(self, asm):
         """The barges with a Kochin database get their markers and loads (coefficients: :meth:`setup`)."""
@@ -143,6 +153,9 @@ class DriftLoad(Load):
             if isinstance(src, (str, Path)) and not _same_scale(src, barge):
                 raise CraneInputError(f"barge {barge.name!r}: its Kochin database {str(src)!r} is for a hull of "
                                       f"another size; give waves.drift = 'none' or a database at this scale")
+            if self._into is not None:          # applied by the wave excitation load (class docstring)
+                self._sources.append((bi, src, None, None))
+                continue
             o_hull = np.array([0.0, 0.0, barge.hull.draft])
             mk = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.bodies[info.body].obj,
                                                    localPosition=(o_hull - info.com).tolist()))
@@ -186,7 +199,14 @@ class DriftLoad(Load):
             self.items.append(dict(barge=bi, T=Tg, p=p, force=lf, torque=lt, table=(w, b, d),
                                    mean=(c.amplitude ** 2) @ Tg, A=c.amplitude * np.exp(1j * p),
                                    TT=np.ascontiguousarray(Tg.T)))
+        if self._into is not None:
+            exc = self._into
+            if exc not in loads:
+                raise CraneInputError("DriftLoad(excitation=...): that wave excitation load is not among the model's "
+                                      "loads (the drift has no Exudyn loads of its own)")
         self.merged = exc is not None and exc.attach_drift(self)
+        if self._into is not None and not self.merged:
+            raise CraneInputError("DriftLoad(excitation=...): the wave excitation load did not take the Newman force")
 
     def drift(self, t: float) -> list:
         """The drift force (3,) (Fx, Fy global, N; Mz, N m) of each barge with a Kochin database at ``t``."""
@@ -198,6 +218,11 @@ class DriftLoad(Load):
             z = it["A"] * e
             out.append(r * r * ((it["TT"] @ z) * z.sum().conjugate()).real)
         return out
+
+    def idle(self, asm):
+        return getattr(self, "merged", False) or not self.items   # merged: the wave load applies it
+
+    prepare_after_step = True        # prepare(t) reads only t (cranes.loads.Load): no pre-step callback
 
     def prepare(self, asm, t):
         if getattr(self, "merged", False):

@@ -223,6 +223,9 @@ class DynamicLines(Load):
             self.engine.close()
             self.engine = None
 
+    def idle(self, asm):
+        return not self.lines
+
     def start(self, asm):
         """A fresh MoorDyn system, initialised at the current (initial) fairleads."""
         self._close()

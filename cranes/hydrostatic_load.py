@@ -33,7 +33,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 from exudyn.rigidBodyUtilities import HomogeneousTransformation
 
-from . import hydro
+from . import _coupling_jit as _jit, hydro
 from .errors import CraneWarning
 from .loads import Load
 
@@ -219,11 +219,12 @@ STATED_FOLLOWS_YAW = True
 
 
 class _Item:
-    __slots__ = ("obj", "stiffness", "offset", "data", "marker", "Rh", "o_nominal", "follow", "yaw")
+    __slots__ = ("obj", "stiffness", "offset", "data", "marker", "Rh", "o_nominal", "o_list", "follow", "yaw")
 
     def __init__(self, obj, stiffness, offset, data, marker, Rh, o_nominal, follow):
         self.obj, self.stiffness, self.offset, self.data = obj, stiffness, offset, data
         self.marker, self.Rh, self.o_nominal, self.follow, self.yaw = marker, Rh, o_nominal, follow, 0.0
+        self.o_list = [float(v) for v in o_nominal]
 
 
 class HydrostaticLoad(Load):
@@ -231,6 +232,7 @@ class HydrostaticLoad(Load):
 
     def __init__(self):
         self.items: list[_Item] = []
+        self._follow = None       # the yaw-following items packed for the compiled read (_following)
 
     def hydrostatics(self, barge: int) -> BargeHydrostatics:
         return self.items[barge].data
@@ -297,21 +299,28 @@ class HydrostaticLoad(Load):
         """Turn each following item's ground frame to the hull's current yaw (the restoring acts about
         the hull's own roll and pitch axes; yaw has no restoring) where it moved by more than
         ``tolerance`` (rad) since the frame was last set."""
-        follow = [(b, item) for b, item in enumerate(self.items) if item.follow]
-        if not follow:
+        follow = self._follow
+        if follow is None:
+            follow = self._follow = self._following(asm)
+        if not follow[0]:
             return
-        q = asm.mbs.systemData.GetODE2Coordinates()
-        for b, item in follow:
-            body = asm.barges[b].body
-            i = asm.q_start[body]
-            e0, e1, e2, e3 = (q[i + 3:i + 7] + asm.q_ref[body][3:7]).tolist()
-            # yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (cranes.hydrostatics.yaw_and_tilt) from the Euler parameters
-            yaw = math.atan2(2.0 * (e1 * e2 + e0 * e3), e0 * e0 + e1 * e1 - e2 * e2 - e3 * e3)
+        items, q_start, q_ref, out = follow
+        _jit.yaws(asm.mbs.systemData.GetODE2Coordinates(), q_start, q_ref, out)
+        for item, yaw in zip(items, out.tolist()):
             if abs(yaw - item.yaw) > tolerance:
                 c, s_ = math.cos(yaw), math.sin(yaw)
-                Rz = np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]])
-                asm.mbs.SetMarkerParameter(item.marker, "localHT", HomogeneousTransformation(Rz, item.o_nominal.tolist()))
+                o = item.o_list      # the frame as Exudyn's nested list (a HomogeneousTransformation costs 3x more)
+                asm.mbs.SetMarkerParameter(item.marker, "localHT", [[c, -s_, 0.0, o[0]], [s_, c, 0.0, o[1]],
+                                                                    [0.0, 0.0, 1.0, o[2]], [0.0, 0.0, 0.0, 1.0]])
                 item.yaw = yaw
+
+    def _following(self, asm):
+        """(items, their bodies' first coordinates, reference Euler parameters, yaw workspace) of the
+        items that follow the yaw (packed once, for the compiled yaw read)."""
+        pairs = [(b, item) for b, item in enumerate(self.items) if item.follow]
+        bodies = [asm.barges[b].body for b, _ in pairs]
+        return ([item for _, item in pairs], np.array([asm.q_start[i] for i in bodies], dtype=np.int64),
+                np.array([asm.q_ref[i][3:7] for i in bodies], dtype=float).reshape(-1, 4), np.zeros(len(pairs)))
 
     def start(self, asm):
         self._follow_yaw(asm)

@@ -16,6 +16,8 @@ Each step of a run
     repeated, so it must be idempotent); :meth:`Load.update` after each accepted step with the
     bodies' state in the system (re-linearise for the next step); :meth:`Load.refresh` only when a
     record is due (outputs that the dynamics do not need).
+    A provider with nothing to do in this model says so in :meth:`Load.idle` (asked once per run, after
+    ``start``) and is left out of those per-step calls.
     Optional: a provider whose ``prepare`` reads only the current state and its time argument sets the
     class attribute ``prepare_after_step = True``; the time loop then calls it at the end of each
     accepted step (after ``update``, ``refresh`` and the record) with the next step's end time, and
@@ -69,6 +71,12 @@ class Load:
 
     def start(self, asm) -> None:
         """Before a run: forget warm starts and once-only flags."""
+
+    def idle(self, asm) -> bool:
+        """True: this provider has no per-step work in this model (e.g. no items: no BEM barge, no dynamic
+        line); the time loop then leaves it out of its per-step calls (``prepare``, ``update``,
+        ``refresh``), asked once after :meth:`start`. Its outputs (``record``, ``names``) are still read."""
+        return False
 
     def prepare(self, asm, t: float) -> None:
         """Before a step: time-dependent inputs at the step's end time ``t`` (idempotent)."""

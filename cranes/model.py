@@ -47,9 +47,10 @@ def load_providers(scenario=None) -> list:
     loads, wave excitation, drift and hull drag, only when ``scenario`` has waves or a current)."""
     decks = [DynamicDeck(d.text, d.barge, vessel_origin=d.vessel_origin, extra_files=dict(d.extra_files), name=d.name)
              for d in getattr(scenario, "decks", ())]
+    waves = WaveExcitationLoad.for_scenario(scenario)
+    sea = (waves, DriftLoad.for_scenario(scenario, excitation=waves), CurrentLoad.for_scenario(scenario))
     return [Wires(), HydrostaticLoad(), MooringCoupling(), DynamicLines(), RadiationLoad(), ViscousLoad()] + [
-        p for p in (c.for_scenario(scenario) for c in (WaveExcitationLoad, DriftLoad, CurrentLoad)) if p is not None
-    ] + decks
+        p for p in sea if p is not None] + decks
 
 
 class Model:

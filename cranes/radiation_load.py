@@ -252,6 +252,9 @@ class RadiationLoad(Load):
         item.last = got
         return got
 
+    def idle(self, asm):
+        return not self.items          # no barge with a BEM database
+
     def start(self, asm):
         for item in self.items:
             item.x[:] = 0.0                # the memory starts empty: the body was at rest before t = 0

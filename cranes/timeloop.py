@@ -168,10 +168,11 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
     # the hot path calls only the hooks a provider overrides (a no-op call per step and provider adds up);
     # a provider with ``prepare_after_step`` is prepared for the next step at the end of the accepted one
     # (one Python callback per step instead of two; see cranes.loads)
-    preparers = [p for p in _overriding(loads, "prepare") if not getattr(p, "prepare_after_step", False)]
-    after_preparers = [p for p in _overriding(loads, "prepare") if getattr(p, "prepare_after_step", False)]
-    updaters = _overriding(loads, "update")
-    refreshers = _overriding(loads, "refresh")
+    busy = [p for p in loads if not p.idle(asm)]            # idle providers: no per-step calls (Load.idle)
+    preparers = [p for p in _overriding(busy, "prepare") if not getattr(p, "prepare_after_step", False)]
+    after_preparers = [p for p in _overriding(busy, "prepare") if getattr(p, "prepare_after_step", False)]
+    updaters = _overriding(busy, "update")
+    refreshers = _overriding(busy, "refresh")
     state = dict(next_record=0.0, next_shape=0.0, next_check=0.0, next_progress=0.0, last_post=0.0, wall0=_time.perf_counter(),
                  failure=None, interrupted=None, warned=set())
     jacobian = dict(solver=None, first=None, excess=0)      # the stale Jacobian's cost so far (JACOBIAN_REFRESH)

@@ -108,6 +108,9 @@ class ViscousLoad(Load):
     def _velocity(self, asm, item):
         return item.theta @ asm.mbs.systemData.GetODE2Coordinates_t()[item.idx]
 
+    def idle(self, asm):
+        return not any(item.quadratic for item in self.items)     # update has nothing to do
+
     def start(self, asm):
         for item in self.items:
             if item.obj is None:

@@ -45,25 +45,29 @@ from .waves import Phasor
 
 __all__ = ["WaveExcitationLoad", "excitation_at", "barge_database", "barge_coefficients", "excitation_amplitudes", "SHIPPED_BEM"]
 
-@njit(cache=True)
+@njit(cache=True, fastmath={"reassoc", "contract"})
 def _sea_forces(e, c_re, c_im, A, TT, rows, r, out):  # pragma: no cover (compiled)
     """out[b] = r Re(C[b] e) (6 per barge; C = c_re + i c_im); then for each drift row d (barge rows[d]):
-    out[rows[d], (0, 1, 5)] += r^2 Re((TT[d] z) conj(sum z)), z = A[d] e (Newman, cranes.drift_load)."""
+    out[rows[d], (0, 1, 5)] += r^2 Re((TT[d] z) conj(sum z)), z = A[d] e (Newman, cranes.drift_load).
+
+    Its sums over the components may be reassociated (``fastmath`` reassoc and contract only: NaN and
+    infinity keep their meaning) so that they vectorise: 5.4 -> 2.7 us per call for 400 components and
+    two barges, the same forces to round-off (~1e-15 of the largest)."""
     nb, n = c_re.shape[0], e.shape[0]
-    er, ei = e.real, e.imag
     for b in range(nb):
         for k in range(6):
             acc = 0.0
             for i in range(n):
-                acc += c_re[b, k, i] * er[i] - c_im[b, k, i] * ei[i]
+                acc += c_re[b, k, i] * e[i].real - c_im[b, k, i] * e[i].imag
             out[b, k] = r * acc
     for d in range(A.shape[0]):
         zr_sum, zi_sum = 0.0, 0.0
         a0r, a0i, a1r, a1i, a2r, a2i = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
         for i in range(n):
+            er, ei = e[i].real, e[i].imag
             ar, ai = A[d, i].real, A[d, i].imag
-            zr = ar * er[i] - ai * ei[i]
-            zi = ar * ei[i] + ai * er[i]
+            zr = ar * er - ai * ei
+            zi = ar * ei + ai * er
             zr_sum += zr
             zi_sum += zi
             a0r += TT[d, 0, i] * zr
@@ -156,6 +160,8 @@ class WaveExcitationLoad(Load):
         # one (6 x n) product per barge: a stacked (6b x n) one crosses OpenBLAS's threading threshold and
         # was 400x slower on a loaded 2-core machine (measured 505 us against 1.3 us)
         return [r * (item["C"] @ e).real for item in self.items]
+
+    prepare_after_step = True        # prepare(t) reads only t (cranes.loads.Load): no pre-step callback
 
     def prepare(self, asm, t):
         mbs = asm.mbs
