@@ -183,7 +183,13 @@ class MooringCoupling(Load):
         self._spr_active = np.ones(len(spr), dtype=np.bool_)
         self._x_rec = np.zeros((len(self.lines), 3))
 
+    def _repack(self, asm):
+        """Pack the lines again if a line model was replaced (statics and each run's start, not per step)."""
+        if not all(ln["spec"].line is obj for ln, obj in self._cat_lines):
+            self.setup(asm, ())
+
     def start(self, asm):
+        self._repack(asm)
         for ln in self.lines:
             ln["solution"] = None
         self._batch.forget()
@@ -274,9 +280,8 @@ class MooringCoupling(Load):
                     ln["active"] = active
         if not self._cat:
             return
-        if not all(ln["spec"].line is obj for ln, obj in self._cat_lines):
-            self.setup(asm, ())            # a line model was replaced (tests do): pack the lines again
         if asm.static:
+            self._repack(asm)
             self._reach[:] = 0.0
         elif self.relinearisation_distance is not None:
             self._reach[:] = self.relinearisation_distance
@@ -286,7 +291,7 @@ class MooringCoupling(Load):
         if n_due:
             self._solve_lines(asm, mask)
 
-    def _all_solved(self):
+    def _all_solved(self):                  # every catenary line solved at this step
         return np.ones(len(self._cat), dtype=np.bool_)
 
     def refresh(self, asm):

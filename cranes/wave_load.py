@@ -46,14 +46,18 @@ from .waves import Phasor
 __all__ = ["WaveExcitationLoad", "excitation_at", "barge_database", "barge_coefficients", "excitation_amplitudes", "SHIPPED_BEM"]
 
 @njit(cache=True, fastmath={"reassoc", "contract"})
-def _sea_forces(e, c_re, c_im, A, TT, rows, r, out):  # pragma: no cover (compiled)
-    """out[b] = r Re(C[b] e) (6 per barge; C = c_re + i c_im); then for each drift row d (barge rows[d]):
+def _sea_forces(e, rot, rotate, c_re, c_im, A, TT, rows, r, out):  # pragma: no cover (compiled)
+    """First, where ``rotate``, e *= rot in place (the phasor's step, cranes.waves.Phasor.pending); then
+    out[b] = r Re(C[b] e) (6 per barge; C = c_re + i c_im); then for each drift row d (barge rows[d]):
     out[rows[d], (0, 1, 5)] += r^2 Re((TT[d] z) conj(sum z)), z = A[d] e (Newman, cranes.drift_load).
 
     Its sums over the components may be reassociated (``fastmath`` reassoc and contract only: NaN and
     infinity keep their meaning) so that they vectorise: 5.4 -> 2.7 us per call for 400 components and
     two barges, the same forces to round-off (~1e-15 of the largest)."""
     nb, n = c_re.shape[0], e.shape[0]
+    if rotate:
+        for i in range(n):
+            e[i] *= rot[i]
     for b in range(nb):
         for k in range(6):
             acc = 0.0
@@ -169,8 +173,9 @@ class WaveExcitationLoad(Load):
         if asm.static:
             out[:] = 0.0
         else:
-            r, e = self.phasor.at(t)
-            _sea_forces(e, self._c_re, self._c_im, *self._drift_arrays[:2], self._drift_arrays[2], r, out)
+            r, e, rot, rotate = self.phasor.pending(t)      # the phasor's step is taken by the kernel
+            _sea_forces(e, rot if rotate else e, rotate, self._c_re, self._c_im, *self._drift_arrays[:2],
+                        self._drift_arrays[2], r, out)
         for item, f in zip(self.items, out.tolist()):
             mbs.SetLoadParameter(item["force"], "loadVector", f[:3])
             mbs.SetLoadParameter(item["torque"], "loadVector", f[3:])

@@ -465,23 +465,35 @@ class Phasor:
     def at(self, t: float) -> tuple:
         """(ramp factor, e^{-i omega t} (n,)) at ``t`` (one complex product per component for a step of the
         same size as the last one, an exact exponential otherwise and every RESYNC steps)."""
-        if t != self._t:
-            h = None if self._t is None else t - self._t
-            if h is not None and self._h is not None and abs(h - self._h) <= 1e-12 * max(1.0, abs(t)) \
-                    and self._count < self.RESYNC:
-                np.multiply(self._e, self._rot, out=self._e)
-                self._count += 1
-            else:
-                self._e = np.exp(-1j * self._w * t)
-                if h is not None and h > 0:
-                    self._h, self._rot = h, np.exp(-1j * self._w * h)
-                self._count = 0
-            ramp = self.comp.ramp
-            if t < 0.0:
-                self._r = 0.0
-            elif ramp > 0.0 and t < ramp:
-                self._r = 0.5 * (1.0 - math.cos(math.pi * t / ramp))
-            else:
-                self._r = 1.0
-            self._t = t
-        return self._r, self._e
+        r, e, rot, rotate = self.pending(t)
+        if rotate:
+            np.multiply(e, rot, out=e)
+        return r, e
+
+    def pending(self, t: float) -> tuple:
+        """(ramp factor, e, rot, rotate) at ``t`` for a caller that applies the step's rotation itself:
+        where ``rotate`` is True, ``e`` must be multiplied element-wise by ``rot`` in place before anything
+        reads it (cranes.wave_load's compiled step does it in the same call as its sums; :meth:`at` with
+        numpy). Afterwards the phasor is at ``t``."""
+        if t == self._t:
+            return self._r, self._e, self._rot, False
+        rotate = False
+        h = None if self._t is None else t - self._t
+        if h is not None and self._h is not None and abs(h - self._h) <= 1e-12 * max(1.0, abs(t)) \
+                and self._count < self.RESYNC:
+            rotate = True
+            self._count += 1
+        else:
+            self._e = np.exp(-1j * self._w * t)
+            if h is not None and h > 0:
+                self._h, self._rot = h, np.exp(-1j * self._w * h)
+            self._count = 0
+        ramp = self.comp.ramp
+        if t < 0.0:
+            self._r = 0.0
+        elif ramp > 0.0 and t < ramp:
+            self._r = 0.5 * (1.0 - math.cos(math.pi * t / ramp))
+        else:
+            self._r = 1.0
+        self._t = t
+        return self._r, self._e, self._rot, rotate

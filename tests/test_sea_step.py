@@ -1,6 +1,8 @@
-"""The time loop's idle providers (cranes.loads.Load.idle) and the sea's Exudyn items: a provider with
-nothing to do in a model gets no per-step calls, and the Newman drift merged into the wave excitation
-load adds no loads of its own (every Exudyn load is evaluated in every Newton iteration).
+"""The sea's per-step work: the wave excitation load's compiled step (phasor recurrence, excitation and
+Newman drift in one call) against the same forces from exact exponentials; the time loop's idle providers
+(cranes.loads.Load.idle): a provider with nothing to do in a model gets no per-step calls; the Newman
+drift merged into the wave excitation load adds no loads of its own (every Exudyn load is evaluated in
+every Newton iteration).
 """
 from __future__ import annotations
 
@@ -8,6 +10,7 @@ import warnings
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import cranes
@@ -65,3 +68,41 @@ def test_drift_given_an_excitation_that_is_not_in_the_model_is_refused():
 def replace_drift_none(sc):
     """``sc`` with its own drift off (the test adds its drift load by hand)."""
     return replace(sc, waves=replace(sc.waves, drift="none"))
+
+
+def test_compiled_sea_step_equals_the_exact_forces():
+    """1200 steps of 0.01 s (past the phasor's resync at 1000 and through the 5 s ramp): the force and torque
+    that WaveExcitationLoad.prepare hands Exudyn against r Re(C e^{-i w t}) with numpy's exponential plus
+    cranes.drift_load.newman_force, per barge (global axes, about O)."""
+    from cranes.drift_load import newman_force
+    from cranes.waves import ramp
+
+    sc = cranes.load_scenario_file(SCEN / "uprighting_waves.toml")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = cranes.build(sc)
+    asm = m._asm
+    wave = next(p for p in m._loads if type(p).__name__ == "WaveExcitationLoad")
+    drift = next(p for p in m._loads if type(p).__name__ == "DriftLoad")
+    c = wave.comp
+    asm.static = False
+    try:
+        worst = 0.0
+        for k in range(1, 1201):
+            t = 0.01 * k
+            wave.prepare(asm, t)
+            r = ramp(t, c.ramp)
+            e = np.exp(-1j * c.omega * t)
+            for bi, item in enumerate(wave.items):
+                want = r * (item["C"] @ e).real
+                for it in drift.items:
+                    if it["barge"] == item["barge"]:
+                        want[[0, 1, 5]] += r * r * newman_force(c.amplitude, it["p"], c.omega, it["T"], t)
+                got = np.concatenate([asm.mbs.GetLoadParameter(item["force"], "loadVector"),
+                                      asm.mbs.GetLoadParameter(item["torque"], "loadVector")])
+                scale = np.abs(want).max()
+                if t > 1.0:
+                    worst = max(worst, float(np.abs(got - want).max() / scale))
+        assert worst < 1e-10, worst
+    finally:
+        asm.static = True
