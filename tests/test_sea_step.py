@@ -106,3 +106,41 @@ def test_compiled_sea_step_equals_the_exact_forces():
         assert worst < 1e-10, worst
     finally:
         asm.static = True
+
+
+# --- the Newton-start experiment (bench/bench_newton_start.py; not in cranes, its claims checked here) --------
+
+def _newton_start_bench():
+    import importlib.util
+    import sys
+
+    path = Path(__file__).resolve().parents[1] / "bench" / "bench_newton_start.py"
+    spec = importlib.util.spec_from_file_location("bench_newton_start", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.parametrize("rho", [0.3, 0.8, 1.0])
+def test_newton_start_weights_are_exact_for_constants_trends_and_the_integrators_mode(rho):
+    w = np.array(_newton_start_bench().weights(rho))
+    past = np.array([0.0, -1.0, -2.0])                  # steps n, n-1, n-2 (the next is +1)
+    assert w.sum() == pytest.approx(1.0, abs=1e-14)                         # a constant
+    assert w @ past == pytest.approx(1.0, abs=1e-14)                        # a linear trend
+    assert w @ (-rho) ** past == pytest.approx(-rho, abs=1e-13)             # x_k = (-rho)^k
+    if rho == 0.8:
+        assert np.allclose(w, [1.2, 0.6, -0.8], atol=1e-14)                 # worked by hand
+
+
+def test_newton_start_saves_iterations_not_accuracy():
+    """2 s of the uprighting in the example sea: the extrapolated start needs fewer Newton iterations than
+    Exudyn's zero start, and both runs' records are within ten times the Newton tolerance (1e-8) of a
+    zero-start run at 1e-11 (tensions over their largest value, positions in m, rotations in rad)."""
+    b = _newton_start_bench()
+    ref = b.run(b.model("uprighting_waves.toml", False, 1e-11)[0], None, 2.0)[3]
+    (_, n0, _, r0), (_, n1, _, r1) = (b.run(*b.model("uprighting_waves.toml", k), 2.0) for k in (False, True))
+    assert n1 < n0 - 0.5, (n0, n1)                     # measured over these 2 s (the ramp): 2.32 -> 1.21
+    for r in (r0, r1):
+        err = b.errors(r, ref)
+        assert max(err.values()) < 1e-7, err
