@@ -108,9 +108,8 @@ def vessel_mass_properties(barge, water_density):
 
 
 def member_inertia(m):
-    axial = 0.5 * m.mass * m.radius ** 2
     transverse = m.mass * (m.length ** 2 / 12.0 + m.radius ** 2 / 4.0)
-    return np.diag([axial, transverse, transverse])
+    return np.diag([0.5 * m.mass * m.radius ** 2, transverse, transverse])       # axial, transverse, transverse
 
 
 def parallel(r):
@@ -147,6 +146,7 @@ class Assembly:
         self.joints: list[dict] = []
         self.tower: int | None = None
         self.static = True
+        self._held = None            # the accepted step's coordinates while the time loop holds them
         self._build()
 
     # ------------------------------------------------------------------ building
@@ -290,8 +290,12 @@ class Assembly:
 
     # ------------------------------------------------------------------ state access
     def coordinates(self):
-        """The current ODE2 coordinates (one copy)."""
-        return self.mbs.systemData.GetODE2Coordinates()
+        """The current ODE2 coordinates: one copy (not to be modified), the held one in a post-step (below)."""
+        return self._held if self._held is not None else self.mbs.systemData.GetODE2Coordinates()
+
+    def hold_coordinates(self, hold=True):
+        """Read the coordinates once for all hooks of an accepted step (the time loop's post-step; False: forget)."""
+        self._held = self.mbs.systemData.GetODE2Coordinates() if hold else None
 
     def pose(self, body, q=None):
         """Current centre-of-mass position and rotation matrix of a body (as Exudyn's node outputs).

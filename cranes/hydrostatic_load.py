@@ -305,7 +305,7 @@ class HydrostaticLoad(Load):
         if not follow[0]:
             return
         items, q_start, q_ref, out = follow
-        _jit.yaws(asm.mbs.systemData.GetODE2Coordinates(), q_start, q_ref, out)
+        _jit.yaws(asm.coordinates(), q_start, q_ref, out)
         for item, yaw in zip(items, out.tolist()):
             if abs(yaw - item.yaw) > tolerance:
                 c, s_ = math.cos(yaw), math.sin(yaw)

@@ -270,7 +270,7 @@ class MooringCoupling(Load):
         has travelled its reach: the error control's (:data:`RELINEARISATION_TOLERANCE`) or a fixed
         ``relinearisation_distance`` (m; 0: every step); a record re-solves every line (:meth:`refresh`).
         Spring lines are Exudyn connectors: here they are only switched off while slack."""
-        q = asm.mbs.systemData.GetODE2Coordinates()
+        q = asm.coordinates()
         if self._spr:
             self._spring_forces(q)
             for i, active in enumerate(self._spr_active.tolist()):
@@ -297,7 +297,7 @@ class MooringCoupling(Load):
     def refresh(self, asm):
         """A record is due: solve the lines that kept their linearisation at this step (exact tensions in
         every record), and the spring lines' forces at the current fairleads."""
-        q = asm.mbs.systemData.GetODE2Coordinates()
+        q = asm.coordinates()
         if self._cat:
             if not self._solved.all():
                 _jit.fairleads(q, *self._cat_bodies, self._xc)

@@ -72,7 +72,7 @@ class _Recorder:
     def record(self, t):
         self.t.append(t)
         # the raw coordinates (GetODE2Coordinates returns a new array); poses are made in bulk at the end
-        self.q.append(self.asm.mbs.systemData.GetODE2Coordinates())
+        self.q.append(self.asm.coordinates())
         for prov in self.loads:
             for key, value in prov.record(self.asm).items():
                 self.values[key].append(value)
@@ -255,6 +255,7 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
             return True
         if JACOBIAN_REFRESH > 0:
             refresh_jacobian()
+        asm.hold_coordinates()                  # one read of the accepted state for all the hooks below
         try:
             for p in updaters:
                 p.update(asm, t)
@@ -272,6 +273,8 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
         except Exception as exc:
             state["failure"] = (t + dt, exc)
             raise
+        finally:
+            asm.hold_coordinates(False)
         show_progress(t + dt)
         if stop.received is not None:           # the solver stops after this step (Ctrl-C, SIGTERM): record it
             try:
@@ -337,6 +340,7 @@ def simulate(asm, loads, t_end: float, dt: float, *, progress: bool = False, rec
             if preparers:
                 mbs.SetPreStepUserFunction(0)
             mbs.SetPostStepUserFunction(0)
+            asm.hold_coordinates(False)         # also where a hook's error ended the run inside a post-step
             asm.static = True
             _symbolic.set_dynamic(asm, False)
         if tty:

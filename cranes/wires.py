@@ -72,7 +72,7 @@ class Wires(Load):
         if not self.wires:
             return
         mbs = asm.mbs
-        _jit.wire_lengths(mbs.systemData.GetODE2Coordinates(), self._q_start, self._q_ref, self._local, self._pos,
+        _jit.wire_lengths(asm.coordinates(), self._q_start, self._q_ref, self._local, self._pos,
                           self._length)
         static = asm.static
         for w, length in zip(self.wires, self._length.tolist()):

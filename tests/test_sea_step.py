@@ -144,3 +144,47 @@ def test_newton_start_saves_iterations_not_accuracy():
     for r in (r0, r1):
         err = b.errors(r, ref)
         assert max(err.values()) < 1e-7, err
+
+
+class _Reader(Load):
+    """Records which coordinate array each hook of a step is handed (cranes.assembly.Assembly.coordinates)."""
+
+    prepare_after_step = True
+
+    def __init__(self, fail_at=None):
+        self.seen, self.fail_at = [], fail_at
+
+    def update(self, asm, t=0.0):
+        if not asm.static and t > 0.0:
+            self.seen.append([t, asm.coordinates()])
+            if self.fail_at is not None and t >= self.fail_at:
+                raise RuntimeError("a hook fails")
+
+    def prepare(self, asm, t):
+        if not asm.static and self.seen and t > self.seen[-1][0]:
+            self.seen[-1].append(asm.coordinates())
+
+
+def test_one_coordinate_read_per_step_and_none_held_after_a_run():
+    """Within an accepted step every hook gets the same copy of the coordinates (one read), each step its
+    own, equal to Exudyn's state; after a run, also one a hook's error ended, nothing is held."""
+    sc = cranes.advance_schedules(cranes.load_scenario_file(SCEN / "uprighting.toml"), 175.0)
+    reader = _Reader()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = cranes.Model(sc, extra_loads=[reader])
+        m.equilibrium()
+        m.simulate(0.05, DT)
+    assert len(reader.seen) == 5
+    assert all(len(s) == 3 and s[1] is s[2] for s in reader.seen)
+    assert len({id(s[1]) for s in reader.seen}) == 5
+    assert m._asm._held is None
+    np.testing.assert_array_equal(reader.seen[-1][1], m._asm.mbs.systemData.GetODE2Coordinates())
+    failing = _Reader(fail_at=0.03)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = cranes.Model(sc, extra_loads=[failing])
+        m.equilibrium()
+        with pytest.raises(cranes.SimulationError, match="a hook fails"):
+            m.simulate(0.05, DT)
+    assert m._asm._held is None
