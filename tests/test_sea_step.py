@@ -188,3 +188,46 @@ def test_one_coordinate_read_per_step_and_none_held_after_a_run():
         with pytest.raises(cranes.SimulationError, match="a hook fails"):
             m.simulate(0.05, DT)
     assert m._asm._held is None
+
+
+def test_compiled_yaw_read_and_the_turned_restoring_frame():
+    """cranes._coupling_jit.yaws against cranes.hydrostatics.yaw_and_tilt of the same Euler parameters'
+    rotation matrix (cranes.kinematics), random orientations with a reference rotation; then the
+    hydrostatic load's frame after a yawed barge: Exudyn's marker holds Rz(yaw) about the nominal point."""
+    import exudyn as exu
+    from exudyn.rigidBodyUtilities import HomogeneousTransformation
+
+    from cranes import _coupling_jit as jit
+    from cranes.hydrostatics import yaw_and_tilt
+    from cranes.kinematics import euler_parameter_rotation
+
+    rng = np.random.default_rng(3)
+    ref = rng.normal(size=(6, 4))
+    ref /= np.linalg.norm(ref, axis=1)[:, None]
+    total = rng.normal(size=(6, 4))
+    total /= np.linalg.norm(total, axis=1)[:, None]
+    q = np.zeros(6 * 7)
+    starts = np.arange(6, dtype=np.int64) * 7
+    for k in range(6):
+        q[starts[k] + 3:starts[k] + 7] = total[k] - ref[k]
+    out = np.zeros(6)
+    jit.yaws(q, starts, ref, out)
+    want = [yaw_and_tilt(euler_parameter_rotation(e))[0] for e in total]
+    np.testing.assert_allclose(out, want, rtol=0, atol=1e-12)
+
+    sc = cranes.load_scenario_file(SCEN / "uprighting.toml")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = cranes.build(sc)
+        m.equilibrium()
+    m.displace("crane_1200", yaw=0.2)
+    asm, hydro = m._asm, m._hydro
+    sd = asm.mbs.systemData                 # the displaced initial state as the current one (as a run starts)
+    sd.SetODE2Coordinates(sd.GetODE2Coordinates(exu.ConfigurationType.Initial), exu.ConfigurationType.Current)
+    hydro._follow_yaw(asm)
+    item = hydro.items[0]
+    yaw = yaw_and_tilt(asm.pose(asm.barges[0].body)[1])[0]
+    assert yaw == pytest.approx(item.yaw, abs=1e-12) and abs(yaw) > 0.1
+    c, s = np.cos(yaw), np.sin(yaw)
+    want = HomogeneousTransformation(np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]), item.o_nominal.tolist())
+    np.testing.assert_allclose(np.asarray(asm.mbs.GetMarker(item.marker)["localHT"]), want, rtol=0, atol=1e-14)
