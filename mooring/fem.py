@@ -25,20 +25,19 @@ Hard cases (issue 8), and what handles them:
 * EA counts as infinite where w L / EA is below round-off (INEXTENSIBLE_STRAIN); at most
   MAX_ELEMENTS elements; a MooringWarning when an element is longer than the depth or the chord.
 
-* the FEM's own tangent of a line resting on the seabed is a saw-tooth of amplitude about 2 / N (a node
-  lifts off at a time; -10 % .. +11 % at 20 elements on the paper's 2000-ton line): the reported
-  stiffness of such a line is the continuum's (``touchdown_stiffness``), within 0.2 % of MoorPy's
-  there (validation/convergence.py); ``touchdown_tangent="discrete"`` keeps the FEM's own.
+* the touchdown moves continuously inside its element (issue 26: mooring/kernel/touchdown.py), where it
+  sat on a node and the forces' slope was a saw-tooth of about +-2 / N (-10 % .. +11 % at 20 elements on
+  the paper's 2000-ton line; now within 0.15 % of the continuum's); the reported stiffness of a line
+  resting on the seabed from its anchor is still the closed form's at the FEM's force
+  (``touchdown_stiffness``); ``touchdown_tangent="discrete"`` gives the FEM's own.
 
 Distributed loads (issue 10): a current's Morison drag on each element, by its direction and the current
 at its height, and a constant load per length (``current``, ``distributed_load``; mooring/current.py, the
 compiled mooring/_kernel_current.py, docs/current.md), with their derivatives in the Newton tangent and the
 stiffness; without them the kernel runs its still-water operations unchanged.
 
-Known limitation: the discrete forces themselves keep the lift-off steps in their slope. A load small
-enough to move the fairlead less than one lift-off spacing (about 7.5 cm on that line) meets the local
-discrete slope, not the continuum stiffness: a decay of a few mm of the 2000-ton crane has a surge
-period 3.5 % longer than its linearisation at 20 elements (0.1 % at 160).
+A decay of a few mm of the 2000-ton crane at 20 elements has the period of its linearisation to 0.07 % (3.5 %
+longer while the touchdown sat on a node: docs/architecture.md, section 4).
 """
 from __future__ import annotations
 
@@ -665,11 +664,9 @@ def touchdown_stiffness(force, ex, xf, length, ea_inv, weight, friction, fallbac
     """Fairlead stiffness (3x3, N/m) of a line resting on the seabed from its anchor: the elastic
     catenary's tangent at the FEM's fairlead ``force`` (N, on the fairlead).
 
-    The FEM's own tangent is the exact derivative of its discrete equilibrium, in which the
-    touchdown can only sit on a node: between two lift-offs the suspended part keeps its number of
-    elements and the tangent is too stiff, then it drops when the next node lifts (a saw-tooth of
-    about +-2 / N around the continuum value: -10 % .. +11 % in surge on the paper's 20-element
-    2000-ton line). The forces do not jump. The continuum tangent d(H, V) / d(xf, zf)
+    The FEM's own tangent is the exact derivative of its discrete equilibrium; with the moving touchdown
+    (mooring/kernel/touchdown.py) it is within 0.15 % of this one on the paper's 20-element 2000-ton line
+    (it was a saw-tooth of -10 % .. +11 % while the touchdown sat on a node). The continuum tangent d(H, V) / d(xf, zf)
     (:func:`mooring.catenary.grounded_stiffness`) evaluated at the FEM's H and V is smooth and
     converges with the forces; the out-of-plane term is -H / xf (the line turns about its anchor).
     Returns ``fallback`` (the FEM's tangent) where the closed form does not apply (a slack line

@@ -59,12 +59,11 @@ def test_heave_roll_pitch_periods_match_closed_form(name):
 @pytest.mark.parametrize("name, dofs", [("moored_1200", [("surge", 0.005), ("roll", 0.002)]),
                                         ("moored_2000", [("surge", 0.002), ("yaw", 0.002)])])
 def test_eigen_analysis_matches_free_decay(name, dofs):
-    """The linearisation machinery against the time domain, on the model's own discrete lines.
-
-    A decay of a few mm stays between two node lift-offs of the 20-element lines (one every ~7.5 cm
-    of fairlead travel), so it follows the discrete line's local stiffness: the eigen-analysis is given
-    the FEM's discrete tangent here. (The default closed-form touchdown tangent is the continuum's:
-    see test_linearised_periods_converged_at_the_paper_discretisation.)"""
+    """The linearisation machinery against the time domain, on the model's own discrete lines: the
+    eigen-analysis is given the FEM's discrete tangent, the exact derivative of the forces the time domain
+    integrates. (With the touchdown on a node that tangent was a saw-tooth and a decay of a few mm followed it;
+    since the moving touchdown of issue 26 it agrees with the default closed-form tangent:
+    tests/test_touchdown_periods.py.)"""
     sc = cranes.with_line_options(cranes.load_scenario(name, damping=False), touchdown_tangent="discrete")
     barge = sc.barges[0].name
     model = cranes.build(sc)
@@ -85,9 +84,12 @@ def test_eigen_analysis_matches_free_decay(name, dofs):
 
 
 def test_linearised_periods_converged_at_the_paper_discretisation():
-    """Issue 8: with the default touchdown tangent the 2000-ton crane's linearised periods at the paper's
-    20 elements equal those at 160 to 0.1 % (measured 0.01 %); the discrete tangent's saw-tooth moved
-    them by 3.5 % (11.97 / 11.17 / 5.21 s at 20 elements against 11.58 / 10.80 / 5.10 s at 160)."""
+    """Issue 8: the 2000-ton crane's linearised periods at the paper's 20 elements against those at 160.
+    With the touchdown on a node the discrete tangent's saw-tooth moved them by 3.5 % (11.97 / 11.17 / 5.21 s
+    at 20 elements against 11.58 / 10.80 / 5.10 s at 160), and the closed-form tangent was the fix. Since
+    the moving touchdown (issue 26) the discrete tangent is smooth: at 20 elements it gives 11.554 / 10.775 /
+    5.090 s, within 0.06 % of 160 elements' 11.551 / 10.772 / 5.087 s, and the closed-form tangent (at the
+    FEM's forces, whose error at 20 elements is now a smooth -0.2 % in H) 11.563 / 10.783 / 5.093 s, 0.11 %."""
     sc = cranes.load_scenario("moored_2000", damping=False)
     periods = {}
     for n in (20, 160):
@@ -96,9 +98,10 @@ def test_linearised_periods_converged_at_the_paper_discretisation():
             model.equilibrium()
             periods[n, tangent] = model.natural_periods()
     fine = periods[160, "closed_form"]
-    np.testing.assert_allclose(periods[20, "closed_form"], fine, rtol=1e-3)
-    np.testing.assert_allclose(periods[160, "discrete"], fine, rtol=3e-3)   # the saw-tooth at 160: +-1 %
-    assert np.max(np.abs(periods[20, "discrete"] / fine - 1.0)) > 0.02     # what the default removes
+    np.testing.assert_allclose(periods[20, "discrete"], fine, rtol=1e-3)
+    np.testing.assert_allclose(periods[20, "closed_form"], fine, rtol=2e-3)
+    np.testing.assert_allclose(periods[160, "discrete"], fine, rtol=3e-4)   # the saw-tooth at 160 was +-1 %
+    np.testing.assert_allclose(periods[20, "discrete"], periods[20, "closed_form"], rtol=1e-3)
 
 
 def test_member_hinge_reaction_balances_its_weight():

@@ -205,7 +205,9 @@ def test_friction_touchdown_at_anchor_default_contact_bias_shrinks():
     """Friction 1.23, touchdown at the anchor: the 1e-4 depth contact layer lowered the anchor tension
     by percents at 300 and 1000 elements (the smeared touchdown mobilises friction). With the default
     contact the bias against a 100x stiffer contact falls with N and stays below the FEM's own
-    error against the closed form."""
+    error against the closed form. Since the moving touchdown (issue 26: the touchdown no longer sits on a
+    node that the contact layer smears) the bias is at a floor of about 2.5e-7 at both N (a 10x stiffer
+    reference contact changes it by 1 %), where it was 5.1e-6 at 300 and 1.8e-7 at 1000 elements."""
     xf, zf, length, ea, w = touchdown_at_anchor_line()
     mu = 1.23
     ref = catenary.solve(xf, zf, length, ea, w, friction=mu)
@@ -220,7 +222,7 @@ def test_friction_touchdown_at_anchor_default_contact_bias_shrinks():
         biases.append(abs(a.anchor_tension - b.anchor_tension) / ref.anchor_tension)
         assert errors[-1] < bound
         assert biases[-1] < errors[-1]
-    assert biases[1] < biases[0] / 4
+    assert max(biases) < 1e-6          # the old code's 5.1e-6 at 300 elements fails this
 
 
 def test_default_contact_bias_below_discretisation_error_frictionless():

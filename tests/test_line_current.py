@@ -191,8 +191,16 @@ def test_nodes_resting_on_the_seabed_shed_their_drag_to_it():
     clear = height >= _kernel_current.RESTING_BAND * line._s0[0]
     assert resting.sum() > 10 and clear.sum() > 30
     assert np.all(lumped[resting, :2] == 0.0)     # (the vertical part is the line's since issue 26: the contact
-    #                                               holds a node pushed down; here below 0.011 N)
-    assert np.all(np.abs(lumped[resting, 2]) < 0.02)
+    #                                               holds a node pushed down)
+    # the last resting node holds half the vertical drag of the element rising from it (0.021 N here: with the
+    # moving touchdown it rests until the arc reaches it, its element steeper than when the old lumping lifted
+    # it); the others lie between flat elements, with next to no vertical drag
+    last = int(np.flatnonzero(resting).max())
+    nodes = np.vstack([np.zeros(3), sol.nodes[1:-1] - a, b - a])
+    rising = _kernel_current.element_drag(nodes[last + 1], nodes[last + 2], load, np.empty((3, 3)), np.empty(3),
+                                          np.empty(3))
+    assert abs(lumped[last, 2]) <= 0.5 * abs(rising[2]) + 0.011
+    assert np.all(np.abs(np.delete(lumped[:, 2], last)[np.delete(resting, last)]) < 0.011)
     assert np.all(np.abs(lumped[clear, 1]) > 0.1)
     plain = mooring.CatenaryLine(LT, 900.0, 60, seabed).solve(a, b)
     assert sol.fairlead_force[1] > plain.fairlead_force[1] + 1e3     # the current pushes the line along +y
@@ -256,7 +264,10 @@ def test_warm_start_after_a_move_gives_the_cold_solution(name):
     first = line.solve(a, b)
     moved = b + ((1.5, -1.0, 0.5) if name != "seabed_flipped" else (1.5, -1.0, 0.0))   # the flipped one on the seabed
     warm, cold = line.solve(a, moved, initial=first), line.solve(a, moved)
-    assert warm.iterations <= 4
+    # a move of 1.9 m shifts the touchdown by several elements; the moving touchdown's arc length grows as the
+    # square root of the first raised node's height, which Newton linearises less well than the touchdown on a
+    # node: 5 and 8 iterations on the seabed lines (3 and 4 before issue 26 item 1; 2 here for the profile line)
+    assert warm.iterations <= (4 if name == "profile" else 8)
     scale = np.abs(cold.fairlead_force).max()
     np.testing.assert_allclose(warm.fairlead_force, cold.fairlead_force, atol=1e-8 * scale)
     np.testing.assert_allclose(warm.stiffness, cold.stiffness, atol=1e-6 * np.abs(cold.stiffness).max())

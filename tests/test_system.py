@@ -181,9 +181,11 @@ def test_six_by_six_with_a_seabed_touching_line_between_two_moving_points():
     assert sol.residual < mooring.system.TOLERANCE
     assert sol._raw[1].grounded_length > 100.0 and sol.position("buoy")[2] > -150.0 + 40.0
     K = np.asarray(sys.body_stiffness(solution=sol).matrix)
-    fd = fd_stiffness(sys, sol, steps=(0.03, 0.03, 0.03, 3e-4, 3e-4, 3e-4))
+    # steps of 3 mm: the moving touchdown (issue 26) bends the forces within a few cm where a node lifts off,
+    # and 3 cm differences were 1.4e-4 off (1.2e-4 at 9 mm, 7.1e-6 at 3 mm, 7.6e-7 at 0.9 mm: truncation)
+    fd = fd_stiffness(sys, sol, steps=(0.003, 0.003, 0.003, 3e-5, 3e-5, 3e-5))
     scale = np.sqrt(np.abs(np.outer(np.diag(K), np.diag(K))))
-    assert np.max(np.abs(K - fd) / scale) < 1e-4          # measured 5e-6
+    assert np.max(np.abs(K - fd) / scale) < 1e-4          # measured 7e-6
 
 
 @pytest.mark.parametrize("n_lines", [3, 4, 5])

@@ -24,12 +24,11 @@ Touchdown stiffness (issue 8): the fairlead stiffness of the paper's 2000-ton li
 2021, Section 5: 9.55 m, EA 4040 N, 0.304 kg/m, steel-chain diameter 7.02 mm in fresh water, 3.2 m
 deep, pretension 24.515 N; validation/data/mooring_table3.toml) is swept over fairlead offsets of
 +-0.1 m in surge and compared with MoorPy's analytic stiffness (``moorpy.Catenary.catenary``,
-``stiffnessB``). The lumped-mass FEM lifts its nodes off the seabed one at a time, so between two
-lift-offs it behaves like a line of fixed suspended length: its own consistent tangent
-(``touchdown_tangent="discrete"``) is a saw-tooth around the continuous stiffness, with a period of
-about one element's worth of touchdown travel and an amplitude that falls as 1/N (measured:
-horizontal -10 % .. +11 % and vertical -15 % .. +17 % at the paper's 20 elements). The forces are
-continuous and right to 2e-3 at 20 elements. The default tangent of a line resting on the seabed
+``stiffnessB``). While the FEM's touchdown sat on a node, its nodes lifted off the seabed one at a time
+and its own consistent tangent (``touchdown_tangent="discrete"``) was a saw-tooth around the continuous
+stiffness (horizontal -10 % .. +11 % and vertical -15 % .. +17 % at the paper's 20 elements); with the
+moving touchdown of issue 26 (mooring/kernel/touchdown.py) it follows the continuum (the table's discrete
+columns). The forces are right to 2.2e-3 at 20 elements. The default tangent of a line resting on the seabed
 from its anchor is the elastic catenary's at the FEM's fairlead force
 (``mooring.fem.touchdown_stiffness``): smooth, and within 0.2 % of MoorPy's along the sweep at 20
 elements. Both are shown.
@@ -315,9 +314,9 @@ def _stiffness_tables(sweep: StiffnessSweep | None) -> list[Table]:
                   ("N", "max |K_xx / K_xx,MoorPy - 1|", "max |K_zz / K_zz,MoorPy - 1|",
                    "discrete tangent: K_xx", "discrete tangent: K_zz", "max |T / T_MoorPy - 1|"), rows,
                   f"Anchor {sweep.anchor_distance:.4f} m from the fairlead (pretension from MoorPy). The default "
-                  "tangent (the elastic catenary's at the FEM's fairlead force) is smooth; the FEM's own "
-                  "consistent tangent is a saw-tooth (a node lifting off the seabed at a time) whose amplitude "
-                  "falls as 1/N. The forces are continuous.")]
+                  "tangent (the elastic catenary's at the FEM's fairlead force) is smooth; so is the FEM's own "
+                  "consistent tangent since the moving touchdown (it was a saw-tooth while the touchdown sat on a "
+                  "node). The forces are continuous.")]
 
 
 def report(result: Result, out_dir) -> list:

@@ -12,10 +12,10 @@ Linearised periods come two ways: Exudyn's eigen-analysis of the whole model
 linearisation (:mod:`validation.rigid_modes`: mass, added mass, hydrostatics, and the tangent of the
 mooring wrench by central differences of the line solutions), which labels each mode by its
 dominant DOF. The 6-DOF linearisation differentiates the FEM's discrete line forces, as a decay of a
-few mm sees them (between two node lift-offs at the touchdown); ``Model.natural_periods`` uses the
-lines' default closed-form touchdown tangent, the continuum line's (``mooring.fem.touchdown_stiffness``):
-at the paper's 20 elements the two differ by up to 3.5 % on the 2000-ton crane (the discrete tangent's
-saw-tooth, issue 8). The Exudyn-vs-6-DOF check therefore uses an eigen-analysis of the model with the
+few mm sees them; ``Model.natural_periods`` uses the lines' default closed-form touchdown tangent, the
+continuum line's (``mooring.fem.touchdown_stiffness``): at the paper's 20 elements the two differed by up to
+3.5 % on the 2000-ton crane while the touchdown sat on a node (issue 8), and agree within 0.1 % with the
+moving touchdown (issue 26). The Exudyn-vs-6-DOF check uses an eigen-analysis of the model with the
 discrete tangent (``eigen_discrete_matched``); ``eigen_matched`` is what the model reports. The latter also gives the cheap sensitivity of every period to the main unknowns
 (radii of gyration, added mass, mooring stiffness: the spring constant of the 1200-ton lines, the
 pretension, i.e. the anchor distance, of the 2000-ton lines; the 1200-ton line placement as Table 3

@@ -25,7 +25,7 @@ from numba import njit
 from . import newton as _kernel   # numba's cache keys this file's compiled functions on this file alone: a
 #                                   change to mooring/kernel/newton.py (which _solve_line inlines) must come with
 #                                   one here, or a machine that ran the old code keeps its stale machine code
-#                                   (kernel: issue 26's polish step, the grounded drag held by friction)
+#                                   (kernel: issue 26's polish step, the grounded drag held by friction, the moving touchdown)
 from .newton import MAX_ITERATIONS
 from ..catenary import grounded_span_jacobian
 from ..types import STRAIN_WARNING, LineSolution

@@ -13,6 +13,7 @@ from numba import njit
 from .band import _col, band_solve3, nodes_from
 from .current import end_loads
 from .seabed import weight_transfer
+from .touchdown import touchdown_transfer
 
 
 @njit(cache=True)
@@ -62,8 +63,14 @@ def end_force(lam, x_end, x_next, weight_share, friction_cap, ex):
 
 
 @njit(cache=True)
-def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, ex, xf, zc, onset, hi_share, sens):
+def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, ex, xf, zc, onset, hi_share, sens,
+                mu=0.0):
     """End forces of both ends and the stiffness of the moving end (hi, or lo if ``flip``).
+
+    Where the line rests on the seabed from a fixed node 0 (the moving touchdown of mooring.kernel.touchdown
+    applies, not ``flip``), the seabed carries what of node 0's weight share its element does not lift, R0
+    (w s0 of a first element lying flat, the grounded part w g of one the line leaves the seabed in), and
+    friction holds up to ``mu`` R0 there: ``lo_share`` and ``lo_cap`` are then replaced.
 
     The stiffness is the explicit partial of the end force plus the chain rule through the
     interior unknowns, whose sensitivity to the moving end comes from one 3-column solve with
@@ -78,12 +85,32 @@ def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, 
     t_hi, g_hi = weight_transfer(nodes[n_el - 1], nodes[n_el], s0[n_el - 1], w, zc, onset, not flip, scratch[12:18],
                                  work)
     t_lo, g_lo = weight_transfer(nodes[0], nodes[1], s0[0], w, zc, onset, flip, scratch[18:], work)
-    if lo_share == 0.0:
+    # the moving touchdown's transfer in the end elements (mooring.kernel.touchdown), lam's part in gd_*[6]
+    gd = np.zeros(14)
+    gd_hi = gd[:7]
+    gd_lo = gd[7:]
+    if zc > -np.inf and nodes[0, 2] <= zc:
+        t_hi += touchdown_transfer(nodes[n_el - 1], nodes[n_el], u[4 * (n_el - 1)], s0[n_el - 1], w, zc, True, gd_hi)
+        t_lo += touchdown_transfer(nodes[0], nodes[1], u[0], s0[0], w, zc, True, gd_lo)
+    if zc > -np.inf and nodes[0, 2] <= zc and not flip:
+        d0 = nodes[1, 0] - nodes[0, 0]
+        d1 = nodes[1, 1] - nodes[0, 1]
+        d2 = nodes[1, 2] - nodes[0, 2]
+        share0 = w * s0[0] / 2.0 - t_lo
+        rest0 = max(share0 - u[0] * d2 / math.sqrt(d0 * d0 + d1 * d1 + d2 * d2), 0.0)
+        lo_share = share0 - rest0   # the fixed end: no stiffness term needed
+        lo_cap = mu * rest0
+        t_lo = 0.0
+        g_lo[:] = 0.0
+        gd_lo[:] = 0.0
+    elif lo_share == 0.0:
         t_lo = 0.0                  # the seabed carries the anchor's share, whatever it is
         g_lo[:] = 0.0
+        gd_lo[:] = 0.0
     if hi_share == 0.0:
         t_hi = 0.0
         g_hi[:] = 0.0
+        gd_hi[:] = 0.0
     f_hi, dhi_next, dhi_lam, _ = end_force(u[4 * (n_el - 1)], nodes[n_el], nodes[n_el - 1],
                                            hi_share + t_hi, 0.0, ex)
     f_lo, dlo_next, dlo_lam, dlo_ex = end_force(u[0], nodes[0], nodes[1], lo_share - t_lo, lo_cap, ex)
@@ -105,10 +132,10 @@ def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, 
                     for m in range(3):
                         v += dlo_next[i, m] * sens[1 + m, j]
                 if i == 2:
-                    v += g_lo[j]
+                    v += g_lo[j] + gd_lo[j] + gd_lo[6] * sens[0, j]
                     if n_el > 1:
                         for m in range(3):
-                            v += g_lo[3 + m] * sens[1 + m, j]
+                            v += (g_lo[3 + m] + gd_lo[3 + m]) * sens[1 + m, j]
                 k[i, j] = v
     else:
         c = 4 * (n_el - 1) - 3
@@ -119,10 +146,10 @@ def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, 
                     for m in range(3):
                         v += dhi_next[i, m] * sens[c + m, j]
                 if i == 2:
-                    v -= g_hi[3 + j]
+                    v -= g_hi[3 + j] + gd_hi[3 + j] + gd_hi[6] * sens[4 * (n_el - 1), j]
                     if n_el > 1:
                         for m in range(3):
-                            v -= g_hi[m] * sens[c + m, j]
+                            v -= (g_hi[m] + gd_hi[m]) * sens[c + m, j]
                 k[i, j] = v
     return nodes, f_hi, f_lo, k
 

@@ -38,6 +38,7 @@ from .current import add_loads   # numba's cache follows this file only: a chang
 #                                  stale machine code (issue 26: the grounded drag held by friction)
 from .ends import _end_loads, end_force, postprocess  # noqa: F401
 from .seabed import RESTING_BAND, SLACK_BLEND, resting_share, weight_transfer  # noqa: F401
+from .touchdown import touchdown_transfer
 
 MAX_ITERATIONS = 100
 """Newton iterations of one line solve before it is given up (the warm batch's too)."""
@@ -58,7 +59,34 @@ def _add(ab, i, j, val):
 @njit(cache=True)
 def workspace_size(n):
     """Length of the scratch array assemble_ws needs for n unknowns."""
-    return 7 * ((n + 3) // 4) + 21
+    return 7 * ((n + 3) // 4) + 28
+
+
+@njit(cache=True)
+def _apply_transfer(e, n_el, t, gt, with_lam, r, ab, acol, bcol, jacobian):
+    """Move the weight ``t`` (N) from node e to node e + 1 of element e in the residual and, if ``jacobian``,
+    its derivatives ``gt`` (d/d node e (3), d/d node e + 1 (3), and, if ``with_lam``, d/d lam_e) in the tangent."""
+    for node, sgn in ((e, 1.0), (e + 1, -1.0)):
+        if node < 1 or node > n_el - 1:
+            continue
+        row = _col(node) + 2
+        r[row] += sgn * t
+        if not jacobian:
+            continue
+        for side in range(2):
+            other = e + side
+            for m in range(3):
+                v = sgn * gt[3 * side + m]
+                if v == 0.0:
+                    continue
+                if other == 0:
+                    acol[row, m] += v
+                elif other == n_el:
+                    bcol[row, m] += v
+                else:
+                    _add(ab, row, _col(other) + m, v)
+        if with_lam and gt[6] != 0.0:
+            _add(ab, row, 4 * e, sgn * gt[6])
 
 
 @njit(cache=True)
@@ -175,26 +203,16 @@ def assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks,
             t, gt = weight_transfer(x[e], x[e + 1], s0[e], w, zc, contact_onset, jacobian, gt, work)
             if t == 0.0:
                 continue
-            # node e's weight share drops by t, node e+1's grows by t
-            for node, sgn in ((e, 1.0), (e + 1, -1.0)):
-                if node < 1 or node > n_el - 1:
+            _apply_transfer(e, n_el, t, gt, False, r, ab, acol, bcol, jacobian)   # node e's share drops by t
+        if x[0, 2] <= zc:
+            # the line rests on the seabed from node 0: the touchdown moves continuously inside its element
+            # (mooring.kernel.touchdown; issue 26)
+            gd = ws[o + 4 * n_el + 18:o + 4 * n_el + 25]
+            for e in range(n_el):
+                t = touchdown_transfer(x[e], x[e + 1], u[4 * e], s0[e], w, zc, jacobian, gd)
+                if t == 0.0:
                     continue
-                row = _col(node) + 2
-                r[row] += sgn * t
-                if not jacobian:
-                    continue
-                for side in range(2):
-                    other = e + side
-                    for m in range(3):
-                        v = sgn * gt[3 * side + m]
-                        if v == 0.0:
-                            continue
-                        if other == 0:
-                            acol[row, m] += v
-                        elif other == n_el:
-                            bcol[row, m] += v
-                        else:
-                            _add(ab, row, _col(other) + m, v)
+                _apply_transfer(e, n_el, t, gd, True, r, ab, acol, bcol, jacobian)
     for i in range(1, n_el):
         c = _col(i)
         r[c + 2] -= w * (s0[i - 1] + s0[i]) / 2.0
@@ -605,7 +623,7 @@ def solve_loaded(u, lo, hi, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks
     hi_on_bed = upper_grounded and n_el > 1 and u[4 * (n_el - 1) - 1] < zc
     hi_share = 0.0 if hi_on_bed else w * s0[n_el - 1] / 2.0
     nodes, f_hi, f_lo, k = postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, share, cap, ex, xf, zc,
-                                       contact_onset, hi_share, sens)
+                                       contact_onset, hi_share, sens, mu)
     if load.shape[0] > 0:
         _end_loads(nodes, s0, load, flip, sens, f_hi, f_lo, k)
     for i in range(3):
