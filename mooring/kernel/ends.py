@@ -90,8 +90,8 @@ def postprocess(u, lo, hi, s0, w, ab, ipiv, acol, bcol, flip, lo_share, lo_cap, 
     gd_hi = gd[:7]
     gd_lo = gd[7:]
     if zc > -np.inf and nodes[0, 2] <= zc:
-        t_hi += touchdown_transfer(nodes[n_el - 1], nodes[n_el], u[4 * (n_el - 1)], s0[n_el - 1], w, zc, True, gd_hi)
-        t_lo += touchdown_transfer(nodes[0], nodes[1], u[0], s0[0], w, zc, True, gd_lo)
+        t_hi += touchdown_transfer(nodes, n_el - 1, u[4 * (n_el - 1)], s0[n_el - 1], w, zc, True, gd_hi)
+        t_lo += touchdown_transfer(nodes, 0, u[0], s0[0], w, zc, True, gd_lo)
     if zc > -np.inf and nodes[0, 2] <= zc and not flip:
         d0 = nodes[1, 0] - nodes[0, 0]
         d1 = nodes[1, 1] - nodes[0, 1]

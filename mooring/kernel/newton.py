@@ -209,7 +209,9 @@ def assemble_ws(u, xa, xb, s0, w, ea_inv, zc, kc, contact_onset, mu, ex, xf, ks,
             # (mooring.kernel.touchdown; issue 26)
             gd = ws[o + 4 * n_el + 18:o + 4 * n_el + 25]
             for e in range(n_el):
-                t = touchdown_transfer(x[e], x[e + 1], u[4 * e], s0[e], w, zc, jacobian, gd)
+                if x[e, 2] >= zc + RESTING_BAND * s0[e]:
+                    continue                  # node e clear of the seabed: nothing to move
+                t = touchdown_transfer(x, e, u[4 * e], s0[e], w, zc, jacobian, gd)
                 if t == 0.0:
                     continue
                 _apply_transfer(e, n_el, t, gd, True, r, ab, acol, bcol, jacobian)

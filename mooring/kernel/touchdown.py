@@ -38,68 +38,73 @@ TOUCHDOWN_SMOOTHING = 0.01
 
 
 @njit(cache=True)
-def touchdown_transfer(pa, pb, lam, s0e, w, zc, grad, g):
-    """Weight moved from node a (resting) to node b of element (pa, pb) with tension ``lam``, N (see the
-    module docstring); if ``grad``, its derivatives d/dpa into g[0:3], d/dpb into g[3:6], d/dlam into g[6]."""
-    for k in range(7):
-        g[k] = 0.0
+def touchdown_transfer(x, e, lam, s0e, w, zc, grad, g):
+    """Weight moved from node a = e (resting) to node b = e + 1 of element e (nodes ``x``, (N + 1, 3): rows, not
+    array views, are passed, which would cost a reference count each) with tension ``lam``, N (see the module
+    docstring); if ``grad``, its derivatives d/dpa into g[0:3], d/dpb into g[3:6], d/dlam into g[6].
+
+    T = phi_a ((1 - psi) c - psi phi_b w s0 / 2): c = -w g^2 / (2 s0) for a taut element, the flat value
+    -w s0 / 2 for a slack one lying on the seabed (phi_b = 1), nothing for a slack one rising from it (the
+    kink's hanging rule of mooring.kernel.seabed applies there); psi the slack blend, phi the resting shares.
+    """
+    if grad:
+        for k in range(7):
+            g[k] = 0.0
     band = RESTING_BAND * s0e
-    phi, dphi = resting_share(pa[2] - zc, band)
+    phi, dphi = resting_share(x[e, 2] - zc, band)
     if phi == 0.0:
         return 0.0
-    dx = pb[0] - pa[0]
-    dy = pb[1] - pa[1]
-    dz = pb[2] - pa[2]
+    half = w * s0e / 2.0
+    h = x[e + 1, 2] - zc
+    if h <= 0.0:
+        # node b in contact too: the element lies flat, its weight on its lower node
+        if grad:
+            g[2] = -half * dphi
+        return -half * phi
+    dx = x[e + 1, 0] - x[e, 0]
+    dy = x[e + 1, 1] - x[e, 1]
+    dz = x[e + 1, 2] - x[e, 2]
     le2 = dx * dx + dy * dy + dz * dz
     le = math.sqrt(le2)
-    if le < 1e-300:
-        return 0.0
     psi = (s0e - le) / (SLACK_BLEND * s0e)
     dpsi_on = 0.0 < psi < 1.0
     psi = min(max(psi, 0.0), 1.0)
-    if psi == 1.0:
-        return 0.0
-    h = pb[2] - zc
-    if h < 0.0:
-        h = 0.0
+    phi_b, dphi_b = resting_share(h, band)
+    c = 0.0
+    dc_dd = dd_dh = dd_dr = 0.0
     rho = math.sqrt(dx * dx + dy * dy)
     ch = rho / le
     lp = lam if lam > 0.0 else 0.0
     r = lp * ch / w
-    eps = TOUCHDOWN_SMOOTHING * s0e
-    root = math.sqrt(h * h + 2.0 * r * h + eps * eps)
-    d = root - eps
-    if d >= s0e:
-        return 0.0
-    gl = s0e - d
-    c = -w * gl * gl / (2.0 * s0e)
-    fade = phi * (1.0 - psi)
-    t = fade * c
-    if not grad:
+    if psi < 1.0:
+        eps = TOUCHDOWN_SMOOTHING * s0e
+        root = math.sqrt(h * h + 2.0 * r * h + eps * eps)
+        d = root - eps
+        if d < s0e:
+            gl = s0e - d
+            c = -w * gl * gl / (2.0 * s0e)
+            dc_dd = w * gl / s0e
+            dd_dh = (h + r) / root
+            dd_dr = h / root
+    t = phi * ((1.0 - psi) * c - psi * phi_b * half)
+    if not grad or t == 0.0:
         return t
-    # dc = (w / s0) gl dd, dd = ((h + r) dh + h dr) / root
-    dc_dd = w * gl / s0e
-    dd_dh = (h + r) / root if pb[2] > zc else 0.0
-    dd_dr = h / root
-    # r = lp ch / w: dr/dlam = ch / w (lam > 0); dr/dch = lp / w
+    fade = phi * (1.0 - psi)
+    # c through r = lp ch / w: dr/dlam = ch / w (lam > 0), dr/dch = lp / w
     g[6] = fade * dc_dd * dd_dr * (ch / w if lam > 0.0 else 0.0)
-    dr_dch = lp / w
-    delta = (dx, dy, dz)
+    via_ch = fade * dc_dd * dd_dr * lp / w
+    dt_dpsi = -phi * (c + phi_b * half)
     for k in range(3):
-        # d ch / d pb_k
+        dk = dx if k == 0 else (dy if k == 1 else dz)
         if k < 2:
-            dch = (delta[k] / (rho * le) if rho > 0.0 else 0.0) - rho * delta[k] / (le2 * le)
+            dch = (dk / (rho * le) if rho > 0.0 else 0.0) - rho * dk / (le2 * le)
         else:
             dch = -rho * dz / (le2 * le)
-        v = dc_dd * dd_dr * dr_dch * dch
-        if k == 2:
-            v += dc_dd * dd_dh
-        dv = fade * v
+        v = via_ch * dch
         if dpsi_on:
-            dv -= phi * c * (-(delta[k] / le) / (SLACK_BLEND * s0e))
-        g[3 + k] += dv
-        g[k] -= fade * dc_dd * dd_dr * dr_dch * dch
-        if dpsi_on:
-            g[k] += phi * c * (-(delta[k] / le) / (SLACK_BLEND * s0e))
-    g[2] += dphi * (1.0 - psi) * c
+            v += dt_dpsi * (-(dk / le) / (SLACK_BLEND * s0e))
+        g[3 + k] += v
+        g[k] -= v
+    g[5] += fade * dc_dd * dd_dh - phi * psi * half * dphi_b
+    g[2] += dphi * ((1.0 - psi) * c - psi * phi_b * half)
     return t
