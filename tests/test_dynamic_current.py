@@ -161,6 +161,11 @@ def _provider(model):
 BOUNDARY_LAYER = waves.Current(0.1, math.radians(60.0), (0.0, 2.8, 3.0), (1.0, 1.0, 0.0))
 
 
+@pytest.mark.xfail(strict=True, reason=(
+    "issue 26 item 1: MoorDyn's 20-segment lumped-mass line keeps its touchdown on a node (the lift-off "
+    "saw-tooth); the FEM's touchdown now moves continuously, so the like-for-like agreement at equal N is"
+    " gone: MoorDyn's settled start 3.6e-3 from the FEM statics, tolerance 5e-4. Open: compare at a "
+    "converged segment count or against the FEM with a node touchdown (not built)"))
 def test_coupled_crane_stays_at_the_quasi_static_offset():
     """Started at the equilibrium in the current (the FEM's, with MoorDyn's drag coefficients = the line
     type's, so the same equilibrium as the quasi-static scenario), MoorDyn's lines at rest in the current hold

@@ -95,6 +95,12 @@ def fem_reference():
     return _fem()
 
 
+@pytest.mark.xfail(strict=True, reason=(
+    "issue 26 item 1: MoorDyn's 20-segment lumped-mass line keeps its touchdown on a node (the lift-off "
+    "saw-tooth); the FEM's touchdown now moves continuously, so the like-for-like agreement at equal N is"
+    " gone: equilibrium offsets 0.57 % apart (MoorDyn 0.034057 m, FEM 0.033864 m; the FEM at 80 elements "
+    "0.034149 m), tolerance 0.1 %. Open: compare at a converged segment count or against the FEM with a "
+    "node touchdown (not built)"))
 def test_free_and_connect_points_in_the_line(fem_reference):
     """A massless free point at the line's middle node: the FEM line's statics (pose and tension within 0.1 %;
     natural periods within 0.2 %: with a free point MoorDyn-C 2.7.2's initial-condition solve needs its
@@ -137,6 +143,11 @@ def test_clump_on_a_free_point_and_on_a_free_body_against_the_network_solve(tmp_
     np.testing.assert_allclose(eq2.motion[0][[0, 1, 5]], eq.motion[0][[0, 1, 5]], rtol=5e-3)
 
 
+@pytest.mark.xfail(strict=True, reason=(
+    "issue 26 item 1: MoorDyn's 20-segment lumped-mass line keeps its touchdown on a node (the lift-off "
+    "saw-tooth); the FEM's touchdown now moves continuously, so the like-for-like agreement at equal N is"
+    " gone: equilibrium offsets 1.0 % apart (0.042716 against 0.042276 m), tolerance 0.1 %. Open: compare"
+    " at a converged segment count or against the FEM with a node touchdown (not built)"))
 def test_nonlinear_ea_table(tmp_path):
     """An EA table (linear, twice DF01's EA) = the FEM line with that EA. MoorDyn-C 2.7.2 needs BA in N s with a
     table (it takes EA = 0 for a -zeta), and a finely spaced table over the operating strains."""
