@@ -145,8 +145,12 @@ def test_single_line_difference_falls_with_the_segments(current, ratio):
 
 
 # ------------------------------------------------------------------ the coupled crane
-def _scenarios(current):
+def _scenarios(current, segments=None):
+    """(calm, in the current, in the current with MoorDyn's lines) of moored_2000; ``segments``: each line's
+    element count (the scenario's 20 if None)."""
     sc0 = cranes.load_scenario("moored_2000")
+    if segments is not None:
+        sc0 = replace(sc0, lines=tuple(replace(ln, line=replace(ln.line, n_elements=segments)) for ln in sc0.lines))
     sc = replace(sc0, current=current)
     hydro = hydro_from_line_type(sc.lines[0].line.line_type, sc.water_density)
     return sc0, sc, with_dynamic_lines(sc, hydro=hydro)
@@ -161,18 +165,16 @@ def _provider(model):
 BOUNDARY_LAYER = waves.Current(0.1, math.radians(60.0), (0.0, 2.8, 3.0), (1.0, 1.0, 0.0))
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "issue 26 item 1: MoorDyn's 20-segment lumped-mass line keeps its touchdown on a node (the lift-off "
-    "saw-tooth); the FEM's touchdown now moves continuously, so the like-for-like agreement at equal N is"
-    " gone: MoorDyn's settled start 3.6e-3 from the FEM statics, tolerance 5e-4. Open: compare at a "
-    "converged segment count or against the FEM with a node touchdown (not built)"))
+@pytest.mark.slow
 def test_coupled_crane_stays_at_the_quasi_static_offset():
-    """Started at the equilibrium in the current (the FEM's, with MoorDyn's drag coefficients = the line
+    """(1 min.) Started at the equilibrium in the current (the FEM's, with MoorDyn's drag coefficients = the line
     type's, so the same equilibrium as the quasi-static scenario), MoorDyn's lines at rest in the current hold
     the barge there: over 10 s (the first peak of a step response is at half the 11.6 s surge period) it moves
-    by under 1 % of the current's offset [0.15 %]. MoorDyn without the current would move it by the lines'
-    share of the load over the stiffness, more than 10 % of the offset."""
-    sc0, sc, dyn_sc = _scenarios(BOUNDARY_LAYER)
+    by under 1 % of the current's offset. MoorDyn without the current would move it by the lines' share of the
+    load over the stiffness, more than 10 % of the offset. The lines in 80 segments: at the scenario's 20,
+    MoorDyn's settled start is 3.6e-3 from the FEM's statics (its touchdown sits on a node, the FEM's moves
+    inside an element, issue 26), at 80 within the 5e-4 asked. The single lines above are its short form."""
+    sc0, sc, dyn_sc = _scenarios(BOUNDARY_LAYER, 80)
     qs = cranes.build(sc)
     eq = qs.equilibrium()
     calm = cranes.build(sc0).equilibrium()

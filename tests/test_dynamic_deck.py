@@ -2,9 +2,11 @@
 
 The 2000-ton crane with its line DF01 (shortened to 9.45 m, so that the equilibrium moves) given as a
 MoorDyn deck with one feature at a time, its other three lines the Kim FEM's. Each deck is checked
-against something the coupling did not compute: the same crane with DF01 as a Kim FEM line (its own
-discrete tangent, the slope MoorDyn's lumped line has) where the feature has a FEM equivalent (a
-massless free/connect point inside the line, a linear EA table, a fixed rod's end as the anchor), else
+against something the coupling did not compute: MoorDyn's own plain line at the same 20 segments where the
+feature is the same line (a massless free/connect point inside it, a linear EA table: MoorDyn keeps its
+touchdown on a node, the Kim FEM's moves, so at 20 segments the two lines part by 0.55 % in the offset; they
+meet at 80, a slow test), the same crane with DF01 as a Kim FEM line (its own discrete tangent) for a fixed
+rod's end as the anchor, else
 the network solve mooring.System at the coupled equilibrium's fairlead (a clump on a free point or on a
 free body). And the coupled run: a surge decay with the massless free point = the same decay with DF01
 a dynamic line of cranes.loads.dynamic_lines (the same MoorDyn line, the FEM's tangent as predictor).
@@ -95,21 +97,33 @@ def fem_reference():
     return _fem()
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "issue 26 item 1: MoorDyn's 20-segment lumped-mass line keeps its touchdown on a node (the lift-off "
-    "saw-tooth); the FEM's touchdown now moves continuously, so the like-for-like agreement at equal N is"
-    " gone: equilibrium offsets 0.57 % apart (MoorDyn 0.034057 m, FEM 0.033864 m; the FEM at 80 elements "
-    "0.034149 m), tolerance 0.1 %. Open: compare at a converged segment count or against the FEM with a "
-    "node touchdown (not built)"))
-def test_free_and_connect_points_in_the_line(fem_reference):
-    """A massless free point at the line's middle node: the FEM line's statics (pose and tension within 0.1 %;
-    natural periods within 0.2 %: with a free point MoorDyn-C 2.7.2's initial-condition solve needs its
-    dynamic relaxation, which stops while the force's slope is still 0.5 % off and asymmetric (measured
-    K_xz 12.70 against K_zx 12.06 N/m; the FEM's 12.61), moving the periods by 0.05-0.10 %; the decks
-    without free points match the FEM's periods within 1e-3 below). MoorDyn v1's name Connect is the same
-    point (its kind, its static force)."""
+def _same_as_deck(m, deck, eq, ref, *, rtol=1e-3, ptol=1e-3):
+    """Two MoorDyn-coupled cranes (``ref``: the (model, deck, equilibrium) of the plain deck): the same
+    equilibrium pose (surge, sway, yaw), DF01's force and natural periods."""
+    m_ref, deck_ref, eq_ref = ref
+    off, off_ref = eq.motion[0][[0, 1, 5]], eq_ref.motion[0][[0, 1, 5]]
+    assert np.min(np.abs(off_ref)) > 0.01                              # the short line moves the barge
+    np.testing.assert_allclose(off, off_ref, rtol=rtol)
+    assert np.linalg.norm(deck.forces[0]) == pytest.approx(np.linalg.norm(deck_ref.forces[0]), rel=rtol)
+    np.testing.assert_allclose(m.natural_periods()[:3], m_ref.natural_periods()[:3], rtol=ptol)
+
+
+@pytest.fixture(scope="module")
+def moordyn_reference():
+    """The plain deck (DF01 in 20 segments, no free point, its constant EA), MoorDyn-coupled."""
+    return _coupled(_deck())
+
+
+def test_free_and_connect_points_in_the_line(moordyn_reference):
+    """A massless free point at the line's middle node = the same MoorDyn line without it (pose and force within
+    0.1 %; natural periods within 0.2 %: with a free point MoorDyn-C 2.7.2's initial-condition solve needs its
+    dynamic relaxation, which stops while the force's slope is still 0.5 % off and asymmetric, moving the
+    periods by 0.05-0.10 %). The reference is MoorDyn's own line at the same 20 segments: its lumped masses keep
+    the touchdown on a node, where the Kim FEM's now moves inside an element (issue 26), so the two part by
+    0.55 % in the equilibrium's surge at 20 segments and agree at 80 (test_moordyn_and_the_fem_converge_together).
+    MoorDyn v1's name Connect is the same point (its kind, its static force)."""
     m, deck, eq = _coupled(_split(_deck(), "Free"))
-    _same_statics(m, eq, *fem_reference, ptol=2e-3)
+    _same_as_deck(m, deck, eq, moordyn_reference, ptol=2e-3)
     assert deck.ic_solves >= 1 + 3 + 6                 # the nominal tangent, forces, the equilibrium's tangent
     x = deck._static[0]
     connect = DynamicDeck(_split(_deck(), "Connect"), "crane_2000")
@@ -143,14 +157,10 @@ def test_clump_on_a_free_point_and_on_a_free_body_against_the_network_solve(tmp_
     np.testing.assert_allclose(eq2.motion[0][[0, 1, 5]], eq.motion[0][[0, 1, 5]], rtol=5e-3)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "issue 26 item 1: MoorDyn's 20-segment lumped-mass line keeps its touchdown on a node (the lift-off "
-    "saw-tooth); the FEM's touchdown now moves continuously, so the like-for-like agreement at equal N is"
-    " gone: equilibrium offsets 1.0 % apart (0.042716 against 0.042276 m), tolerance 0.1 %. Open: compare"
-    " at a converged segment count or against the FEM with a node touchdown (not built)"))
 def test_nonlinear_ea_table(tmp_path):
-    """An EA table (linear, twice DF01's EA) = the FEM line with that EA. MoorDyn-C 2.7.2 needs BA in N s with a
-    table (it takes EA = 0 for a -zeta), and a finely spaced table over the operating strains."""
+    """An EA table (linear, twice DF01's EA) = MoorDyn's line with that constant EA (the same 20 segments: see
+    the free point's test for why not the FEM's). MoorDyn-C 2.7.2 needs BA in N s with a table (it takes EA = 0
+    for a -zeta), and a finely spaced table over the operating strains."""
     strains = np.linspace(0.0, 0.006, 31)
     table = tmp_path / "ea.txt"
     table.write_text("strain tension\n(-) (N)\n" + "\n".join(f"{float(e)!r} {float(2 * EA * e)!r}" for e in strains))
@@ -160,7 +170,18 @@ def test_nonlinear_ea_table(tmp_path):
     parts[3], parts[4] = "ea.txt", repr(float(0.8 * LENGTH / LINE.n_elements * np.sqrt(2 * EA * MASS)))
     m, deck, eq = _coupled(text.replace(row, " ".join(parts)), extra_files={"ea.txt": table})
     stiff = replace(LINE, line_type=replace(LINE.line_type, ea=2 * EA))
-    _same_statics(m, eq, *_fem(stiff))
+    _same_as_deck(m, deck, eq, _coupled(_deck(stiff)))
+
+
+@pytest.mark.slow
+def test_moordyn_and_the_fem_converge_together():
+    """(2 min: MoorDyn's initial conditions at 80 segments.) DF01 at 80 segments, MoorDyn-coupled, = the Kim FEM
+    line at 80 elements: equilibrium pose and force within 0.1 % [surge 2.8e-4], periods within 1e-3 [2e-5]. At
+    20 segments they part by 0.55 % in surge (MoorDyn 0.034051 m, the FEM 0.033864 m; MoorDyn at 40 segments
+    0.034241 m, the FEM 0.034091 m): MoorDyn's touchdown sits on a node, the FEM's moves (issue 26)."""
+    line = replace(LINE, n_elements=80)
+    m, deck, eq = _coupled(_deck(line))
+    _same_statics(m, eq, *_fem(line))
 
 
 def test_fixed_rod_end_as_the_anchor():

@@ -291,13 +291,11 @@ def test_scenario_file_dynamic_line_and_deck(tmp_path):
 
 
 # ------------------------------------------------------------------ the study
-@pytest.mark.xfail(strict=True, reason=(
-    "issue 26 item 1: MoorDyn's 20-segment lumped-mass line keeps its touchdown on a node (the lift-off "
-    "saw-tooth); the FEM's touchdown now moves continuously, so the like-for-like agreement at equal N is"
-    " gone: surge period difference 2.98 %, tolerance 2 %. Open: compare at a converged segment count or "
-    "against the FEM with a node touchdown (not built)"))
 def test_study_short_form_numbers():
+    """The coupled decay at the study's 80 segments per line (study.DECAY_SEGMENTS): at 20, MoorDyn's touchdown on
+    a node gives the dynamic surge period +2.98 % where the lines' inertia explains +1.49 %."""
     r = study.run(study.quick_config())
+    assert r.config.decay_segments == study.DECAY_SEGMENTS == 80
     assert study.status(r).passed, study.status(r).summary
     (d,) = r.decays
     assert abs(d.inertia_difference) < study.PERIOD_TOLERANCE

@@ -31,19 +31,21 @@ Kim FEM (:class:`mooring.CatenaryLine`) at the same fairlead positions as the qu
    (:data:`COUPLING_TOLERANCE`). The 1200-ton crane is moored on linear springs (massless: there is
    no line dynamics to model), so it has no dynamic form.
 
-What it found (full form): surge, sway and yaw periods +1.56 %, +1.36 % and +4.44 % longer with
-dynamic lines (yaw converged in the coupling step: 5.4218 s at dt = 0.01 s, 5.4245 s at 0.005 s);
-the lines' effective mass (1.63 kg horizontally per fairlead, 2.34 kg vertically) predicts +1.47 %,
-+1.28 % and +4.20 %: the dynamic periods are within 0.1-0.25 % of the quasi-static model with the
-lines' inertia (yaw weighs it most: fairleads at 1.125 m on a barge of 0.56 m yaw radius of gyration).
-Single lines forced alone at the mode's period (:func:`predicted_period_ratio`, an older estimate
-at one amplitude) predict +0.8 %, +0.7 %, +3.7 %.
+What it found (full form, the lines in 80 segments: :data:`DECAY_SEGMENTS`): surge, sway and yaw periods
++1.48 %, +1.29 % and +4.30 % longer with dynamic lines (10.770 / 10.930 s, 11.549 / 11.698 s, 5.089 / 5.308 s);
+the lines' effective mass predicts +1.52 %, +1.33 % and +4.34 %: the dynamic periods are within 0.03-0.04 %
+of the quasi-static model with the lines' inertia (yaw weighs it most: fairleads at 1.125 m on a barge of 0.56 m
+yaw radius of gyration). Single lines forced alone at the mode's period (:func:`predicted_period_ratio`, an
+older estimate at one amplitude) predict +0.55 %, +1.0 %, +3.7 %. At the scenario's 20 segments the periods
+were +1.56 %, +1.36 %, +4.44 % and within 0.1-0.25 % of the prediction while the FEM's touchdown, like
+MoorDyn's, sat on a node; with the FEM's moving touchdown (issue 26) MoorDyn's node touchdown alone adds its
+saw-tooth at 20 segments (surge +2.98 %), hence 80. The full form takes about 15 min on 2 loaded cores.
 """
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -58,6 +60,13 @@ TITLE = "Dynamic lines (MoorDyn v2) vs the Kim FEM: slow limit, dynamic amplific
 
 IC_TOLERANCE = 0.005
 SLOW_TOLERANCE = 0.01
+DECAY_SEGMENTS = 80
+"""Segments of each line (MoorDyn's and the Kim FEM's alike) in the coupled decays and their linearisation.
+MoorDyn's lumped-mass line keeps its touchdown on a node, so at 20 segments (the scenario's) a decay of a few
+cm meets the lift-off saw-tooth of its slope: surge 10.77 s quasi-static (the FEM's touchdown moves
+continuously, issue 26) against 11.09 s dynamic, +2.98 % where the lines' inertia explains +1.49 %. At 80
+both are converged: 10.768 s and 10.929 s, +1.49 %, within 0.02 % of the quasi-static model with the lines'
+inertia (25 s surge decays, dt 0.01 s)."""
 PERIOD_TOLERANCE = 0.02
 COUPLING_TOLERANCE = 0.01
 
@@ -116,10 +125,13 @@ class Config:
     decay_dt: float = 0.01
     convergence_time: float = 20.0
     predict_periods: bool = True
+    decay_segments: int = DECAY_SEGMENTS
 
     def __post_init__(self):
         for name in ("slow_factor", "decay_time", "decay_dt", "convergence_time"):
             check_positive(name, getattr(self, name))
+        if not isinstance(self.decay_segments, int) or self.decay_segments < 1:
+            raise StudyConfigError(f"decay_segments must be a positive integer, got {self.decay_segments!r}")
         if self.steps_per_period < 20 or self.n_periods < 2:
             raise StudyConfigError(f"steps_per_period >= 20 and n_periods >= 2 needed, got "
                                    f"{self.steps_per_period!r}, {self.n_periods!r}")
@@ -129,8 +141,8 @@ class Config:
 
 
 def quick_config() -> Config:
-    """Short form (about 8 s): one wave period per line, 40 steps per period over two periods, a 25 s
-    surge decay, a 2 s coupling-step check."""
+    """Short form (about 30 s, the coupled decay at 80 segments): one wave period per line, 40 steps per period
+    over two periods, a 25 s surge decay, a 2 s coupling-step check."""
     return Config(model_periods=(0.7,), chain_periods=(8.0,), steps_per_period=40, n_periods=2,
                   decay_dofs=("surge",), decay_time=25.0, convergence_time=2.0, predict_periods=False)
 
@@ -248,7 +260,15 @@ def line_dynamic_stiffness(line, anchor, x0, direction, period, amplitude, *, hy
     return float(-coef[1] / amplitude)
 
 
-def inertia_period_ratios(dofs=("surge", "sway", "yaw")) -> dict:
+def moored_2000(segments: int = DECAY_SEGMENTS):
+    """The scenario ``moored_2000`` with each of its lines in ``segments`` elements (MoorDyn's segments too)."""
+    import cranes
+
+    sc = cranes.load_scenario("moored_2000")
+    return replace(sc, lines=tuple(replace(ln, line=replace(ln.line, n_elements=segments)) for ln in sc.lines))
+
+
+def inertia_period_ratios(dofs=("surge", "sway", "yaw"), segments: int = DECAY_SEGMENTS) -> dict:
     """T(quasi-static + line inertia) / T(quasi-static) of the 2000-ton crane's ``dofs`` modes: the model's
     linearisation at its equilibrium (Exudyn's mass and stiffness, :meth:`cranes.Model.natural_periods`)
     with each line's effective mass (:func:`mooring.line_inertia.line_effective_mass`: the FEM's node
@@ -262,7 +282,7 @@ def inertia_period_ratios(dofs=("surge", "sway", "yaw")) -> dict:
 
     from mooring.line_inertia import line_effective_mass
 
-    sc = cranes.load_scenario("moored_2000")
+    sc = moored_2000(segments)
     m = cranes.build(sc)
     eq = m.equilibrium()
     asm = m._asm
@@ -297,7 +317,7 @@ def inertia_period_ratios(dofs=("surge", "sway", "yaw")) -> dict:
     return out
 
 
-def predicted_period_ratio(dof: str, period: float) -> float:
+def predicted_period_ratio(dof: str, period: float, segments: int = DECAY_SEGMENTS) -> float:
     """T_dynamic / T_quasi-static that the lines' own dynamics imply for the 2000-ton crane's ``dof`` mode
     at ``period``: each line forced alone along the direction its fairlead moves in that mode (at half the
     decay's offset), its first-harmonic stiffness at ``period`` less the same at 5 x ``period`` (nearly the
@@ -306,7 +326,7 @@ def predicted_period_ratio(dof: str, period: float) -> float:
     prescribed motion. Reported, not checked (a linear estimate at one amplitude)."""
     import cranes
 
-    sc = cranes.load_scenario("moored_2000")
+    sc = moored_2000(segments)
     m = cranes.build(sc)
     eq = m.equilibrium()
     j = {"surge": 0, "sway": 1, "yaw": 5}[dof]
@@ -331,12 +351,13 @@ def predicted_period_ratio(dof: str, period: float) -> float:
     return math.sqrt(k_total / (k_total + dk))
 
 
-def decay_runs(dof: str, t_end: float, dt: float):
-    """(quasi-static, dynamic) Results of the 2000-ton crane released from a small offset in ``dof``."""
+def decay_runs(dof: str, t_end: float, dt: float, segments: int = DECAY_SEGMENTS):
+    """(quasi-static, dynamic) Results of the 2000-ton crane released from a small offset in ``dof``, its
+    lines in ``segments`` elements."""
     import cranes
     from cranes.loads.dynamic_lines import with_dynamic_lines
 
-    sc = cranes.load_scenario("moored_2000")
+    sc = moored_2000(segments)
     offset = OFFSETS[dof]
     out = []
     for s in (sc, with_dynamic_lines(sc)):
@@ -381,15 +402,15 @@ class DecayComparison:
         return self.damping_dynamic - self.damping_quasi_static
 
 
-def compare_decay(dof: str, t_end: float, dt: float, predict: bool = False):
+def compare_decay(dof: str, t_end: float, dt: float, predict: bool = False, segments: int = DECAY_SEGMENTS):
     """(DecayComparison, (t, motion qs, motion dyn)) for one DOF; ``predict``: with
     :func:`predicted_period_ratio` at the dynamic period."""
-    (rq, sq), (rd, sd) = decay_runs(dof, t_end, dt)
+    (rq, sq), (rd, sd) = decay_runs(dof, t_end, dt, segments)
     j = {"surge": 0, "sway": 1, "yaw": 5}[dof]
     eq = [decay.analyse(r.time, r.motion[0, :, j], mean=0.0) for r in (rq, rd)]
-    pred = predicted_period_ratio(dof, eq[1].undamped_period) if predict else math.nan
+    pred = predicted_period_ratio(dof, eq[1].undamped_period, segments) if predict else math.nan
     cmp = DecayComparison(dof, eq[0].undamped_period, eq[1].undamped_period, eq[0].damping_ratio, eq[1].damping_ratio,
-                          sq, sd, pred, inertia_period_ratios((dof,))[dof])
+                          sq, sd, pred, inertia_period_ratios((dof,), segments)[dof])
     return cmp, (rq.time, rq.motion[0, :, j], rd.motion[0, :, j])
 
 
@@ -450,7 +471,8 @@ def run(config: Config = Config()) -> Result:
              _line_result(full_scale_chain(config.chain_periods), config))
     decays, traces = [], []
     for dof in config.decay_dofs:
-        cmp, trace = compare_decay(dof, config.decay_time, config.decay_dt, config.predict_periods)
+        cmp, trace = compare_decay(dof, config.decay_time, config.decay_dt, config.predict_periods,
+                                   config.decay_segments)
         decays.append(cmp)
         traces.append(tuple(floats(v) for v in trace))
     conv = coupling_convergence(config.convergence_time, config.decay_dt)
