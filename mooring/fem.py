@@ -25,6 +25,13 @@ Hard cases (issue 8), and what handles them:
 * EA counts as infinite where w L / EA is below round-off (INEXTENSIBLE_STRAIN); at most
   MAX_ELEMENTS elements; a MooringWarning when an element is longer than the depth or the chord.
 
+* friction on a line that rests on the seabed only between two raised ends (issue 26, item 5): the grounded
+  run is held by neither end, and Coulomb statics admits a continuum of equilibria (any tension difference
+  across the run up to mu w L_g). The kernel's law, friction mobilised toward node 0 (MoorPy's for a line
+  grounded from its anchor), picked the one where the run sticks and the anchor side goes slack, heaped at
+  zero tension without stiffness: 9 of 400 random such lines failed with friction 0.3-1 (none without). Such
+  a line gets the frictionless equilibrium, an admissible one (no friction force needed at any node), so
+  friction neither moves its shape nor stiffens it; a line grounded from either end keeps the friction law.
 * the touchdown moves continuously inside its element (issue 26: mooring/kernel/touchdown.py), where it
   sat on a node and the forces' slope was a saw-tooth of about +-2 / N (-10 % .. +11 % at 20 elements on
   the paper's 2000-ton line; now within 0.15 % of the continuum's); the reported stiffness of a line
@@ -258,15 +265,17 @@ class CatenaryLine:
         rel_hi = hi - lo
         origin = _ORIGIN
         ex, xf = _direction(rel_hi)
-        if xf == 0.0:
-            mu = 0.0       # a vertical line has no direction to slide along
-        args = (origin, rel_hi, s0, w, self._ea_inv, zc - lo[2], kc, onset, mu, ex, max(xf, 1e-300), ks, w * L, L,
-                tol, MAX_ITERATIONS)
         if self.seabed is None:
             lower_grounded = upper_grounded = False
         else:
             rest = self._seabed_limits[1]
             lower_grounded, upper_grounded = bool(lo[2] <= rest), bool(hi[2] <= rest)
+        if xf == 0.0 or not (lower_grounded or upper_grounded):
+            # a vertical line has no direction to slide along; a line resting on the seabed only between two
+            # raised ends has a grounded run that neither end holds (the module docstring)
+            mu = 0.0
+        args = (origin, rel_hi, s0, w, self._ea_inv, zc - lo[2], kc, onset, mu, ex, max(xf, 1e-300), ks, w * L, L,
+                tol, MAX_ITERATIONS)
         load = self._load
         if load.shape[0] > 0:
             load = load.copy()

@@ -25,7 +25,8 @@ from numba import njit
 from . import newton as _kernel   # numba's cache keys this file's compiled functions on this file alone: a
 #                                   change to mooring/kernel/newton.py (which _solve_line inlines) must come with
 #                                   one here, or a machine that ran the old code keeps its stale machine code
-#                                   (kernel: issue 26's polish step, the grounded drag held by friction, the moving touchdown)
+#                                   (kernel: issue 26's polish step, the grounded drag held by friction, the moving touchdown,
+#                                   no friction between two raised ends)
 from .newton import MAX_ITERATIONS
 from ..catenary import grounded_span_jacobian
 from ..types import STRAIN_WARNING, LineSolution
@@ -128,9 +129,9 @@ def _solve_line(a, b, st, s0, kc, prm, state_out, nodes_out, tens_out, res):
         ex[1] = rel_hi[1] / xf
     else:
         ex[0] = 1.0
-    mu_j = mu if xf != 0.0 else 0.0
     lower_grounded = has_seabed and lo[2] <= rest
     upper_grounded = has_seabed and hi[2] <= rest
+    mu_j = mu if xf != 0.0 and (lower_grounded or upper_grounded) else 0.0   # as mooring.fem: no friction between raised ends
     result = _kernel.solve(u, small[6:], rel_hi, s0, w, ea_inv, zc - lo[2], kc, onset, mu_j, ex, max(xf, 1e-300),
                            ks, w * L, L, tol, MAX_ITERATIONS, np.inf, flip, lower_grounded, upper_grounded, lo, hi, st,
                            state_out)
