@@ -286,8 +286,8 @@ def _model_line(n, current):
 @pytest.mark.parametrize("speed, heading, tol", [(0.05, 0.0, 0.003), (0.1, 1.57, 0.01), (0.2, 0.0, 0.1)])
 def test_touchdown_tangent_in_a_current(speed, heading, tol):
     # below CLOSED_FORM_LOAD_RATIO (0.1 m/s here) the closed-form touchdown tangent at the loaded force is
-    # reported, within 0.7 % of a 640-element line's (whose saw-tooth is 0.3 %); above it the FEM's own,
-    # whose saw-tooth at 20 elements is 6-7 %
+    # reported, within 0.7 % of a 640-element line's; above it the FEM's own (0.05-0.18 % off the 640-element
+    # line's over +-8 cm at 0.2 m/s with the moving touchdown; a saw-tooth of 6-7 % while it sat on a node)
     cur = Current.from_heading(speed, heading)
     a, b = np.array(MODEL_ANCHOR), np.array(MODEL_FAIRLEAD)
     fine = _model_line(640, cur)
