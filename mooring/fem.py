@@ -25,13 +25,9 @@ Hard cases (issue 8), and what handles them:
 * EA counts as infinite where w L / EA is below round-off (INEXTENSIBLE_STRAIN); at most
   MAX_ELEMENTS elements; a MooringWarning when an element is longer than the depth or the chord.
 
-* friction on a line that rests on the seabed only between two raised ends (issue 26, item 5): the grounded
-  run is held by neither end, and Coulomb statics admits a continuum of equilibria (any tension difference
-  across the run up to mu w L_g). The kernel's law, friction mobilised toward node 0 (MoorPy's for a line
-  grounded from its anchor), picked the one where the run sticks and the anchor side goes slack, heaped at
-  zero tension without stiffness: 9 of 400 random such lines failed with friction 0.3-1 (none without). Such
-  a line gets the frictionless equilibrium, an admissible one (no friction force needed at any node), so
-  friction neither moves its shape nor stiffens it; a line grounded from either end keeps the friction law.
+* a line resting on the seabed only between two raised ends (issue 26, item 5) gets the frictionless
+  equilibrium, an admissible one of a grounded run that neither end holds (docs/architecture.md, section 4:
+  the friction law toward node 0 picked a slack heap without stiffness, and 9 of 400 such lines failed).
 * the touchdown moves continuously inside its element (issue 26: mooring/kernel/touchdown.py), where it
   sat on a node and the forces' slope was a saw-tooth of about +-2 / N (-10 % .. +11 % at 20 elements on
   the paper's 2000-ton line; now within 0.15 % of the continuum's); the reported stiffness of a line
