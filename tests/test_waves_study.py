@@ -20,6 +20,10 @@ def test_tiny_study_numbers_and_report(tmp_path):
     (p,) = r.points
     # the BEM barge's roll at its 1.25 s peak in beam seas: time domain vs the RAO of the same fit
     assert p.checked[3] and p.time_domain[3] == pytest.approx(p.rao_fit[3], rel=0.02)
+    # ... and against the independent reference (finer mesh solved at 1.25 s, no interpolation): within 3 %
+    errors = study.reference_errors(p, "time_domain")
+    assert p.reference_checked[3] and set(errors) == {1, 2, 3, 5}       # sway, heave, roll, yaw at 1 period
+    assert errors[3] <= 0.03 and p.rao_reference[3] != p.rao_table[3]
     assert r.hs_elevation == pytest.approx(r.hs_target, rel=0.02)
     assert r.hs_target == pytest.approx(1.25 / 40, rel=0.01)       # 400 components keep 99 % of m0
     assert r.elevation_spectrum_error < 0.05
@@ -32,8 +36,8 @@ def test_tiny_study_numbers_and_report(tmp_path):
     st = study.status(r)
     assert "checks passed" in st.summary
     files = study.report(r, tmp_path)
-    assert {f.name for f in files} == {"waves_rao.png", "waves_spectra.png", "waves.json"}
-    assert study.tables(r)[0].rows
+    assert {f.name for f in files} == {"waves_rao.png", "waves_rao_reference.png", "waves_spectra.png", "waves.json"}
+    assert study.tables(r)[0].rows and len(study.tables(r)[1].rows) == 4
 
 
 def test_sea_state_is_the_stated_full_scale_sea_at_1_40():
@@ -57,5 +61,5 @@ def test_band_energies_of_a_record_from_the_spectrum():
 def test_full_study_passes_its_first_order_checks():
     r = study.run(study.Config())
     for name, value, limit, ok in study.checks(r):
-        if name.startswith("RAO fit") or name.startswith("elevation"):
+        if name.startswith("RAO fit") or name.startswith("RAO reference") or name.startswith("elevation"):
             assert ok, (name, value, limit)

@@ -10,6 +10,24 @@
    database's tables (``"table"``: includes the fit's own error, reported and checked at 2 % too).
    Motions below 5 % of the largest of their kind (translations, rotations) at that heading are not
    checked (the waves hardly excite them).
+
+   **Against an independent solution** (issue 25 item 3). The band runs from the cut-off the irregular seas
+   meet in the model (12.8 rad/s, 0.491 s: the databases' last frequency, above which the wave load gives
+   no excitation) to 2 s (:data:`validation.rao_reference.PERIODS`, 16 periods). The reference is the
+   frequency-domain RAO with the model's own mass, hydrostatic restoring, mooring tangent and viscous
+   damping (:func:`cranes.hydro.rao.rao_matrices`, what the time domain integrates) and A, B, X from a
+   Capytaine solution on a finer mesh the project does not ship as its database (4576 hull panels and a
+   lid, :mod:`validation.rao_reference`), solved at these periods and headings themselves: no
+   interpolation (:func:`cranes.hydro.rao_exact.solved_rao`). Both the time domain's steady amplitudes
+   and the frequency-domain RAO of the shipped database (``"table"``) are checked against it, within 3 %.
+   Rule, fixed before the numbers were seen: per heading, P is the reference's largest amplitude of the
+   motion's kind (translations of the centre of mass in m/m, rotations in rad/m) over the band; a motion
+   is checked at that heading if its reference amplitude exceeds 5 % of P at some period of the band (head
+   seas: surge, heave, pitch; beam seas: sway, heave, roll and the yaw the crane's mass couples in), and
+   then at every period, with the error |x - x_ref| / max(|x_ref|, 0.05 P): relative to the point itself
+   where the response is at least 5 % of the heading's peak of its kind, and 3 % of that floor (0.15 % of
+   the peak, absolute) where the waves hardly move the barge (the short periods' tails). Motions under 5 %
+   of P everywhere (head-sea sway, roll, yaw: zero by symmetry) are listed in the JSON, not checked.
 2. **Irregular sea.** JONSWAP Hs = 1.25 m, Tp = 7 s, gamma = 3.3 at full scale (sea state 4, "moderate",
    the lower end: floating heavy-lift operations are commonly limited to Hs 1-1.5 m), at the paper's
    model scale 1:40 by Froude scaling (:mod:`cranes.scenario.scaling`): Hs = 31.25 mm, Tp = 1.107 s, head seas
@@ -32,6 +50,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from . import rao_reference
 from .common import Status, Table, count, prepare_out_dir, write_json
 
 NAME = "waves"
@@ -55,11 +74,19 @@ estimate scatters by 20-30 % and is shown but not checked."""
 class Config:
     crane: str = "crane_1200"
     headings_deg: tuple = (0.0, 90.0)
-    periods: tuple = (0.9, 1.0, 1.08, 1.19, 1.25, 1.35, 1.5, 2.0)
+    periods: tuple = rao_reference.PERIODS
     height: float = 0.01
     dt: float = 0.01
     settle_periods: float = 40.0
     tolerance: float = 0.02
+    reference: str | None = None
+    """The independent reference database (default ``validation/data/bem/<crane>_rao_reference.nc``)."""
+    shipped_mesh: str | None = None
+    """The shipped mesh solved at the periods (default ``validation/data/bem/<crane>_rao_shipped_mesh.nc``)."""
+    reference_tolerance: float = 0.03
+    reference_floor: float = 0.05
+    """Fraction of the heading's largest reference amplitude of a kind: the floor of the error's denominator and
+    the threshold of a checked motion (module docstring)."""
     seed: int = 1
     components: int = 400
     elevation_record: float = 1200.0
@@ -92,6 +119,14 @@ class RaoPoint:
     rao_fit: tuple
     rao_table: tuple
     checked: tuple
+    rao_reference: tuple = ()
+    """The independent reference's amplitudes (6,) (module docstring)."""
+    reference_checked: tuple = ()
+    reference_scale: tuple = ()
+    """The error's denominator per motion (6,): max(|x_ref|, floor P)."""
+    rao_shipped_mesh: tuple = ()
+    """The frequency domain on the shipped database's mesh solved at this period (6,): against ``rao_table`` the
+    interpolation's share of its error, against ``rao_reference`` the mesh's (:mod:`validation.rao_reference`)."""
 
 
 @dataclass(frozen=True)
@@ -121,12 +156,27 @@ def steady_amplitude(t, y, omega) -> float:
     return float(math.hypot(c[0], c[1]))
 
 
+def reference_rule(amplitudes, floor: float) -> tuple:
+    """(checked (n, 6) bool, scale (n, 6)) for one heading's reference amplitudes (n periods, 6 motions): the
+    module docstring's rule (P per kind over the band; checked where a motion exceeds ``floor`` P at some
+    period; denominators max(|x_ref|, ``floor`` P))."""
+    a = np.abs(np.asarray(amplitudes, dtype=float))
+    peak = np.empty(6)
+    peak[:3], peak[3:] = a[:, :3].max(), a[:, 3:].max()
+    excited = (a > floor * peak).any(axis=0)
+    return np.broadcast_to(excited, a.shape).copy(), np.maximum(a, floor * peak)
+
+
 def _rao_points(config):
     import cranes
     from cranes.hydro import rao
+    from cranes.hydro import rao_exact
     from cranes.hydro import waves
 
     base = _bem_scenario(config.crane)
+    ref_db = rao_reference.load_reference(config.crane, config.reference)
+    mesh_db = rao_reference.load_reference(config.crane, config.shipped_mesh
+                                           or rao_reference.shipped_mesh_path(config.crane))
     out = []
     for hd in config.headings_deg:
         rows = []
@@ -142,13 +192,20 @@ def _rao_points(config):
             td = [steady_amplitude(r.time[sel], r.motion[0][sel, j], w) / (config.height / 2) for j in range(6)]
             fit = rao.model_rao(m, config.crane, math.radians(hd), [w], radiation="fit").amplitude()[0]
             tab = rao.model_rao(m, config.crane, math.radians(hd), [w], radiation="table").amplitude()[0]
-            rows.append((hd, T, td, fit, tab))
+            ref = rao_exact.solved_rao(m, config.crane, math.radians(hd), ref_db, periods=[T]).amplitude()[0]
+            mesh = rao_exact.solved_rao(m, config.crane, math.radians(hd), mesh_db, periods=[T]).amplitude()[0]
+            rows.append((hd, T, td, fit, tab, ref, mesh))
         # which motions are excited at this heading: 5 % of the largest of their kind over the sweep
         peak_t = max(max(r[3][:3]) for r in rows)
         peak_r = max(max(r[3][3:]) for r in rows)
-        for hd_, T, td, fit, tab in rows:
+        ref_checked, ref_scale = reference_rule([r[5] for r in rows], config.reference_floor)
+        for i, (hd_, T, td, fit, tab, ref, mesh) in enumerate(rows):
             checked = tuple(bool(fit[j] > 0.05 * (peak_t if j < 3 else peak_r)) for j in range(6))
-            out.append(RaoPoint(hd_, T, tuple(td), tuple(float(x) for x in fit), tuple(float(x) for x in tab), checked))
+            out.append(RaoPoint(hd_, T, tuple(td), tuple(float(x) for x in fit), tuple(float(x) for x in tab), checked,
+                                rao_reference=tuple(float(x) for x in ref),
+                                reference_checked=tuple(bool(c) for c in ref_checked[i]),
+                                reference_scale=tuple(float(x) for x in ref_scale[i]),
+                                rao_shipped_mesh=tuple(float(x) for x in mesh)))
     return tuple(out)
 
 
@@ -264,6 +321,13 @@ def _errors(p: RaoPoint, which: str):
     return [abs(a - b) / b for a, b, c in zip(p.time_domain, ref, p.checked) if c]
 
 
+def reference_errors(p: RaoPoint, which: str) -> dict:
+    """{motion index: error} against the independent reference at the motions the rule checks (module docstring);
+    ``which``: "time_domain" or "rao_table" (the frequency domain on the shipped database)."""
+    x = getattr(p, which)
+    return {j: abs(x[j] - p.rao_reference[j]) / p.reference_scale[j] for j in range(6) if p.reference_checked[j]}
+
+
 def checks(result: Result) -> list:
     tol = result.config.tolerance
     out = []
@@ -272,6 +336,12 @@ def checks(result: Result) -> list:
             e = _errors(p, which)
             out.append((f"RAO {which} {p.heading_deg:g} deg {p.period:g} s", max(e) if e else 0.0, tol,
                         (max(e) if e else 0.0) <= tol))
+    rtol = result.config.reference_tolerance
+    for p in result.points:
+        for which, label in (("time_domain", "time domain"), ("rao_table", "FD shipped")):
+            for j, e in reference_errors(p, which).items():
+                out.append((f"RAO reference: {label} {DOF_NAMES[j]} {p.heading_deg:g} deg {p.period:.4g} s", e, rtol,
+                            e <= rtol))
     out.append(("elevation Hs", abs(result.hs_elevation / result.hs_target - 1), 0.02,
                 abs(result.hs_elevation / result.hs_target - 1) <= 0.02))
     out.append(("elevation spectrum: energy per 0.2 wp band (bands > 5 % of m0)", result.elevation_spectrum_error,
@@ -298,12 +368,30 @@ def tables(result: Result) -> list:
             if p.checked[j]:
                 rows.append((p.heading_deg, p.period, DOF_NAMES[j], p.time_domain[j], p.rao_fit[j], p.rao_table[j],
                              p.time_domain[j] / p.rao_fit[j] - 1, p.time_domain[j] / p.rao_table[j] - 1))
+    ref_rows = []
+    for p in result.points:
+        td, tab = reference_errors(p, "time_domain"), reference_errors(p, "rao_table")
+        for j in td:
+            ref_rows.append((p.heading_deg, round(p.period, 4), DOF_NAMES[j], p.time_domain[j], p.rao_table[j],
+                             p.rao_shipped_mesh[j], p.rao_reference[j], p.time_domain[j] / p.rao_reference[j] - 1,
+                             p.rao_table[j] / p.rao_reference[j] - 1, td[j], tab[j]))
+    out_ref = Table(f"Regular waves against the independent frequency-domain solution ({result.config.crane}, "
+                    "finer mesh solved at each period)",
+                    ("heading (deg)", "period (s)", "motion", "time domain", "FD shipped", "FD shipped mesh at T",
+                     "FD reference",
+                     "TD / ref - 1", "FD shipped / ref - 1", "error TD", "error FD shipped"), tuple(ref_rows),
+                    "Per metre of wave amplitude (m/m, rad/m). FD reference: the model's M, C, K_m, viscous damping "
+                    "with A, B, X of validation/data/bem/crane_1200_rao_reference.nc (4576 panels and a lid) at the "
+                    "period itself; FD shipped: the same equation with the shipped database's tables, interpolated; "
+                    "FD shipped mesh at T: the shipped database's mesh solved at the period (no interpolation). "
+                    "error = |x - ref| / max(|ref|, 5 % of the heading's largest reference amplitude of the kind); "
+                    f"limit {100 * result.config.reference_tolerance:g} % (issue 25).")
     out = [Table(f"Regular waves: steady amplitudes of the moored {result.config.crane} (BEM) vs the RAO",
                  ("heading (deg)", "period (s)", "motion", "time domain", "RAO (fit)", "RAO (table)", "error (fit)",
                   "error (table)"), tuple(rows),
                  "Per metre of wave amplitude (m/m, rad/m; translations of the barge body's centre of mass). "
                  "RAO (fit): A_inf + the state-space radiation the time domain integrates; RAO (table): the "
-                 f"database's A, B. Limit {100 * result.config.tolerance:g} % (issue 10).")]
+                 f"database's A, B. Limit {100 * result.config.tolerance:g} % (issue 10)."), out_ref]
     rows = [("elevation Hs (m)", result.hs_target, result.hs_elevation, result.hs_elevation / result.hs_target - 1)]
     rows += [(f"{k} spectral energy (0.7-1.6 wp) / |RAO|^2 S", 1.0, v, v - 1) for k, v in
              result.motion_energy_ratio.items()]
@@ -341,6 +429,8 @@ def report(result: Result, out_dir) -> list:
     fig.tight_layout()
     paths.append(out / "waves_rao.png")
     fig.savefig(paths[-1], dpi=110)
+    if all(p.rao_reference for p in result.points):
+        paths.append(_reference_figure(result, out / "waves_rao_reference.png"))
     fig = Figure(figsize=(10, 3.5))
     axes = fig.subplots(1, 4)
     for ax, key in zip(axes, ("elevation", "surge", "heave", "pitch")):
@@ -357,3 +447,35 @@ def report(result: Result, out_dir) -> list:
     fig.savefig(paths[-1], dpi=110)
     paths.append(write_json(result, out / f"{NAME}.json"))
     return paths
+
+
+def _reference_figure(result: Result, path):
+    """Per heading (rows): the checked motions' amplitudes (time domain, FD shipped, FD reference) against the
+    period, and their errors against the reference with the limit."""
+    from matplotlib.figure import Figure
+
+    heads = result.config.headings_deg
+    fig = Figure(figsize=(12, 3.2 * len(heads)))
+    axes = fig.subplots(len(heads), 2, squeeze=False)
+    lim = result.config.reference_tolerance
+    for row, hd in zip(axes, heads):
+        pts = sorted((p for p in result.points if p.heading_deg == hd), key=lambda p: p.period)
+        T = [p.period for p in pts]
+        for j in (j for j in range(6) if pts and pts[0].reference_checked[j]):
+            line, = row[0].plot(T, [p.rao_reference[j] for p in pts], "x-", label=f"{DOF_NAMES[j]} FD reference")
+            row[0].plot(T, [p.rao_table[j] for p in pts], "--", color=line.get_color(), label="FD shipped")
+            row[0].plot(T, [p.time_domain[j] for p in pts], "o", mfc="none", color=line.get_color(), label="TD")
+            row[1].plot(T, [100 * reference_errors(p, "time_domain")[j] for p in pts], "o-", color=line.get_color(),
+                        label=f"{DOF_NAMES[j]} TD")
+            row[1].plot(T, [100 * reference_errors(p, "rao_table")[j] for p in pts], "x--", color=line.get_color(),
+                        label=f"{DOF_NAMES[j]} FD shipped")
+        row[0].set_yscale("log")
+        row[0].set_title(f"{hd:g} deg: amplitude per metre of wave (m/m, rad/m)")
+        row[1].axhline(100 * lim, color="k", lw=0.8)
+        row[1].set_title(f"{hd:g} deg: error against the reference (%), limit {100 * lim:g} %")
+        for ax in row:
+            ax.set_xlabel("period (s)")
+            ax.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    return path

@@ -29,8 +29,8 @@ from .frequency_domain import undamped_modes
 from .excitation_table import bilinear, interpolate, leading_edge, reference_points, table_wavenumbers
 
 __all__ = ["SHIPPED_BEM", "barge_database", "database_length", "barge_coefficients", "excitation_at",
-           "excitation_amplitudes", "Rao", "skew", "rigid_mass_matrix", "point_mass_matrix", "vessel_mass_matrix", "response",
-           "at_point", "model_rao", "heading_rotation", "NaturalPeriods", "natural_periods"]
+           "excitation_amplitudes", "excitation_to_global", "Rao", "skew", "rigid_mass_matrix", "point_mass_matrix", "vessel_mass_matrix", "response",
+           "at_point", "model_rao", "RaoMatrices", "rao_matrices", "unit_components", "solve_rao", "heading_rotation", "NaturalPeriods", "natural_periods"]
 
 # ------------------------------------------------------------------ the excitation X of a barge's database
 # (used by cranes.loads.wave and here)
@@ -173,9 +173,16 @@ def excitation_amplitudes(coefs, comp: wv.WaveComponents, *, position, heading, 
         x = excitation_at(coefs, comp.omega, comp.heading, body=body)
         return x * np.exp(1j * comp.phase)[:, None] * comp.amplitude[:, None]
     x = excitation_at(coefs, comp.omega, comp.heading - heading, body=body)
+    return excitation_to_global(x, comp, position=position, heading=heading)
+
+
+def excitation_to_global(x, comp: wv.WaveComponents, *, position, heading) -> np.ndarray:
+    """C (n, 6) complex: a single-body database's X (n, 6) per metre of amplitude (hull frame, phase relative to
+    the incident wave at the hull's origin) of a barge at ``heading`` psi with O at ``position`` (x, y), turned
+    into global axes, its phase referred to the global origin, times each component's amplitude and phase."""
     c, s = math.cos(heading), math.sin(heading)
     R = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-    x = np.concatenate([x[:, :3] @ R.T, x[:, 3:] @ R.T], axis=1)
+    x = np.concatenate([np.asarray(x)[:, :3] @ R.T, np.asarray(x)[:, 3:] @ R.T], axis=1)
     ph = comp.k * (position[0] * np.cos(comp.heading) + position[1] * np.sin(comp.heading)) + comp.phase
     return x * (comp.amplitude * np.exp(1j * ph))[:, None]
 
@@ -297,6 +304,73 @@ def _loads_of(model, name):
     return next((p for p in model._loads if type(p).__name__ == name), None)
 
 
+@dataclass(frozen=True)
+class RaoMatrices:
+    """The frequency-independent terms of the RAO equation (module docstring) of one barge of a built model, hull
+    axes, about O: ``mass`` (6, 6) (for ``"simple"`` hydrodynamics with its constant added mass in it),
+    ``restoring`` C and ``mooring`` K_m (6, 6), ``damping`` (6, 6) the linear damping the time domain adds to the
+    radiation (a "bem" barge's viscous load; a "simple" barge's damping ratios), ``kind`` ("simple" or "bem"),
+    ``barge_heading`` psi (rad), ``origin`` O in global axes (3,), ``com`` the barge body's centre of mass from O (3,)."""
+
+    mass: np.ndarray
+    restoring: np.ndarray
+    mooring: np.ndarray
+    damping: np.ndarray
+    kind: str
+    barge_heading: float
+    origin: np.ndarray
+    com: np.ndarray
+    barge_index: int
+
+
+def rao_matrices(model, barge: str) -> RaoMatrices:
+    """The :class:`RaoMatrices` of ``barge`` of a built (equilibrium found) ``model``: the same matrices the time
+    domain integrates (the vessel's rigid mass, the hydrostatic matrix with its couplings, the mooring's tangent
+    turned into hull axes, the linear viscous or model damping)."""
+    sc = model.scenario
+    b = sc.barge(barge)
+    asm = model._asm
+    bi = asm.barge_index(barge)
+    info = asm.barges[bi]
+    hs = model.hydrostatics(barge)
+    kind = getattr(getattr(b, "hydrodynamics", None), "model", "simple")
+    T = heading_rotation(b.heading)
+    K_m = T.T @ model.mooring_stiffness(barge) @ T
+    C = getattr(hs, "restoring_matrix", None)
+    C = np.diag([0.0, 0.0, *hs.restoring, 0.0]) if C is None else np.asarray(C, dtype=float)
+    if kind == "simple":
+        M = vessel_mass_matrix(b, sc.water_density, added_mass=info.added_mass)
+        D = np.diag(hs.damping)
+    else:
+        M = vessel_mass_matrix(b, sc.water_density)
+        visc = _loads_of(model, "ViscousLoad")
+        D = np.diag(visc.coefficients(bi)[0]) if visc is not None else np.zeros((6, 6))
+    o_global = info.origin + info.Rh @ np.array([0.0, 0.0, b.hull.draft])
+    return RaoMatrices(mass=M, restoring=C, mooring=K_m, damping=np.asarray(D, dtype=float), kind=kind,
+                       barge_heading=float(b.heading), origin=np.asarray(o_global, dtype=float),
+                       com=np.asarray(info.com - np.array([0.0, 0.0, b.hull.draft]), dtype=float), barge_index=bi)
+
+
+def unit_components(scenario, heading: float, omega, depth) -> wv.WaveComponents:
+    """Unit-amplitude, zero-phase wave components at ``omega`` (n,) travelling towards ``heading`` (rad, global):
+    what the RAO is per metre of. ``depth``: of the dispersion (the scenario's waves' if given)."""
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    d = scenario.waves.depth if scenario.waves is not None else depth
+    return wv.WaveComponents(omega=w, amplitude=np.ones(w.size), phase=np.zeros(w.size),
+                             heading=np.full(w.size, float(heading)), k=wv.wavenumber(w, d, scenario.gravity),
+                             depth=d, gravity=scenario.gravity)
+
+
+def solve_rao(mats: RaoMatrices, omega, heading, added_mass, damping, excitation) -> Rao:
+    """The :class:`Rao` of the matrices ``mats`` with the radiation ``added_mass``, ``damping`` ((n, 6, 6) or (6, 6))
+    and the excitation about O in hull axes ``excitation`` (n, 6) per metre of amplitude at ``omega`` (n,)."""
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    xi = response(w, mats.mass, added_mass, np.asarray(damping, dtype=float) + mats.damping,
+                  mats.restoring + mats.mooring, excitation)
+    return Rao(omega=w, heading=float(heading), xi=xi, com=at_point(xi, mats.com), mass=mats.mass,
+               restoring=mats.restoring, mooring=mats.mooring)
+
+
 def model_rao(model, barge: str, heading: float, omega, *, database=None, radiation: str = "table") -> Rao:
     """The RAO of ``barge`` of a built (equilibrium found) ``model`` in waves travelling towards ``heading``,
     for the barge's own hydrodynamics (``barge.hydrodynamics.model``):
@@ -307,29 +381,21 @@ def model_rao(model, barge: str, heading: float, omega, *, database=None, radiat
       :func:`cranes.hydro.radiation.fitted`), plus the model's linear viscous damping.
 
     ``database``: where X comes from (path or Dataset; default as :mod:`cranes.loads.wave` chooses it).
-    The restoring is the model's hydrostatic matrix (couplings included) and the mooring's tangent.
+    The restoring is the model's hydrostatic matrix (couplings included) and the mooring's tangent
+    (:func:`rao_matrices`). :func:`cranes.hydro.rao_exact.solved_rao` is the same equation with A, B, X taken at
+    a database's own frequencies.
     """
     if radiation not in ("table", "fit"):
         raise CraneInputError(f"radiation must be 'table' or 'fit', got {radiation!r}")
     sc = model.scenario
     b = sc.barge(barge)
-    asm = model._asm
-    bi = asm.barge_index(barge)
-    info = asm.barges[bi]
-    hs = model.hydrostatics(barge)
-    kind = getattr(getattr(b, "hydrodynamics", None), "model", "simple")
+    mats = rao_matrices(model, barge)
     coefs = barge_coefficients(b, sc, database)
     w = np.atleast_1d(np.asarray(omega, dtype=float))
-    T = heading_rotation(b.heading)
-    K_m = T.T @ model.mooring_stiffness(barge) @ T
-    C = getattr(hs, "restoring_matrix", None)
-    C = np.diag([0.0, 0.0, *hs.restoring, 0.0]) if C is None else np.asarray(C, dtype=float)
-    if kind == "simple":
-        M = vessel_mass_matrix(b, sc.water_density, added_mass=info.added_mass)
-        A, B = np.zeros((6, 6)), np.diag(hs.damping)
+    if mats.kind == "simple":
+        A, B = np.zeros((6, 6)), np.zeros((6, 6))
     else:
-        M = vessel_mass_matrix(b, sc.water_density)
-        db = _loads_of(model, "RadiationLoad").database(bi)
+        db = _loads_of(model, "RadiationLoad").database(mats.barge_index)
         if radiation == "fit":
             from .radiation import fitted
 
@@ -341,18 +407,10 @@ def model_rao(model, barge: str, heading: float, omega, *, database=None, radiat
                                        axis=-1).reshape(w.size, 6, 6)
             A, B = sel(c.added_mass), sel(c.damping)
             A, B = 0.5 * (A + np.swapaxes(A, 1, 2)), 0.5 * (B + np.swapaxes(B, 1, 2))
-        visc = _loads_of(model, "ViscousLoad")
-        if visc is not None:
-            B = B + np.diag(visc.coefficients(bi)[0])
-    depth = sc.waves.depth if sc.waves is not None else coefs.water_depth
-    comp = wv.WaveComponents(omega=w, amplitude=np.ones(w.size), phase=np.zeros(w.size),
-                             heading=np.full(w.size, float(heading)), k=wv.wavenumber(w, depth, sc.gravity),
-                             depth=depth, gravity=sc.gravity)
-    o_global = info.origin + info.Rh @ np.array([0.0, 0.0, b.hull.draft])
-    X = excitation_amplitudes(coefs, comp, position=o_global[:2], heading=b.heading) @ T   # global -> hull axes
-    xi = response(w, M, A, B, C + K_m, X)
-    com_rel = info.com - np.array([0.0, 0.0, b.hull.draft])
-    return Rao(omega=w, heading=float(heading), xi=xi, com=at_point(xi, com_rel), mass=M, restoring=C, mooring=K_m)
+    comp = unit_components(sc, heading, w, coefs.water_depth)
+    T = heading_rotation(mats.barge_heading)
+    X = excitation_amplitudes(coefs, comp, position=mats.origin[:2], heading=mats.barge_heading) @ T   # -> hull axes
+    return solve_rao(mats, w, heading, A, B, X)
 
 
 @dataclass(frozen=True)
