@@ -85,7 +85,7 @@ def test_issue25_reproducer_keeps_the_magnitude(shipped, midpoints):
     bound = _loo(shipped).interval_bound([midpoints.omega[j]])[0, 2]
     scale = np.abs(midpoints.excitation[j, :, 2]).max()
     assert abs(x - solved) / scale <= bound
-    assert abs(abs(x) - abs(solved)) / abs(solved) < 0.03         # measured 2.1 % (1946.3 vs 1906.5)
+    assert abs(abs(x) - abs(solved)) / abs(solved) < 0.03         # measured 1.8 % (1940.6 vs 1906.5)
     assert 1900.0 < abs(x) < 1960.0
 
 
@@ -138,3 +138,29 @@ def test_added_mass_and_damping_leave_one_out(shipped):
     ea = et.matrix_leave_one_out(shipped.omega, shipped.added_mass)[keep]
     eb = et.matrix_leave_one_out(shipped.omega, shipped.damping)[keep]
     assert ea.max() < 0.05 and eb.max() < 0.05
+
+
+def test_the_spline_in_frequency_is_tighter_where_the_grid_is_fine(shipped, midpoints):
+    """Issue 25 item 3: X e^{-i k d} cubic in frequency against the same variable linear in frequency (item 1's
+    form, by hand), at the solved midpoints up to 7.4 rad/s (grid steps 0.2 and 0.4 rad/s): measured 0.27 %
+    against 1.4 % of the mode's largest |X| over the headings."""
+    w, x = shipped.omega, shipped.excitation
+    k = et.table_wavenumbers(shipped)
+    d = et.reference_points(w, x, k_table=k, d_lead=et.leading_edge(dict(shipped.vertices)["crane_1200"],
+                                                                     shipped.headings))
+    rel = x * np.exp(-1j * k[:, None, None] * d[None])
+    keep = midpoints.omega <= 7.4
+    om = midpoints.omega[keep]
+    km = waves.wavenumber(om, shipped.water_depth, shipped.gravity)
+    i = np.searchsorted(w, om) - 1
+    f = ((om - w[i]) / (w[i + 1] - w[i]))[:, None, None]
+    linear = ((1 - f) * rel[i] + f * rel[i + 1]) * np.exp(1j * km[:, None, None] * d[None])
+    n_b = midpoints.headings.size
+    cubic = rao.excitation_at(shipped, np.repeat(om, n_b), np.tile(midpoints.headings, om.size)).reshape(om.size, n_b, 6)
+    solved = midpoints.excitation[keep]
+    scale = np.abs(solved).max(axis=1, keepdims=True)
+    excited = np.broadcast_to(scale > 1e-3 * np.abs(solved).max(), solved.shape)
+    e_cubic = (np.abs(cubic - solved) / np.where(scale > 0, scale, 1.0))[excited]
+    e_linear = (np.abs(linear - solved) / np.where(scale > 0, scale, 1.0))[excited]
+    assert e_cubic.max() < 0.005 and e_linear.max() > 0.01
+    assert e_cubic.max() < 0.25 * e_linear.max()

@@ -89,8 +89,11 @@ def test_excitation_interpolation_on_the_database_grid_and_mirror():
     assert np.allclose(x[0], coefs.excitation[i, j], rtol=1e-12)
     mirror = np.array([1, -1, 1, -1, 1, -1])
     assert np.allclose(x[1], coefs.excitation[i, j] * mirror, rtol=1e-12) and np.allclose(x[2], x[1])
-    # between frequencies: linear in X relative to the incident wave at a point d along the wave direction
-    # (issue 25; cranes.hydro.excitation_table), re-phased with the target's k
+    # between frequencies: a cubic spline (scipy's, not-a-knot) over the database's frequencies of X relative to the
+    # incident wave at a point d along the wave direction (issue 25; cranes.hydro.excitation_table), re-phased with
+    # the target's k
+    from scipy.interpolate import CubicSpline
+
     from cranes.hydro import excitation_table as et
 
     wm = 0.5 * (w[i] + w[i + 1])
@@ -99,7 +102,8 @@ def test_excitation_interpolation_on_the_database_grid_and_mirror():
     k = waves.wavenumber(np.array([w[i], w[i + 1], wm]), coefs.water_depth, coefs.gravity)
     d = et.reference_points(w, coefs.excitation, k_table=waves.wavenumber(w, coefs.water_depth, coefs.gravity),
                             d_lead=et.leading_edge(v, b))[j]
-    rel = 0.5 * (coefs.excitation[i, j] * np.exp(-1j * k[0] * d) + coefs.excitation[i + 1, j] * np.exp(-1j * k[1] * d))
+    k_all = waves.wavenumber(w, coefs.water_depth, coefs.gravity)
+    rel = CubicSpline(w, coefs.excitation[:, j] * np.exp(-1j * k_all[:, None] * d[None]), axis=0)(wm)
     assert np.allclose(mid, rel * np.exp(1j * k[2] * d), rtol=1e-12)
     assert np.all(rao.excitation_at(coefs, [w[-1] * 1.01], [0.0]) == 0)
 

@@ -8,8 +8,8 @@ and 9.6 rad/s; X interpolated linearly in the complex plane lost 18 % of its mag
 (1599 N/m at 8.976 rad/s between 1955.7 and 1915.2; issue 25).
 
 Here X is interpolated in the variable X~ = X e^{-i k d} (the excitation relative to the incident wave's
-phase at a point d along the wave's direction), linearly in frequency and heading, and turned back with
-the target's k and d. For each heading and mode, d is the point about which that mode's X turns slowest:
+phase at a point d along the wave's direction), by a cubic spline in frequency (:func:`spline`) and linearly
+in heading, and turned back with the target's k and d. For each heading and mode, d is the point about which that mode's X turns slowest:
 of the fractions -1, -7/8, ..., 1 (:data:`REFERENCE_FRACTIONS`) of the hull's up-wave extremity d_lead(beta)
 (the minimum of x cos(beta) + y sin(beta) over the immersed mesh's vertices, database frame), the one whose
 leave-one-out errors on the database's grid have the least sum of squares (:func:`reference_points`). In
@@ -21,9 +21,12 @@ origin instead).
 dropped and interpolated from its two neighbours (twice the grid's step). Checked against the same mesh
 solved at frequencies between the grid points (``validation/data/bem/crane_1200_midpoints.nc``,
 ``tests/test_excitation_table.py``): at every solved midpoint, heading and mode the error stays below the
-leave-one-out errors of the grid points around it (measured: up to 7.4 rad/s at most 1.4 % of the mode's
-largest |X| over the headings, where the complex-linear form was off by up to 4.7 %; 8.4-11.6 rad/s at most
-12.9 %, against 39.6 %).
+leave-one-out errors of the grid points around it (X~ linear in frequency, the bound; measured with X~
+linear: up to 7.4 rad/s at most 1.4 % of the mode's largest |X| over the headings, where the complex-linear
+form was off by up to 4.7 %; 8.4-11.6 rad/s at most 12.9 %, against 39.6 %). With X~ cubic in frequency
+(issue 25 item 3: the linear form cost the frequency-domain surge RAO 4 % at T = 1.08 s against an
+independent solution, ``validation/rao_reference.py``): up to 7.4 rad/s at most 0.27 %, 8.4-11.6 rad/s at
+most 15.3 % (roll at 11.6 rad/s, where the grid's 0.8 rad/s step leaves neither form accurate).
 """
 from __future__ import annotations
 
@@ -34,7 +37,7 @@ import numpy as np
 
 from . import waves as wv
 
-__all__ = ["leading_edge", "phase_reference", "bilinear", "REFERENCE_FRACTIONS", "reference_points", "interpolate",
+__all__ = ["leading_edge", "phase_reference", "bilinear", "REFERENCE_FRACTIONS", "reference_points", "spline", "interpolate",
            "LeaveOneOut", "leave_one_out", "matrix_leave_one_out", "table_wavenumbers", "excitation_leave_one_out"]
 
 
@@ -88,20 +91,38 @@ def reference_points(w, table, *, k_table, d_lead) -> np.ndarray:
     return np.take_along_axis(np.broadcast_to(cand[..., None], cost.shape), best[None], axis=0)[0]
 
 
+def spline(w, values):
+    """omega -> values: the cubic spline (scipy's CubicSpline, not-a-knot ends, complex allowed) of ``values``
+    (len(w), ...) over the sorted frequencies ``w`` (axis 0); linear for two frequencies."""
+    from scipy.interpolate import CubicSpline
+
+    w = np.asarray(w, dtype=float)
+    v = np.asarray(values)
+    if w.size > 2:
+        return CubicSpline(w, v, axis=0)
+    if w.size == 2:
+        return lambda om: v[0] + ((np.asarray(om, dtype=float) - w[0]) / (w[1] - w[0]))[(...,) + (None,) * (v.ndim - 1)] \
+            * (v[1] - v[0])
+    return lambda om: np.broadcast_to(v[0], np.shape(om) + v.shape[1:]).copy()
+
+
 def interpolate(w, b, table, omega, heading, *, k_table, d_table, k) -> np.ndarray:
     """X (n, m) at the pairs ``omega``, ``heading`` (n,) from ``table`` (len(w), len(b), m) at frequencies ``w``
-    (sorted) and headings ``b`` (sorted, rad; the heading taken modulo 2 pi), linear in X e^{-i k d} in both
-    (frequency clamped at the ends). ``k_table`` (len(w),): the table's wavenumbers; ``d_table`` (len(b), m):
-    the phase-reference points (:func:`reference_points`), linear in heading between the table's; ``k`` (n,):
-    the targets' wavenumbers."""
+    (sorted) and headings ``b`` (sorted, rad; the heading taken modulo 2 pi): X e^{-i k d} cubic in frequency
+    (:func:`spline`; the frequency clamped at the table's ends) and linear in heading. ``k_table`` (len(w),): the
+    table's wavenumbers; ``d_table`` (len(b), m): the phase-reference points (:func:`reference_points`), linear
+    in heading between the table's; ``k`` (n,): the targets' wavenumbers."""
     w = np.asarray(w, dtype=float)
     b = np.asarray(b, dtype=float)
     d_table = np.asarray(d_table, dtype=float)
     rel = np.asarray(table, dtype=complex) * np.exp(-1j * np.asarray(k_table)[:, None, None] * d_table[None])
-    out, om = bilinear(w, b, rel, omega, heading)
+    om = np.atleast_1d(np.asarray(omega, dtype=float))
     hd = np.mod(np.broadcast_to(np.asarray(heading, dtype=float), om.shape), 2 * math.pi)
     jb = np.clip(np.searchsorted(b, hd, side="right") - 1, 0, b.size - 2)
     fb = ((hd - b[jb]) / (b[jb + 1] - b[jb]))[:, None]
+    at_w = spline(w, rel)(np.clip(om, w[0], w[-1]))                    # (n, len(b), m)
+    rows = np.arange(om.size)
+    out = (1 - fb) * at_w[rows, jb] + fb * at_w[rows, jb + 1]
     d = (1 - fb) * d_table[jb] + fb * d_table[jb + 1]
     return out * np.exp(1j * np.asarray(k, dtype=float)[:, None] * d)
 
@@ -118,6 +139,9 @@ class LeaveOneOut:
     error: np.ndarray
     old: np.ndarray
     scale: np.ndarray
+    spline: np.ndarray | None = None
+    """The same for :func:`interpolate`'s spline of the other points (informative: at the BEM's 1e-4 level it
+    does not bound the spline's error between grid points; ``error`` does, see :func:`leave_one_out`)."""
 
     def bound(self, omega_max=math.inf) -> np.ndarray:
         """Per mode (m,): the largest error at interior frequencies <= ``omega_max``."""
@@ -135,8 +159,12 @@ class LeaveOneOut:
 
 def leave_one_out(w, b, table, *, k_table, d_table) -> LeaveOneOut:
     """The leave-one-out errors (:class:`LeaveOneOut`) of ``table`` (len(w), len(b), m) at the database's own
-    headings, for this module's interpolation (reference points ``d_table`` (len(b), m)) and for the
-    complex-linear one."""
+    headings: ``error`` of X e^{-i k d} interpolated linearly from the two neighbours (reference points ``d_table``
+    (len(b), m)): the bound; ``spline`` of :func:`interpolate`'s cubic through all the other points; ``old`` of the
+    complex-linear interpolation. The bound is the linear form's: the spline :func:`interpolate` uses stays within
+    it at every solved midpoint (``tests/test_excitation_table.py``) and mostly far below it, while its own
+    leave-one-out error, an estimate at twice the step of an error of order step^4, fell short of its error at
+    1.4 and 1.8 rad/s (4e-4 against 3e-4 of the heave's |X|)."""
     w = np.asarray(w, dtype=float)
     x = np.asarray(table, dtype=complex)
     ref = np.exp(1j * np.asarray(k_table)[:, None, None] * np.asarray(d_table, dtype=float)[None])
@@ -144,10 +172,12 @@ def leave_one_out(w, b, table, *, k_table, d_table) -> LeaveOneOut:
     f = ((w[1:-1] - w[:-2]) / (w[2:] - w[:-2]))[:, None, None]
     new = ((1 - f) * rel[:-2] + f * rel[2:]) * ref[1:-1]
     old = (1 - f) * x[:-2] + f * x[2:]
+    cubic = np.stack([spline(np.delete(w, i), np.delete(rel, i, axis=0))(w[i]) for i in range(1, w.size - 1)]) \
+        * ref[1:-1]
     scale = np.abs(x[1:-1]).max(axis=1)
     s = np.where(scale > 0, scale, 1.0)[:, None, :]
     return LeaveOneOut(omega=w[1:-1], headings=np.asarray(b, dtype=float), error=np.abs(new - x[1:-1]) / s,
-                       old=np.abs(old - x[1:-1]) / s, scale=scale)
+                       old=np.abs(old - x[1:-1]) / s, scale=scale, spline=np.abs(cubic - x[1:-1]) / s)
 
 
 def matrix_leave_one_out(w, table) -> np.ndarray:

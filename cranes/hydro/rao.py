@@ -141,8 +141,8 @@ def _body_vertices(coefs, body):
 
 def excitation_at(coefs, omega, heading, *, body=None, mirror=True) -> np.ndarray:
     """X (n, 6) complex at frequencies ``omega`` (n,) and wave directions ``heading`` (n,) (rad, in the
-    database's frame), linear in both in X relative to the incident wave at the hull's up-wave end
-    (:mod:`cranes.hydro.excitation_table`; complex-linear for a database without a mesh); zero above the
+    database's frame): X relative to the incident wave at a point along the wave's direction, cubic in frequency
+    and linear in heading (:mod:`cranes.hydro.excitation_table`; complex-linear for a database without a mesh); zero above the
     database's frequencies, the lowest one's below."""
     if coefs.excitation is None:
         raise CraneInputError("the BEM database has no excitation_force (it was solved without diffraction)")
