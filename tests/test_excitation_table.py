@@ -156,7 +156,8 @@ def test_the_spline_in_frequency_is_tighter_where_the_grid_is_fine(shipped, midp
     f = ((om - w[i]) / (w[i + 1] - w[i]))[:, None, None]
     linear = ((1 - f) * rel[i] + f * rel[i + 1]) * np.exp(1j * km[:, None, None] * d[None])
     n_b = midpoints.headings.size
-    cubic = rao.excitation_at(shipped, np.repeat(om, n_b), np.tile(midpoints.headings, om.size)).reshape(om.size, n_b, 6)
+    cubic = rao.excitation_at(shipped, np.repeat(om, n_b), np.tile(midpoints.headings, om.size))
+    cubic = cubic.reshape(om.size, n_b, 6)
     solved = midpoints.excitation[keep]
     scale = np.abs(solved).max(axis=1, keepdims=True)
     excited = np.broadcast_to(scale > 1e-3 * np.abs(solved).max(), solved.shape)

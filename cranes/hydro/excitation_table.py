@@ -7,15 +7,15 @@ wave at the origin). For the 1200-ton model hull in head seas the phase turns by
 and 9.6 rad/s; X interpolated linearly in the complex plane lost 18 % of its magnitude there
 (1599 N/m at 8.976 rad/s between 1955.7 and 1915.2; issue 25).
 
-Here X is interpolated in the variable X~ = X e^{-i k d} (the excitation relative to the incident wave's
-phase at a point d along the wave's direction), by a cubic spline in frequency (:func:`spline`) and linearly
-in heading, and turned back with the target's k and d. For each heading and mode, d is the point about which that mode's X turns slowest:
-of the fractions -1, -7/8, ..., 1 (:data:`REFERENCE_FRACTIONS`) of the hull's up-wave extremity d_lead(beta)
-(the minimum of x cos(beta) + y sin(beta) over the immersed mesh's vertices, database frame), the one whose
-leave-one-out errors on the database's grid have the least sum of squares (:func:`reference_points`). In
-short waves that is the up-wave end (head-sea heave: 1), in long waves the origin. X~ turns slowly; where X
-passes through zero it still does so linearly (an interpolation in magnitude and phase would go round the
-origin instead).
+Here X is interpolated in the variable X~ = X e^{-i k d} (the excitation relative to the incident wave's phase at a
+point d along the wave's direction), by a cubic spline in frequency (:func:`spline`) and linearly in heading, and
+turned back with the target's k and d. For each heading and mode, d is the point about which that mode's X turns
+slowest: of the fractions -1, -7/8, ..., 1 (:data:`REFERENCE_FRACTIONS`) of the hull's up-wave extremity
+d_lead(beta) (the minimum of x cos(beta) + y sin(beta) over the immersed mesh's vertices, database frame), the one
+whose leave-one-out errors on the database's grid have the least sum of squares (:func:`reference_points`). In
+short waves that is the up-wave end (head-sea heave: 1), in long waves the origin. X~ turns slowly; where X passes
+through zero the spline passes through it too (an interpolation in magnitude and phase would go round the origin
+instead).
 
 :func:`leave_one_out` bounds the interpolation error on the database's own grid: each interior frequency is
 dropped and interpolated from its two neighbours (twice the grid's step). Checked against the same mesh
@@ -101,8 +101,11 @@ def spline(w, values):
     if w.size > 2:
         return CubicSpline(w, v, axis=0)
     if w.size == 2:
-        return lambda om: v[0] + ((np.asarray(om, dtype=float) - w[0]) / (w[1] - w[0]))[(...,) + (None,) * (v.ndim - 1)] \
-            * (v[1] - v[0])
+        def line(om):
+            f = (np.asarray(om, dtype=float) - w[0]) / (w[1] - w[0])
+            return v[0] + f[(...,) + (None,) * (v.ndim - 1)] * (v[1] - v[0])
+
+        return line
     return lambda om: np.broadcast_to(v[0], np.shape(om) + v.shape[1:]).copy()
 
 

@@ -142,8 +142,8 @@ def _body_vertices(coefs, body):
 def excitation_at(coefs, omega, heading, *, body=None, mirror=True) -> np.ndarray:
     """X (n, 6) complex at frequencies ``omega`` (n,) and wave directions ``heading`` (n,) (rad, in the
     database's frame): X relative to the incident wave at a point along the wave's direction, cubic in frequency
-    and linear in heading (:mod:`cranes.hydro.excitation_table`; complex-linear for a database without a mesh); zero above the
-    database's frequencies, the lowest one's below."""
+    and linear in heading (:mod:`cranes.hydro.excitation_table`; complex-linear for a database without a mesh);
+    zero above the database's frequencies, the lowest one's below."""
     if coefs.excitation is None:
         raise CraneInputError("the BEM database has no excitation_force (it was solved without diffraction)")
     idx, multi = _body_dofs(coefs, body) if body is not None else (np.arange(6), False)
@@ -310,7 +310,8 @@ class RaoMatrices:
     axes, about O: ``mass`` (6, 6) (for ``"simple"`` hydrodynamics with its constant added mass in it),
     ``restoring`` C and ``mooring`` K_m (6, 6), ``damping`` (6, 6) the linear damping the time domain adds to the
     radiation (a "bem" barge's viscous load; a "simple" barge's damping ratios), ``kind`` ("simple" or "bem"),
-    ``barge_heading`` psi (rad), ``origin`` O in global axes (3,), ``com`` the barge body's centre of mass from O (3,)."""
+    ``barge_heading`` psi (rad), ``origin`` O in global axes (3,), ``com`` the barge body's centre of mass from O
+    (3,), ``barge_index`` (the model's)."""
 
     mass: np.ndarray
     restoring: np.ndarray

@@ -6,8 +6,10 @@ free surface above the hull's keel origin, midship) is precomputed once:
 
     C_i = a_i X(omega_i, beta_i - psi) e^{i (k_i (x_O cos beta_i + y_O sin beta_i) + phi_i)}
 
-(psi the barge's nominal heading, X interpolated linearly in omega and in heading), turned into global
-axes; each step then costs one complex exponential per component and a (6 x n) product:
+(psi the barge's nominal heading, X between the database's frequencies and headings as
+:func:`cranes.hydro.rao.excitation_at` interpolates it: relative to the incident wave at a point along the wave's
+direction, cubic in omega, linear in heading), turned into global axes; each step then costs one complex
+exponential per component and a (6 x n) product:
 F(t) = r(t) Re(sum_i C_i e^{-i omega_i t}), r the ramp. The force acts at O (fixed in the hull) and the
 moment about it, in global axes, as Exudyn loads (time-dependent only: exact inside the implicit step,
 set before each step at its end time). The excitation is linear: it is taken at the nominal pose

@@ -6,9 +6,12 @@ Writes ``crane_1200_rao_reference.nc`` in this folder: the raked 1200-ton hull o
 :data:`validation.rao_reference.RESOLUTION` (40, 16, 9 quarter-hull panels: 4576 hull panels and a lid) solved by
 Capytaine at the waves study's RAO periods (:data:`validation.rao_reference.PERIODS`, 0.491-2 s) and wave
 directions 0 and 90 deg, one frequency at a time into ``crane_1200_rao_reference_parts/`` (not shipped: an
-interrupted run resumes); and ``crane_1200_rao_shipped_mesh.nc``: the shipped database's own mesh (27, 11, 6:
-2100 panels) solved at the same periods (the study's split of an error into interpolation and mesh). Cost, measured (the file's ``solve_seconds`` and ``solve_seconds_per_frequency``): about
-37 s of CPU per frequency, 80-90 s of wall time while the machine's two cores were shared; 2 GB of memory.
+interrupted run resumes); and ``crane_1200_rao_shipped_mesh.nc``: the shipped database's own mesh (27, 11, 6: 2100
+panels) solved at the same periods (the study's split of an error into interpolation and mesh). Cost, measured (the
+files' ``solve_seconds`` and ``solve_seconds_per_frequency``, wall time): the reference 37 s of CPU per frequency on
+a free core (82 s wall at half a core); the shipped file's 16 frequencies took 2569 s, two solves at a time on two
+cores shared with other jobs (97-270 s each), 2-10 GB of memory per solve (the most at the longer periods: one solve
+at 4.2 rad/s was killed for memory once and resumed); the shipped mesh 688 s.
 """
 from __future__ import annotations
 
