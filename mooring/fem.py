@@ -24,23 +24,20 @@ Hard cases (issue 8), and what handles them:
   so that the touchdown smear and the friction it mobilises fall with N;
 * EA counts as infinite where w L / EA is below round-off (INEXTENSIBLE_STRAIN); at most
   MAX_ELEMENTS elements; a MooringWarning when an element is longer than the depth or the chord.
-
-* a line resting on the seabed only between two raised ends (issue 26, item 5) gets the frictionless
-  equilibrium, an admissible one of a grounded run that neither end holds (docs/architecture.md, section 4:
-  the friction law toward node 0 picked a slack heap without stiffness, and 9 of 400 such lines failed).
+* issue 26, item 5: a line resting on the seabed only between two raised ends gets the frictionless
+  equilibrium, an admissible one (docs/architecture.md, section 4); a frictionless line whose node n, below
+  node 0, rests on the seabed starts from the closed form grounded from that end (its Newton iterations had
+  grown with N from a two-sided start: 73 at 100 elements, none converging from 150 on a 466 m line);
 * the touchdown moves continuously inside its element (issue 26: mooring/kernel/touchdown.py), where it
   sat on a node and the forces' slope was a saw-tooth of about +-2 / N (-10 % .. +11 % at 20 elements on
-  the paper's 2000-ton line; now within 0.15 % of the continuum's); the reported stiffness of a line
-  resting on the seabed from its anchor is still the closed form's at the FEM's force
-  (``touchdown_stiffness``); ``touchdown_tangent="discrete"`` gives the FEM's own.
+  the paper's 2000-ton line; now within 0.15 % of the continuum's; a decay of a few mm of the 2000-ton crane
+  has its linearisation's period to 0.07 %, 3.5 % longer before); the reported stiffness of a line resting on
+  the seabed from its anchor is still the closed form's at the FEM's force (``touchdown_stiffness``).
 
 Distributed loads (issue 10): a current's Morison drag on each element, by its direction and the current
 at its height, and a constant load per length (``current``, ``distributed_load``; mooring/current.py, the
 compiled mooring/_kernel_current.py, docs/current.md), with their derivatives in the Newton tangent and the
 stiffness; without them the kernel runs its still-water operations unchanged.
-
-A decay of a few mm of the 2000-ton crane at 20 elements has the period of its linearisation to 0.07 % (3.5 %
-longer while the touchdown sat on a node: docs/architecture.md, section 4).
 """
 from __future__ import annotations
 
@@ -267,9 +264,7 @@ class CatenaryLine:
             rest = self._seabed_limits[1]
             lower_grounded, upper_grounded = bool(lo[2] <= rest), bool(hi[2] <= rest)
         if xf == 0.0 or not (lower_grounded or upper_grounded):
-            # a vertical line has no direction to slide along; a line resting on the seabed only between two
-            # raised ends has a grounded run that neither end holds (the module docstring)
-            mu = 0.0
+            mu = 0.0     # vertical: no direction to slide along; between raised ends: the module docstring
         args = (origin, rel_hi, s0, w, self._ea_inv, zc - lo[2], kc, onset, mu, ex, max(xf, 1e-300), ks, w * L, L,
                 tol, MAX_ITERATIONS)
         load = self._load
@@ -461,6 +456,13 @@ class CatenaryLine:
         w = self.weight
         ex, xf, zf = _frame(lo, hi)
         grounded = self._lower_end_grounded(lo + [0.0, 0.0, z_origin]) and zf >= 0.0
+        if zf < 0.0 and n_el > 1 and self._lower_end_grounded(hi + [0.0, 0.0, z_origin]):
+            back = self._plain_cold_start(hi, lo, z_origin, s0[::-1].copy())   # node n_el rests: start reversed
+            u, inner = np.empty_like(back), 4 * np.arange(n_el - 1, 0, -1) - 3
+            u[0::4] = back[0::4][::-1]
+            for k in range(3):
+                u[4 * np.arange(1, n_el) - 3 + k] = back[inner + k]
+            return u
         if xf == 0.0 and not grounded and abs(zf) < L:
             # right above each other, no seabed under the lower end: the closed form has no vertical
             # catenary (it raised, and the straight chord start, every element slack, had a singular
