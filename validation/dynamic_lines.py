@@ -36,10 +36,10 @@ What it found (full form, the lines in 80 segments: :data:`DECAY_SEGMENTS`): sur
 the lines' effective mass predicts +1.52 %, +1.33 % and +4.34 %: the dynamic periods are within 0.03-0.04 %
 of the quasi-static model with the lines' inertia (yaw weighs it most: fairleads at 1.125 m on a barge of 0.56 m
 yaw radius of gyration). Single lines forced alone at the mode's period (:func:`predicted_period_ratio`, an
-older estimate at one amplitude) predict +0.55 %, +1.0 %, +3.7 %. At the scenario's 20 segments the periods
-were +1.56 %, +1.36 %, +4.44 % and within 0.1-0.25 % of the prediction while the FEM's touchdown, like
-MoorDyn's, sat on a node; with the FEM's moving touchdown (issue 26) MoorDyn's node touchdown alone adds its
-saw-tooth at 20 segments (surge +2.98 %), hence 80. The full form takes about 15 min on 2 loaded cores.
+older estimate at one amplitude, at 20 segments: :data:`PREDICT_SEGMENTS`) predict +0.7 % in surge. At the
+scenario's 20 segments the periods were +1.56 %, +1.36 %, +4.44 % and within 0.1-0.25 % of the prediction while
+the FEM's touchdown, like MoorDyn's, sat on a node; with the FEM's moving touchdown (issue 26) MoorDyn's node
+touchdown alone adds its saw-tooth at 20 segments (surge +2.98 %), hence 80.
 """
 from __future__ import annotations
 
@@ -260,6 +260,12 @@ def line_dynamic_stiffness(line, anchor, x0, direction, period, amplitude, *, hy
     return float(-coef[1] / amplitude)
 
 
+PREDICT_SEGMENTS = 20
+"""Segments of the single lines forced alone for :func:`predicted_period_ratio` (reported, not checked): the
+scenario's 20; at 80 the estimate costs 7 times as much (148 s per DOF on 2 loaded cores) and moves by 0.2 %
+(surge: 1.0072 at 20, 1.0055 at 80)."""
+
+
 def moored_2000(segments: int = DECAY_SEGMENTS):
     """The scenario ``moored_2000`` with each of its lines in ``segments`` elements (MoorDyn's segments too)."""
     import cranes
@@ -408,7 +414,7 @@ def compare_decay(dof: str, t_end: float, dt: float, predict: bool = False, segm
     (rq, sq), (rd, sd) = decay_runs(dof, t_end, dt, segments)
     j = {"surge": 0, "sway": 1, "yaw": 5}[dof]
     eq = [decay.analyse(r.time, r.motion[0, :, j], mean=0.0) for r in (rq, rd)]
-    pred = predicted_period_ratio(dof, eq[1].undamped_period, segments) if predict else math.nan
+    pred = predicted_period_ratio(dof, eq[1].undamped_period, PREDICT_SEGMENTS) if predict else math.nan
     cmp = DecayComparison(dof, eq[0].undamped_period, eq[1].undamped_period, eq[0].damping_ratio, eq[1].damping_ratio,
                           sq, sd, pred, inertia_period_ratios((dof,), segments)[dof])
     return cmp, (rq.time, rq.motion[0, :, j], rd.motion[0, :, j])
