@@ -48,6 +48,13 @@ from .common import (Status, StudyConfigError, Table, check_count, check_positiv
 
 NAME = "convergence"
 TITLE = "Convergence of the FEM end forces with the number of elements"
+EXPECTED_WARNINGS = (
+    ("MooringWarning", r"end forces are off by about \d+(\.\d+)?% \(against the closed-form catenary\) at "
+                       r"n_elements=[5-9] ",
+     "the study solves its lines from 5 elements up on purpose (the coarse end of the fitted slopes); the coarse-mesh "
+     "check (mooring.mesh_error) says so where 5 elements are more than 2 % off (the grounded line: 2.1 %)"),
+)
+"""Warnings this study raises by design (validation.runner)."""
 
 SUSPENDED_SLOPE_RANGE = (-2.1, -1.9)
 """Fitted slope of a smooth suspended line: second order, tight (measured -2.00)."""

@@ -68,10 +68,12 @@ member hinges carry geometric stiffness the rigid 6-DOF body lacks (about 1 % in
 EIGEN_TOLERANCE = 0.015
 """|T_Exudyn eigen / T_linear - 1| allowed: the same model differences without the amplitude effect."""
 EXPECTED_WARNINGS = (
-    ("MooringWarning", r"end forces are off by about 2\.0\d% \(against the closed-form catenary\) at n_elements=20 "
+    ("MooringWarning", r"end forces are off by about 2\.\d\d% \(against the closed-form catenary\) at n_elements=20 "
                        r"\(length=9\.55 m\)",
-     "the mooring sweep's changed pretensions move the 2000-ton lines' touchdown to where the paper's 20 elements are "
-     "2.0 % off the closed form (mooring.mesh_error); the sweep shows the periods' sensitivity, not a design value"),
+     "the mooring sweep's lowest pretension (0.4 x) leaves the 2000-ton lines slack, hanging nearly straight down "
+     "onto the seabed (bend radius H / w 0.17 m under the 0.48 m element), where the paper's 20 elements are 2.3-3.0 % "
+     "off the closed form (mooring.mesh_error; 2.0 % while the touchdown sat on a node; 0.15 % at 80 elements); the "
+     "sweep shows the periods' sensitivity, not a design value"),
 )
 """Warnings this study raises by design (validation.runner)."""
 MEASURED_TOLERANCE = 0.10
