@@ -80,6 +80,16 @@ def test_jacobian_refresh_counts_the_iterations_beyond_the_first_step():
     assert not any(JacobianRefresh(0).after_step(n) for n in (1, 50, 500))
 
 
+def test_jacobian_refresh_counts_from_the_fewest_iterations_not_a_slow_first_step():
+    """A first step that needed many iterations (a lift-off) does not switch the count off: the excess is counted from
+    the fewest iterations seen since the fresh Jacobian (counted from the first step, 10, the excess of the steps
+    below went negative and never reached the limit: issue 23's lift)."""
+    j = JacobianRefresh(10)
+    assert [j.after_step(n) for n in (10, 2, 3, 4, 5)] == [False] * 5      # excess 0, 0, 1, 3, 6 from 2
+    assert j.after_step(6) is True                                          # 6 + 4 = 10
+    assert (j.first, j.excess) == (None, 0)
+
+
 class _Prep(Load):
     def prepare(self, asm, t):
         pass

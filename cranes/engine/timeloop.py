@@ -92,9 +92,10 @@ class StepHooks:
 
 class JacobianRefresh:
     """Counts the Newton iterations a kept Jacobian costs and says when to ask for a fresh one
-    (:data:`JACOBIAN_REFRESH`): after each accepted step, the step's iterations beyond those of the first
-    step after the last fresh Jacobian are added up; once the sum reaches ``limit`` the next step should
-    start with a fresh Jacobian. ``limit`` 0: never."""
+    (:data:`JACOBIAN_REFRESH`): after each accepted step, the step's iterations beyond the fewest any step has
+    needed since the last fresh Jacobian are added up (from the first step alone, a slow first step left every
+    later excess negative: issue 23's lift ran 7 iterations per step on a 90-step-old Jacobian); once the sum
+    reaches ``limit`` the next step starts with a fresh Jacobian. ``limit`` 0: never."""
 
     def __init__(self, limit: int):
         self.limit = int(limit)
@@ -105,8 +106,8 @@ class JacobianRefresh:
         """Note an accepted step's Newton iterations; True: ask for a fresh Jacobian now."""
         if self.limit <= 0:
             return False
-        if self.first is None:
-            self.first = newton_steps
+        # the fewest since the fresh Jacobian: a slow first one made the excess negative for good (issue 23)
+        self.first = newton_steps if self.first is None else min(self.first, newton_steps)
         self.excess += newton_steps - self.first
         if self.excess >= self.limit:
             self.first, self.excess = None, 0
