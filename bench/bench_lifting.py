@@ -21,7 +21,8 @@ same round).
 
 ``--lift`` also measures the real-time factor of a lift at dt = 0.01 s: the moored 2000-ton crane hoisting a
 module off a platform (tests/_lift_case.py: 1 hook, 1 object, 4 slings, 4 contact points), against the
-moored crane alone. ``--profile`` prints the cProfile of one ``payload4`` and one ``contact4`` run.
+moored crane alone; and of example (a) (lift_module.toml, calm water; lift_module_waves.toml, its sea) at
+dt = 0.01 s and at its file's dt. ``--profile`` prints the cProfile of one ``payload4`` and one ``contact4`` run.
 Writes its section to bench/results_lifting.md. Run from the repository root:
 
     python bench/bench_lifting.py                      # 20 s per run, 5 rounds
@@ -201,11 +202,12 @@ def item_table(runs, repeat):
     return rows, rows2
 
 
-def example_a():
-    """Example (a) of issue 23: validation/data/scenarios/lift_module.toml (calm water) and its t_end."""
+def example_a(name="lift_module"):
+    """Example (a) of issue 23: validation/data/scenarios/lift_module.toml (calm water; lift_module_waves: in its sea),
+    its t_end and dt."""
     from cranes.cli.commands import resolve_scenario
 
-    doc = cranes.load_scenario_document(resolve_scenario("lift_module"))
+    doc = cranes.load_scenario_document(resolve_scenario(name))
     return doc.scenario, doc.run.t_end, doc.run.dt
 
 
@@ -249,26 +251,38 @@ def lift_variants():
 
 
 EXAMPLE_A = "example (a): lift_module.toml, calm water, its whole 46 s (hoist, lift-off, slew, lower, set-down)"
+EXAMPLE_A_SEA = "example (a) in its sea: lift_module_waves.toml (Hs 1.25 m, Tp 7 s full scale), its whole 46 s"
 
 
 def bench_lift(t_end, repeat):
-    """Real-time factors (wall and CPU) and Newton iterations of the moored crane alone and with the lift's parts."""
+    """Real-time factors (wall and CPU) and Newton iterations of the moored crane alone and with the lift's parts, and
+    of example (a) in calm water and in its sea at dt = 0.01 s and at its file's dt. A run that fails (the sea at
+    dt = 0.01 s) is noted with its time of failure ("failed" in the table)."""
     variants = {k: (v, t_end, DT) for k, v in lift_variants().items()}
-    sc, end, dt = example_a()
-    variants[EXAMPLE_A] = (sc, end, DT)
-    if dt != DT:
-        variants[EXAMPLE_A.replace("calm water", f"calm water, at its file's dt = {dt:g} s")] = (sc, end, dt)
+    for name, label in (("lift_module", EXAMPLE_A), ("lift_module_waves", EXAMPLE_A_SEA)):
+        sc, end, dt = example_a(name)
+        variants[label] = (sc, end, DT)
+        if dt != DT:
+            variants[f"{label}, at its file's dt = {dt:g} s"] = (sc, end, dt)
     out = {k: [] for k in variants}
+    failed = {}
     for sc, _, dt in variants.values():
         one_run(sc, 0.2, dt=dt)
     for r in range(repeat):
         for label in (list(variants) if r % 2 == 0 else list(reversed(list(variants)))):
+            if label in failed:
+                continue
             sc, end, dt = variants[label]
-            x = one_run(sc, end, dt=dt)
+            try:
+                x = one_run(sc, end, dt=dt)
+            except cranes.SimulationError as exc:
+                failed[label] = exc.time
+                print(f"round {r}: {label}: failed at t = {exc.time:.4g} s ({exc})", flush=True)
+                continue
             out[label].append(x)
             print(f"round {r}: {label}: {x['dt'] / x['wall']:.1f}x wall, {x['dt'] / x['cpu']:.1f}x CPU, {x['newton']:.2f} Newton, "
                   f"{x['jacobians']:.3f} Jacobians per step", flush=True)
-    return out
+    return out, failed
 
 
 def profile_runs(t_end):
@@ -294,7 +308,7 @@ def main(argv=None):
         return
     load0 = os.getloadavg()
     runs = bench_items(a.t_end, a.repeat)
-    lift = bench_lift(a.lift_t_end, a.repeat) if a.lift else None
+    lift, failed = bench_lift(a.lift_t_end, a.repeat) if a.lift else (None, {})
     load1 = os.getloadavg()
     rows, rows2 = item_table(runs, a.repeat)
     lines = ["", f"## lifting: cost per step of the lift's items against the calm-water uprighting{a.label} "
@@ -312,6 +326,9 @@ def main(argv=None):
                   "| run | model s per CPU s (median) | real-time factor, wall (median) | CPU per step | Newton "
                   "iterations per step | Jacobians per step | runs (CPU) |", "|---|---|---|---|---|---|---|"]
         for label, v in lift.items():
+            if not v:
+                lines.append(f"| {label} | **failed** at t = {failed[label]:.4g} s (the run diverges) | - | - | - | - | - |")
+                continue
             dt = v[0]["dt"]
             lines.append(f"| {label} | **{dt / _med([x['cpu'] for x in v]):.1f}x** | {dt / _med([x['wall'] for x in v]):.1f}x | "
                          f"{_med([x['cpu'] for x in v]) * 1e6:.0f} us | {_med([x['newton'] for x in v]):.2f} | "

@@ -25,12 +25,38 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 
 from ..engine.load import Load
+from . import _contact_jit as _cjit
 from ._unilateral import compression_only
 from ..scenario.lifting import surface_level
 
-__all__ = ["Contacts"]
+__all__ = ["Contacts", "REACH", "REACH_TIME"]
+
+REACH = 0.01
+"""m: in a run, a point's connector is on while the point is over its surface and less than ``REACH + REACH_TIME x``
+its approach speed above it (or below it). Farther up its compression-only law gives no force anyway; off, it costs
+nothing per step and its surface marker need not follow it (issue 23, "Speed"). A point found below its surface
+while its connector was off (it came closer than that within one step) is reported (:meth:`Contacts.problems`)."""
+
+REACH_TIME = 0.1
+"""s: see :data:`REACH` (ten steps of dt = 0.01 s)."""
+
+_IN_TOUCH = 1e-3
+"""m: a point more than this above its surface's plane is not in contact (the friction update and the normal force
+skip its connector's outputs): the connector's displacement is global, the gap along the deck's normal, and they
+differ by the deck's tilt times the stick spring's stretch (mu N / k, 0.2 mm in example (a))."""
 
 _DISPLACEMENT, _VELOCITY = exu.OutputVariableType.Displacement, exu.OutputVariableType.Velocity
+
+
+def _bounds(extent):
+    """A surface's rectangle (x_min, x_max, y_min, y_max), unbounded (None): the whole plane."""
+    return tuple(extent) if extent is not None else (-math.inf, math.inf, -math.inf, math.inf)
+
+
+def _work(n):
+    """The work arrays of :func:`cranes.loads._contact_jit.gaps` for n points."""
+    return (np.zeros((n, 3)), np.zeros((n, 3)), np.zeros(n), np.zeros(n, dtype=np.bool_), np.zeros(n), np.zeros((3, 3)),
+            np.zeros((3, 3)))
 
 
 class Contacts(Load):
@@ -97,12 +123,43 @@ class Contacts(Load):
         return out
 
     def setup(self, asm, loads):
-        self._local = [tuple(float(x) for x in p["local"]) for p in self.points]
+        n = len(self.points)
+        self._local = np.array([p["local"] for p in self.points], dtype=float).reshape(n, 3)
+        self._p_start = np.array([asm.q_start[p["body"]] for p in self.points], dtype=np.int64)
+        self._p_ref = np.array([asm.q_ref[p["body"]] for p in self.points], dtype=float).reshape(n, 7)
+        decks = [asm.barges[p["barge"]] if p["barge"] is not None else None for p in self.points]
+        self._s_start = np.array([asm.q_start[d.body] if d is not None else -1 for d in decks], dtype=np.int64)
+        self._s_ref = np.array([asm.q_ref[d.body] if d is not None else np.zeros(7) for d in decks],
+                               dtype=float).reshape(n, 7)
+        self._s_com = np.array([d.com if d is not None else np.zeros(3) for d in decks], dtype=float).reshape(n, 3)
+        self._level = np.array([p["level"] for p in self.points], dtype=float)
+        extent = {}
+        for pair in self.pairs:
+            for i in pair["points"]:
+                extent[i] = _bounds(pair["extent"])
+        self._extent = np.array([extent[i] for i in range(n)], dtype=float).reshape(n, 4)
+        self._work = _work(n)
+        # the objects' outlines against their surfaces (the clearances), in the same arrays
+        outline = [(pair, o) for pair in self.pairs for o in pair["outline"]]
+        m = len(outline)
+        deck = [asm.barges[pair["barge"]] if pair["barge"] is not None else None for pair, _ in outline]
+        self._outline = dict(
+            p_start=np.array([asm.q_start[pair["body"]] for pair, _ in outline], dtype=np.int64),
+            p_ref=np.array([asm.q_ref[pair["body"]] for pair, _ in outline], dtype=float).reshape(m, 7),
+            local=np.array([o for _, o in outline], dtype=float).reshape(m, 3),
+            s_start=np.array([asm.q_start[d.body] if d is not None else -1 for d in deck], dtype=np.int64),
+            s_ref=np.array([asm.q_ref[d.body] if d is not None else np.zeros(7) for d in deck], dtype=float).reshape(m, 7),
+            s_com=np.array([d.com if d is not None else np.zeros(3) for d in deck], dtype=float).reshape(m, 3),
+            level=np.array([pair["level"] for pair, _ in outline], dtype=float),
+            extent=np.array([_bounds(pair["extent"]) for pair, _ in outline], dtype=float).reshape(m, 4),
+            first=np.cumsum([0] + [len(pair["outline"]) for pair in self.pairs]).astype(np.int64), work=_work(m))
+        self.late, self._late_said, self._ran = 0, 0, False
 
     def start(self, asm):
         """A run: the compression-only law in the Newton iterations (cranes.loads._unilateral); a point's connector is
         on while the point is over its surface (its extent), and its surface marker follows it until it touches."""
         self._said = set()
+        self.late, self._late_said, self._ran = 0, 0, False
         for pair in self.pairs:
             pair["touching"] = None
         self._set_law(asm, True)
@@ -122,39 +179,23 @@ class Contacts(Load):
             asm.mbs.SetObjectParameter(p["obj"], "offset", p["offset"].tolist())
 
     # ------------------------------------------------------------------ geometry
-    def _surface_frame(self, asm, barge, q):
-        """(position of the hull-frame origin, rotation) of a deck's barge; (0, I) for a fixed surface."""
-        if barge is None:
-            return np.zeros(3), np.eye(3)
-        return asm.hull_pose(barge, q)
-
-    def _gaps(self, asm, q):
-        """Every contact point at once: (global points, heights above their surfaces' planes, the points beneath them
-        in their surfaces' frames, whether each is over its surface), lists of plain floats (a few points: the
-        per-step hot path; numpy's per-call cost on 3-vectors is larger than the arithmetic)."""
-        X, gap, under, inside = [], [], [], []
-        for pair in self.pairs:
-            o, Rs = self._surface_frame(asm, pair["barge"], q)
-            (o0, o1, o2), r = o.tolist(), Rs.tolist()
-            level, e = pair["level"], pair["extent"]
-            fixed = pair["barge"] is None
-            for i in pair["points"]:
-                x = asm.point(pair["body"], self._local[i], q)
-                d0, d1, d2 = x[0] - o0, x[1] - o1, x[2] - o2
-                l0 = r[0][0] * d0 + r[1][0] * d1 + r[2][0] * d2
-                l1 = r[0][1] * d0 + r[1][1] * d1 + r[2][1] * d2
-                l2 = r[0][2] * d0 + r[1][2] * d1 + r[2][2] * d2
-                X.append(x)
-                gap.append((x[2] if fixed else l2) - level)
-                under.append((l0, l1, level))
-                inside.append(e is None or (e[0] <= l0 <= e[1] and e[2] <= l1 <= e[3]))
-        return X, gap, under, inside
+    def _gaps(self, asm, q, qt=None):
+        """Every contact point at once (:func:`cranes.loads._contact_jit.gaps`): (global points (n, 3), heights above
+        their surfaces' planes (n,), the points beneath them in their surfaces' frames (n, 3), whether each is over its
+        surface (n,), normal velocities relative to the surfaces (n,; zero where ``qt`` is None)). The arrays are
+        reused by the next call."""
+        pos, under, gap, inside, vn, R, Rs = self._work
+        if qt is None:
+            qt = np.zeros_like(q)
+        _cjit.gaps(q, qt, self._p_start, self._p_ref, self._local, self._s_start, self._s_ref, self._s_com,
+                   self._level, self._extent, pos, under, gap, inside, vn, R, Rs)
+        return pos, gap, under, inside, vn
 
     def resting_bodies(self, asm, within: float = 0.01) -> set:
         """Bodies with a contact point over its surface and less than ``within`` m above it (or below) now: objects
         that start on a support (the rigging's statics do not hang them on their slings, cranes.loads.rigging)."""
-        _, gap, _, inside = self._gaps(asm, asm.coordinates())
-        return {p["body"] for p, g, i in zip(self.points, gap, inside) if i and g < within}
+        _, gap, _, inside, _ = self._gaps(asm, asm.coordinates())
+        return {p["body"] for p, g, i in zip(self.points, gap.tolist(), inside.tolist()) if i and g < within}
 
     def _switch(self, asm, p, active):
         if active != p["active"]:
@@ -162,25 +203,34 @@ class Contacts(Load):
             p["active"] = active
 
     def prepare(self, asm, t):
-        """Each point on while it is below its surface (and over it); at touch-down the surface marker is put
-        under the point, where the friction's stick anchor starts."""
+        """Each point on while it is below its surface (and over it); in a run while it is within reach of it
+        (:data:`REACH`), the law being compression-only. At touch-down (and while it approaches within reach) the
+        surface marker is put under the point, where the friction's stick anchor starts."""
         if not self.points:
             return
-        X, gap, under, inside = self._gaps(asm, asm.coordinates())
         static = asm.static
-        for i, p in enumerate(self.points):
-            # statics: on while below the surface (switched between the iterations); a run: while over it (the
+        q = asm.coordinates()
+        X, gap, under, inside, vn = self._gaps(asm, q, None if static else asm.mbs.systemData.GetODE2Coordinates_t())
+        if static:
+            on = inside & (gap < 0.0)
+        else:
+            on = inside & (gap < REACH + REACH_TIME * np.maximum(-vn, 0.0))
+        for i, (p, o, g) in enumerate(zip(self.points, on.tolist(), gap.tolist())):
+            # statics: on while below the surface (switched between the iterations); a run: while within reach (the
             # law is compression-only), the marker put under the point until it touches (the stick anchor)
-            on = (gap[i] < 0.0 and inside[i]) if static else inside[i]
-            if on and (not p["active"] or (not static and gap[i] > 0.0)):
-                self._touch(asm, p, X[i], np.array(under[i]))
-            self._switch(asm, p, on)
+            if o and (not p["active"] or (not static and g > 0.0)):
+                if not static and not p["active"] and g < 0.0 and self._ran:
+                    self.late += 1          # it came within reach and through its surface in one step
+                self._touch(asm, p, X[i], under[i])
+            if o != p["active"]:
+                self._switch(asm, p, o)
+        self._ran = not static
 
     def _touch(self, asm, p, x, under):
         """Touch-down: the surface marker under the point, the stick anchor there."""
         mbs = asm.mbs
         if p["barge"] is None:
-            at = [x[0], x[1], p["level"]]
+            at = [float(x[0]), float(x[1]), p["level"]]
         else:
             at = (under - asm.barges[p["barge"]].com).tolist()     # from the barge body's centre of mass
         mbs.SetMarkerParameter(p["m0"], "localPosition", at)
@@ -192,9 +242,13 @@ class Contacts(Load):
         """Friction: a stick anchor whose force exceeds mu N slides to the friction cone's edge."""
         mbs = asm.mbs
         out = mbs.GetObjectOutput
-        for p in self.points:
+        held = [(i, p) for i, p in enumerate(self.points) if p["active"] and p["spec"].friction != 0.0]
+        if not held:
+            return
+        gap = self._gaps(asm, asm.coordinates())[1].tolist()
+        for i, p in held:
             mu = p["spec"].friction
-            if not p["active"] or mu == 0.0:
+            if gap[i] > _IN_TOUCH:      # not in contact (its connector's d_z > 0): nothing to slide
                 continue
             d = np.asarray(out(p["obj"], _DISPLACEMENT), dtype=float)     # as _stretch, the velocity only in contact
             if d[2] >= 0.0:
@@ -226,45 +280,40 @@ class Contacts(Load):
         self.prepare(asm, 0.0)
         if getattr(self, "_first", False):
             self._first = False
-            X, gap, under, inside = self._gaps(asm, asm.coordinates())
+            X, gap, under, inside, _ = self._gaps(asm, asm.coordinates())
             for i, p in enumerate(self.points):
                 if inside[i] and 0.0 <= gap[i] < 0.01:
-                    self._touch(asm, p, X[i], np.array(under[i]))
+                    self._touch(asm, p, X[i], under[i])
                     self._switch(asm, p, True)
         self.update(asm, 0.0)
 
     # ------------------------------------------------------------------ outputs
+    def _in_touch(self, asm):
+        """Per point: its connector's (displacement, velocity) (:meth:`_stretch`) where it may touch (on, and less than
+        :data:`_IN_TOUCH` above its surface), else None."""
+        gap = self._gaps(asm, asm.coordinates())[1].tolist()
+        return [self._stretch(asm, p) if p["active"] and g <= _IN_TOUCH else None for p, g in zip(self.points, gap)]
+
     def normal_forces(self, asm) -> np.ndarray:
         out = np.zeros(len(self.points))
-        for i, p in enumerate(self.points):
-            if p["active"]:
-                d, v = self._stretch(asm, p)
-                if d[2] < 0.0:
-                    out[i] = max(0.0, -(p["spec"].stiffness * d[2] + p["spec"].damping * v[2]))
+        for i, (p, dv) in enumerate(zip(self.points, self._in_touch(asm))):
+            if dv is not None and dv[0][2] < 0.0:
+                d, v = dv
+                out[i] = max(0.0, -(p["spec"].stiffness * d[2] + p["spec"].damping * v[2]))
         return out
 
     def clearances(self, asm) -> np.ndarray:
         """Per contact, the gap between the object's outline and the surface, m: over the surface the height of the
         lowest outline point above it (negative: into it); beside it (a bounded surface: a deck, a platform) the
         distance from the nearest outline point to the surface's rectangle (so a module hanging beside a platform,
-        below its level, is not read as inside it)."""
+        below its level, is not read as inside it). :func:`cranes.loads._contact_jit.clearances`."""
+        o = self._outline
         q = asm.coordinates()
+        pos, under, gap, inside, vn, R, Rs = o["work"]
+        _cjit.gaps(q, np.zeros_like(q), o["p_start"], o["p_ref"], o["local"], o["s_start"], o["s_ref"], o["s_com"],
+                   o["level"], o["extent"], pos, under, gap, inside, vn, R, Rs)
         out = np.zeros(len(self.pairs))
-        for k, pair in enumerate(self.pairs):
-            p, R = asm.pose(pair["body"], q)
-            pts = p + pair["outline"] @ R.T
-            o, Rs = self._surface_frame(asm, pair["barge"], q)
-            local = (pts - o) @ Rs if pair["barge"] is not None else pts
-            dz = local[:, 2] - pair["level"]
-            e = pair["extent"]
-            if e is None:
-                out[k] = float(dz.min())
-                continue
-            dx = np.maximum(e[0] - local[:, 0], 0.0) + np.maximum(local[:, 0] - e[1], 0.0)
-            dy = np.maximum(e[2] - local[:, 1], 0.0) + np.maximum(local[:, 1] - e[3], 0.0)
-            over = (dx == 0.0) & (dy == 0.0)
-            gap = np.where(over, dz, np.sqrt(dx * dx + dy * dy + np.maximum(dz, 0.0) ** 2))
-            out[k] = float(gap.min())
+        _cjit.clearances(under, gap, o["extent"], o["first"], out)
         return out
 
     def names(self):
@@ -279,9 +328,14 @@ class Contacts(Load):
 
     def problems(self, asm, t):
         out = []
+        if self.late > self._late_said:
+            out.append(f"{self.late - self._late_said} contact point(s) reached their surface while their connector was "
+                       f"off, by t={t:.4g} s (each came closer than REACH = {REACH:g} m + REACH_TIME = {REACH_TIME:g} s x "
+                       "its approach speed within one step: the time step is too long for the contact)")
+            self._late_said = self.late
+        dv = self._in_touch(asm) if self.pairs else []
         for pair in self.pairs:
-            touching = any(self.points[i]["active"] and self._stretch(asm, self.points[i])[0][2] < 0.0
-                           for i in pair["points"])
+            touching = any(dv[i] is not None and dv[i][0][2] < 0.0 for i in pair["points"])
             was = pair["touching"]
             pair["touching"] = touching
             key = (pair["name"], touching)

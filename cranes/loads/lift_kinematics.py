@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _contact_jit as _cjit
 from . import _coupling_jit as _jit
 from ..engine.load import Load
 from ..scenario.lifting import surface_level
@@ -42,18 +43,31 @@ class LiftKinematics(Load):
                                    barge=None if surf.kind != "deck" else asm.barge_index(surf.barge),
                                    level=level if surf.kind == "deck" else surface_level(surf, barges)))
 
+    def setup(self, asm, loads):
+        """The tips and the outlines as arrays for the compiled helpers (cranes.loads._coupling_jit.point_velocities,
+        cranes.loads._contact_jit.gaps)."""
+        n = len(self.tips)
+        self._tips = (np.array([asm.q_start[b] for b, _ in self.tips], dtype=np.int64),
+                      np.array([asm.q_ref[b] for b, _ in self.tips], dtype=float).reshape(n, 7),
+                      np.array([r for _, r in self.tips], dtype=float).reshape(n, 3))
+        pts = [(pair, o) for pair in self.pairs for o in pair["outline"]]
+        m = len(pts)
+        deck = [asm.barges[pair["barge"]] if pair["barge"] is not None else None for pair, _ in pts]
+        self._outline = (
+            np.array([asm.q_start[pair["body"]] for pair, _ in pts], dtype=np.int64),
+            np.array([asm.q_ref[pair["body"]] for pair, _ in pts], dtype=float).reshape(m, 7),
+            np.array([o for _, o in pts], dtype=float).reshape(m, 3),
+            np.array([asm.q_start[d.body] if d is not None else -1 for d in deck], dtype=np.int64),
+            np.array([asm.q_ref[d.body] if d is not None else np.zeros(7) for d in deck], dtype=float).reshape(m, 7),
+            np.array([d.com if d is not None else np.zeros(3) for d in deck], dtype=float).reshape(m, 3),
+            np.array([pair["level"] for pair, _ in pts], dtype=float),
+            np.tile([-np.inf, np.inf, -np.inf, np.inf], (m, 1)))
+        self._first = np.cumsum([0] + [len(pair["outline"]) for pair in self.pairs]).astype(np.int64)
+        self._work = (np.zeros((m, 3)), np.zeros((m, 3)), np.zeros(m), np.zeros(m, dtype=np.bool_), np.zeros(m),
+                      np.zeros((3, 3)), np.zeros((3, 3)))
+
     def idle(self, asm):
         return True             # outputs only
-
-    def _velocities(self, asm, points):
-        """(positions, velocities) (k, 3) of the body points ``points`` [(body, local)], from one copy of the state."""
-        sd = asm.mbs.systemData
-        q_start = np.array([asm.q_start[b] for b, _ in points], dtype=np.int64)
-        q_ref = np.array([asm.q_ref[b] for b, _ in points], dtype=float).reshape(-1, 7)
-        local = np.array([r for _, r in points], dtype=float).reshape(-1, 3)
-        pos, vel = np.zeros((len(points), 3)), np.zeros((len(points), 3))
-        _jit.point_velocities(sd.GetODE2Coordinates(), sd.GetODE2Coordinates_t(), q_start, q_ref, local, pos, vel)
-        return pos, vel
 
     def names(self):
         return {}
@@ -63,21 +77,19 @@ class LiftKinematics(Load):
                 "relative_velocity": (len(self.pairs),)}
 
     def record(self, asm):
-        tip_p, tip_v = self._velocities(asm, self.tips) if self.tips else (np.zeros((0, 3)), np.zeros((0, 3)))
+        sd = asm.mbs.systemData
+        q, qt = asm.coordinates(), sd.GetODE2Coordinates_t()
+        n = len(self.tips)
+        tip_p, tip_v = np.zeros((n, 3)), np.zeros((n, 3))
+        if n:
+            _jit.point_velocities(q, qt, *self._tips, tip_p, tip_v)
         rel = np.zeros(len(self.pairs))
-        q = asm.coordinates()
-        for k, pair in enumerate(self.pairs):
-            p, R = asm.pose(pair["body"], q)
-            pts = p + pair["outline"] @ R.T
-            if pair["barge"] is None:
-                lowest = int(np.argmin(pts[:, 2]))
-                rel[k] = self._velocities(asm, [(pair["body"], tuple(pair["outline"][lowest]))])[1][0, 2]
-                continue
-            info = asm.barges[pair["barge"]]
-            pb, Rb = asm.pose(info.body, q)
-            lowest = int(np.argmin((pts - pb) @ Rb[:, 2]))
-            under = Rb.T @ (pts[lowest] - pb)                # the point beneath, in the barge body's frame
-            _, v = self._velocities(asm, [(pair["body"], tuple(pair["outline"][lowest])),
-                                          (info.body, tuple(under))])
-            rel[k] = float((v[0] - v[1]) @ Rb[:, 2])
+        if self.pairs:
+            # each outline point's height above its surface and its velocity along the surface's normal relative to
+            # the surface's material point there (a deck: the barge's motion taken off); per contact the lowest's
+            pos, under, gap, inside, vn, R, Rs = self._work
+            _cjit.gaps(q, qt, *self._outline, pos, under, gap, inside, vn, R, Rs)
+            for k in range(len(self.pairs)):
+                a, b = self._first[k], self._first[k + 1]
+                rel[k] = vn[a + int(np.argmin(gap[a:b]))]
         return {"tip_position": tip_p, "tip_velocity": tip_v, "relative_velocity": rel}

@@ -154,10 +154,26 @@ class Rigging(Load):
         if not self.members:
             return
         mbs = asm.mbs
-        _jit.wire_lengths(asm.coordinates(), self._q_start, self._q_ref, self._local, self._pos, self._length)
         static = asm.static
+        if not static:      # a run: the law itself is tension-only; only the winches' lengths change (the outputs'
+            self._set_lengths(mbs, t, False)        # taut or slack: taut(), from the state when they ask)
+            return
+        _jit.wire_lengths(asm.coordinates(), self._q_start, self._q_ref, self._local, self._pos, self._length)
         switches = [switch] * len(self.members) if isinstance(switch, bool) else switch
+        self._set_lengths(mbs, t, True)
         for m, length, switch in zip(self.members, self._length.tolist(), switches):
+            active = length > m["set"][0] * (1.0 - 1e-12)      # taut at its unstretched length: on
+            if switch and active != m["active"] and m["kind"] == "sling":
+                # statics: a sling goes off where the geometry found leaves it slack; a hoist stays on (its block
+                # hangs on it: off, the block would have no support; a hook at its unstretched length was reported
+                # slack and its statics failed)
+                mbs.SetObjectParameter(m["obj"], "activeConnector", active)
+                m["active"] = active
+
+    def _set_lengths(self, mbs, t, static):
+        """Each hoist's L0(t) (at t = 0 in the statics), its stiffness and rate; a member whose length the statics'
+        take-up changed gets its own back."""
+        for m in self.members:
             sched = m["schedule"]
             if sched is not None or m["set"][0] != m["l0"]:
                 ref = float(sched(0.0 if static else t)) if sched is not None else m["l0"]
@@ -169,15 +185,11 @@ class Rigging(Load):
                     mbs.SetObjectParameter(m["obj"], "stiffness", m["scale"] / ref)
                     mbs.SetObjectParameter(m["obj"], "velocityOffset", rate)
                     m["set"] = (ref, rate)
-            active = length > m["set"][0] * (1.0 - 1e-12)      # taut at its unstretched length: on
-            if not static:
-                m["taut"] = active          # a run: the law itself is tension-only; this is for the outputs
-            elif switch and active != m["active"] and m["kind"] == "sling":
-                # statics: a sling goes off where the geometry found leaves it slack; a hoist stays on (its block
-                # hangs on it: off, the block would have no support; a hook at its unstretched length was reported
-                # slack and its statics failed)
-                mbs.SetObjectParameter(m["obj"], "activeConnector", active)
-                m["active"] = active
+
+    def taut(self, asm) -> list:
+        """Per member, whether it is stretched beyond its unstretched length now (in a run: carries load)."""
+        _jit.wire_lengths(asm.coordinates(), self._q_start, self._q_ref, self._local, self._pos, self._length)
+        return [length > m["set"][0] * (1.0 - 1e-12) for m, length in zip(self.members, self._length.tolist())]
 
     def forces(self, asm) -> np.ndarray:
         """Tension of each member (hoists: n x the rope's, the hook load), N: the spring-damper law at the current
@@ -213,9 +225,10 @@ class Rigging(Load):
 
     def problems(self, asm, t):
         out = []
+        now = self.taut(asm) if self._slings and not asm.static else None
         for i in self._slings:
             m = self.members[i]
-            taut = m.get("taut", m["active"])
+            taut = now[i] if now is not None else m["active"]
             m["was_taut"] = m.get("was_taut", False) or taut
             if not taut and m["was_taut"] and m["name"] not in self._warned:   # slack after it carried load
                 self._warned.add(m["name"])
