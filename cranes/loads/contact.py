@@ -40,11 +40,6 @@ while its connector was off (it came closer than that within one step) is report
 REACH_TIME = 0.1
 """s: see :data:`REACH` (ten steps of dt = 0.01 s)."""
 
-_IN_TOUCH = 1e-3
-"""m: a point more than this above its surface's plane is not in contact (the friction update and the normal force
-skip its connector's outputs): the connector's displacement is global, the gap along the deck's normal, and they
-differ by the deck's tilt times the stick spring's stretch (mu N / k, 0.2 mm in example (a))."""
-
 _DISPLACEMENT, _VELOCITY = exu.OutputVariableType.Displacement, exu.OutputVariableType.Velocity
 
 
@@ -242,13 +237,9 @@ class Contacts(Load):
         """Friction: a stick anchor whose force exceeds mu N slides to the friction cone's edge."""
         mbs = asm.mbs
         out = mbs.GetObjectOutput
-        held = [(i, p) for i, p in enumerate(self.points) if p["active"] and p["spec"].friction != 0.0]
-        if not held:
-            return
-        gap = self._gaps(asm, asm.coordinates())[1].tolist()
-        for i, p in held:
+        for p in self.points:
             mu = p["spec"].friction
-            if gap[i] > _IN_TOUCH:      # not in contact (its connector's d_z > 0): nothing to slide
+            if not p["active"] or mu == 0.0:        # (off: more than REACH above its surface)
                 continue
             d = np.asarray(out(p["obj"], _DISPLACEMENT), dtype=float)     # as _stretch, the velocity only in contact
             if d[2] >= 0.0:
@@ -289,10 +280,10 @@ class Contacts(Load):
 
     # ------------------------------------------------------------------ outputs
     def _in_touch(self, asm):
-        """Per point: its connector's (displacement, velocity) (:meth:`_stretch`) where it may touch (on, and less than
-        :data:`_IN_TOUCH` above its surface), else None."""
-        gap = self._gaps(asm, asm.coordinates())[1].tolist()
-        return [self._stretch(asm, p) if p["active"] and g <= _IN_TOUCH else None for p, g in zip(self.points, gap)]
+        """Per point: its connector's (displacement, velocity) (:meth:`_stretch`) where it is on, else None. (Its
+        displacement is the global one from its surface marker, which on a heeled deck differs from the height along
+        the deck's normal by the heel times how far the point slid from its stick anchor: the law's own.)"""
+        return [self._stretch(asm, p) if p["active"] else None for p in self.points]
 
     def normal_forces(self, asm) -> np.ndarray:
         out = np.zeros(len(self.points))
