@@ -1,8 +1,8 @@
 """The contacts' per-step geometry in one compiled call and the reach rule (cranes.loads.contact, issue 23 "Speed").
 
-- the compiled heights above a deck are those of the assembly's own pose functions, and each point's normal velocity
-  relative to a moving deck is the time derivative of its height (central differences of the coordinates moved
-  along their velocities);
+- the compiled heights above a deck are those of the assembly's own pose functions, the connectors' stretches are
+  Exudyn's own outputs, and each point's normal velocity relative to a moving deck is the time derivative of its
+  height (central differences of the coordinates moved along their velocities);
 - a point far above its surface has its connector off, comes on in reach, lands and carries the weight;
 - a time step too long for the reach is reported, not passed over silently.
 """
@@ -50,6 +50,18 @@ def test_heights_and_normal_velocities_on_a_moving_deck():
             o, R = asm.hull_pose(p["barge"], q)
             height = float((R.T @ (np.array(x) - o))[2]) - p["level"]
         assert gap[i] == pytest.approx(height, abs=1e-12)
+    # the connectors' stretches as Exudyn's own outputs (the module on the moving deck: its points in contact)
+    import exudyn as exu
+    d, v = (np.array(x) for x in c._stretches(asm))
+    touching = 0
+    for i, p in enumerate(c.points):
+        if not p["active"]:
+            continue
+        touching += d[i, 2] < 0
+        out = asm.mbs.GetObjectOutput
+        assert d[i] == pytest.approx(np.array(out(p["obj"], exu.OutputVariableType.Displacement)), abs=1e-12)
+        assert v[i] == pytest.approx(np.array(out(p["obj"], exu.OutputVariableType.Velocity)), abs=1e-12)
+    assert touching >= 1            # (2 of its 4 corners at this instant: it rocks on the deck)
     h = 1e-6
     plus = np.array(c._gaps(asm, q + h * qt)[1])
     minus = np.array(c._gaps(asm, q - h * qt)[1])

@@ -21,7 +21,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import exudyn as exu
 import exudyn.itemInterface as eii
 
 from ..engine.load import Load
@@ -40,7 +39,6 @@ while its connector was off (it came closer than that within one step) is report
 REACH_TIME = 0.1
 """s: see :data:`REACH` (ten steps of dt = 0.01 s)."""
 
-_DISPLACEMENT, _VELOCITY = exu.OutputVariableType.Displacement, exu.OutputVariableType.Velocity
 
 
 def _bounds(extent):
@@ -93,7 +91,8 @@ class Contacts(Load):
                 conn = mbs.AddObject(eii.ObjectConnectorCartesianSpringDamper(
                     markerNumbers=[m0, m1], stiffness=[kt, kt, c.stiffness], damping=[0.0, 0.0, c.damping],
                     offset=[0.0, 0.0, 0.0], activeConnector=False))
-                self.points.append(dict(name=f"{c.name}:{i}", obj=conn, m0=m0, body=body, local=local, spec=c,
+                self.points.append(dict(name=f"{c.name}:{i}", index=len(self.points), obj=conn, m0=m0, body=body,
+                                        local=local, spec=c,
                                         surface=surf, barge=bi, level=level, active=False, offset=np.zeros(3)))
             extent = surf.extent
             if extent is None and surf.kind == "deck":            # a deck covers its hull
@@ -134,6 +133,14 @@ class Contacts(Load):
                 extent[i] = _bounds(pair["extent"])
         self._extent = np.array([extent[i] for i in range(n)], dtype=float).reshape(n, 4)
         self._work = _work(n)
+        # the connectors' friction offsets as one array (each point's "offset" a view of its row) and the surface
+        # markers' local positions (start() reads them from Exudyn; _touch() moves them): their stretches in one call
+        self._offset = np.zeros((n, 3))
+        for i, p in enumerate(self.points):
+            self._offset[i] = p["offset"]
+            p["offset"] = self._offset[i]
+        self._m0 = np.zeros((n, 3))
+        self._dv = (np.zeros((n, 3)), np.zeros((n, 3)))
         # the objects' outlines against their surfaces (the clearances), in the same arrays
         outline = [(pair, o) for pair in self.pairs for o in pair["outline"]]
         m = len(outline)
@@ -155,6 +162,8 @@ class Contacts(Load):
         on while the point is over its surface (its extent), and its surface marker follows it until it touches."""
         self._said = set()
         self.late, self._late_said, self._ran = 0, 0, False
+        for i, p in enumerate(self.points):
+            self._m0[i] = asm.mbs.GetMarkerParameter(p["m0"], "localPosition")
         for pair in self.pairs:
             pair["touching"] = None
         self._set_law(asm, True)
@@ -229,36 +238,39 @@ class Contacts(Load):
         else:
             at = (under - asm.barges[p["barge"]].com).tolist()     # from the barge body's centre of mass
         mbs.SetMarkerParameter(p["m0"], "localPosition", at)
+        self._m0[p["index"]] = at
         if p["offset"].any():        # (a point in the air is touched every step: its offset is already 0)
             p["offset"][:] = 0.0
             mbs.SetObjectParameter(p["obj"], "offset", [0.0, 0.0, 0.0])
 
     def update(self, asm, t):
         """Friction: a stick anchor whose force exceeds mu N slides to the friction cone's edge."""
+        held = [(i, p) for i, p in enumerate(self.points) if p["active"] and p["spec"].friction != 0.0]
+        if not held:                # (off: more than REACH above its surface)
+            return
         mbs = asm.mbs
-        out = mbs.GetObjectOutput
-        for p in self.points:
-            mu = p["spec"].friction
-            if not p["active"] or mu == 0.0:        # (off: more than REACH above its surface)
+        d, v = self._stretches(asm)
+        for i, p in held:
+            dz = float(d[i, 2])
+            if dz >= 0.0:
                 continue
-            d = np.asarray(out(p["obj"], _DISPLACEMENT), dtype=float)     # as _stretch, the velocity only in contact
-            if d[2] >= 0.0:
-                continue
-            v = np.asarray(out(p["obj"], _VELOCITY), dtype=float)
-            k = p["spec"].stiffness
-            normal = max(0.0, -(k * d[2] + p["spec"].damping * v[2]))
-            tang = k * np.hypot(d[0], d[1])
+            spec = p["spec"]
+            mu, k = spec.friction, spec.stiffness
+            normal = max(0.0, -(k * dz + spec.damping * float(v[i, 2])))
+            tang = k * math.hypot(float(d[i, 0]), float(d[i, 1]))
             if tang > mu * normal:
                 scale = 1.0 - (mu * normal) / tang
-                p["offset"][:2] += scale * d[:2]
+                p["offset"][:2] += scale * d[i, :2]
                 mbs.SetObjectParameter(p["obj"], "offset", p["offset"].tolist())
 
-    def _stretch(self, asm, p):
-        """(p1 - p0 - offset, v1 - v0) of a point's connector, global (Exudyn's Displacement output has the offset
-        taken off already: checked, p1 - p0 = 0.1 with an offset 0.05 reads 0.05)."""
-        out = asm.mbs.GetObjectOutput
-        d = np.asarray(out(p["obj"], _DISPLACEMENT), dtype=float)
-        v = np.asarray(out(p["obj"], _VELOCITY), dtype=float)
+    def _stretches(self, asm):
+        """Every point's connector at once: (p1 - p0 - offset, v1 - v0) (n, 3), global, as Exudyn's Displacement and
+        Velocity outputs of a ``CartesianSpringDamper`` (the offset taken off: checked, p1 - p0 = 0.1 with an offset
+        0.05 reads 0.05) from :func:`cranes.loads._contact_jit.stretches`; the arrays are reused by the next call."""
+        d, v = self._dv
+        pos, under, gap, inside, vn, R, Rs = self._work
+        _cjit.stretches(asm.coordinates(), asm.mbs.systemData.GetODE2Coordinates_t(), self._p_start, self._p_ref,
+                        self._local, self._s_start, self._s_ref, self._m0, self._offset, d, v, R, Rs)
         return d, v
 
     def statics_begin(self, asm):
@@ -280,10 +292,11 @@ class Contacts(Load):
 
     # ------------------------------------------------------------------ outputs
     def _in_touch(self, asm):
-        """Per point: its connector's (displacement, velocity) (:meth:`_stretch`) where it is on, else None. (Its
+        """Per point: its connector's (displacement, velocity) (:meth:`_stretches`) where it is on, else None. (Its
         displacement is the global one from its surface marker, which on a heeled deck differs from the height along
         the deck's normal by the heel times how far the point slid from its stick anchor: the law's own.)"""
-        return [self._stretch(asm, p) if p["active"] else None for p in self.points]
+        d, v = self._stretches(asm)
+        return [(d[i].copy(), v[i].copy()) if p["active"] else None for i, p in enumerate(self.points)]
 
     def normal_forces(self, asm) -> np.ndarray:
         out = np.zeros(len(self.points))
