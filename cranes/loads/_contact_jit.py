@@ -12,7 +12,7 @@ import math
 
 from numba import njit
 
-__all__ = ["gaps", "clearances", "stretches"]
+__all__ = ["gaps", "clearances", "stretches", "switches"]
 
 
 @njit(cache=True)
@@ -159,3 +159,21 @@ def stretches(q, qt, p_start, p_ref, p_local, s_start, s_ref, m0, offset, d, v, 
         v[k, 0] = vx - ux
         v[k, 1] = vy - uy
         v[k, 2] = vz - uz
+
+
+@njit(cache=True)
+def switches(gap, vn, inside, active, static, reach, reach_time, on, todo):
+    """Which points' connectors are to be on (``on``; statics: over the surface and below it; a run: over it and less
+    than ``reach + reach_time x`` the approach speed above it) and the points to act on (``todo``, their count
+    returned): those switched, and in a run those on while above their surface (their markers follow them)."""
+    n = 0
+    for k in range(gap.shape[0]):
+        if static:
+            o = inside[k] and gap[k] < 0.0
+        else:
+            o = inside[k] and gap[k] < reach + reach_time * max(-vn[k], 0.0)
+        on[k] = o
+        if o != active[k] or (o and not static and gap[k] > 0.0):
+            todo[n] = k
+            n += 1
+    return n

@@ -141,6 +141,8 @@ class Contacts(Load):
             p["offset"] = self._offset[i]
         self._m0 = np.zeros((n, 3))
         self._dv = (np.zeros((n, 3)), np.zeros((n, 3)))
+        self._active = np.array([p["active"] for p in self.points], dtype=np.bool_)
+        self._switching = (np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.int64))
         # the objects' outlines against their surfaces (the clearances), in the same arrays
         outline = [(pair, o) for pair in self.pairs for o in pair["outline"]]
         m = len(outline)
@@ -205,6 +207,7 @@ class Contacts(Load):
         if active != p["active"]:
             asm.mbs.SetObjectParameter(p["obj"], "activeConnector", active)
             p["active"] = active
+            self._active[p["index"]] = active
 
     def prepare(self, asm, t):
         """Each point on while it is below its surface (and over it); in a run while it is within reach of it
@@ -215,19 +218,16 @@ class Contacts(Load):
         static = asm.static
         q = asm.coordinates()
         X, gap, under, inside, vn = self._gaps(asm, q, None if static else asm.mbs.systemData.GetODE2Coordinates_t())
-        if static:
-            on = inside & (gap < 0.0)
-        else:
-            on = inside & (gap < REACH + REACH_TIME * np.maximum(-vn, 0.0))
-        for i, (p, o, g) in enumerate(zip(self.points, on.tolist(), gap.tolist())):
+        on, todo = self._switching
+        for i in todo[:_cjit.switches(gap, vn, inside, self._active, static, REACH, REACH_TIME, on, todo)].tolist():
             # statics: on while below the surface (switched between the iterations); a run: while within reach (the
             # law is compression-only), the marker put under the point until it touches (the stick anchor)
-            if o and (not p["active"] or (not static and g > 0.0)):
-                if not static and not p["active"] and g < 0.0 and self._ran:
+            p, o = self.points[i], bool(on[i])
+            if o and (not p["active"] or (not static and gap[i] > 0.0)):
+                if not static and not p["active"] and gap[i] < 0.0 and self._ran:
                     self.late += 1          # it came within reach and through its surface in one step
                 self._touch(asm, p, X[i], under[i])
-            if o != p["active"]:
-                self._switch(asm, p, o)
+            self._switch(asm, p, o)
         self._ran = not static
 
     def _touch(self, asm, p, x, under):

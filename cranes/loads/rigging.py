@@ -49,8 +49,11 @@ class Rigging(Load):
         for h in s.hooks:
             member = s.barge(h.barge).member(h.member)
             tip = (asm.body_index(f"{h.barge}.{h.member}"), (0.5 * member.length, 0.0, 0.0))
+            schedule = h.length_schedule()
+            if getattr(schedule, "is_constant", False):     # a still hoist: its length once, not every step
+                schedule = None
             self._add(asm, h.name, "hoist", tip, (asm.body_index(h.name), (0.0, 0.0, 0.0)), h.stiffness_scale,
-                      h.damping, h.length_schedule())
+                      h.damping, schedule, h.length)
         objects = {o.name: o for o in s.objects}
         for sl in s.slings:
             lower = objects[sl.object]
@@ -89,6 +92,7 @@ class Rigging(Load):
         self._length = np.zeros(len(self.members))
         self._law = np.zeros((len(self.members), 5))
         self._hoists = [i for i, m in enumerate(self.members) if m["kind"] == "hoist"]
+        self._timed = [m for m in self.members if m["schedule"] is not None]     # the winches
         self._slings = [i for i, m in enumerate(self.members) if m["kind"] == "sling"]
 
     def start(self, asm):
@@ -96,7 +100,8 @@ class Rigging(Load):
         self._warned = set()
         for m in self.members:
             m["was_taut"] = False
-        self._set_law(asm, True)
+        self._set_lengths(asm.mbs, 0.0, True, self.members)      # every member at its own length (the statics'
+        self._set_law(asm, True)                                 # take-up undone); the winches' at t in prepare
 
     def _set_law(self, asm, run: bool):
         mbs = asm.mbs
@@ -156,11 +161,11 @@ class Rigging(Load):
         mbs = asm.mbs
         static = asm.static
         if not static:      # a run: the law itself is tension-only; only the winches' lengths change (the outputs'
-            self._set_lengths(mbs, t, False)        # taut or slack: taut(), from the state when they ask)
+            self._set_lengths(mbs, t, False, self._timed)   # taut or slack: taut(), from the state when asked)
             return
         _jit.wire_lengths(asm.coordinates(), self._q_start, self._q_ref, self._local, self._pos, self._length)
         switches = [switch] * len(self.members) if isinstance(switch, bool) else switch
-        self._set_lengths(mbs, t, True)
+        self._set_lengths(mbs, t, True, self.members)
         for m, length, switch in zip(self.members, self._length.tolist(), switches):
             active = length > m["set"][0] * (1.0 - 1e-12)      # taut at its unstretched length: on
             if switch and active != m["active"] and m["kind"] == "sling":
@@ -170,10 +175,10 @@ class Rigging(Load):
                 mbs.SetObjectParameter(m["obj"], "activeConnector", active)
                 m["active"] = active
 
-    def _set_lengths(self, mbs, t, static):
-        """Each hoist's L0(t) (at t = 0 in the statics), its stiffness and rate; a member whose length the statics'
-        take-up changed gets its own back."""
-        for m in self.members:
+    def _set_lengths(self, mbs, t, static, members):
+        """Each of ``members``: a hoist's L0(t) (at t = 0 in the statics), its stiffness and rate; a member whose length
+        the statics' take-up changed gets its own back."""
+        for m in members:
             sched = m["schedule"]
             if sched is not None or m["set"][0] != m["l0"]:
                 ref = float(sched(0.0 if static else t)) if sched is not None else m["l0"]
