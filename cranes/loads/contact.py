@@ -56,6 +56,8 @@ class Contacts(Load):
     """Every contact of the scenario. ``pairs``: one dict per contact (object body, surface, its points'
     indices, outline points, whether it touches)."""
 
+    prepare_after_step = True        # prepare(t) reads only the accepted state (cranes.engine.load): no pre-step callback
+
     def __init__(self):
         self.points: list[dict] = []
         self.pairs: list[dict] = []
