@@ -66,7 +66,7 @@ def test_plan_end_to_end_and_froude_scaling(tmp_path, capsys):
     (('alpha = 1.0', 'alpha = 1.2'), r"operation\.alpha: must be in \(0, 1\] \(got 1\.2\)"),
     (('alpha = 1.0', 'alpha_table = "none.toml"'), r"operation\.alpha_table: no such file 'none\.toml'"),
     (('t_pop_hours = 12.0', 't_pop_hours = 80.0'), r"operation\.t_pop_hours: 80 h is not below 72 h"),
-    (('max_deg = 3.0', 'max_deg = -3.0'), r"criteria\[0\]: give one positive max"),
+    (('max_deg = 3.0', 'max_deg = -3.0'), r"criteria\[0\]: give one of max"),
     (('barge = "crane_1200"', 'barge = 7'), r"plan\.barge: required"),
     (('gamma = 3.3', 'gama = 3.3'), r"screen\.gama: unknown key"),
     (('tp = { start = 4.0, stop = 16.0, num = 25 }', 'tp = [8.0, 6.0]'), r"screen\.tp: must be increasing positive"),

@@ -5,7 +5,8 @@ OP_WF = alpha x OP_LIM and the weather windows of a metocean series) and writes 
 ``envelope.csv`` (OP_LIM and the governing criterion per heading and Tp, full scale), ``screen.csv`` (each
 response's MPM per unit Hs, T_z), ``windows_by_month.csv`` (probability of a window and expected waiting time
 per month), ``windows.csv`` (each window's start and length), ``plan.json`` (the summary), the plots
-``envelope.png`` and ``windows.png``, and ``report.html`` (all of it on one page). The envelope table goes to
+``envelope.png`` and ``windows.png``, with ``[confirm]`` ``fd_vs_td.csv`` and ``fd_vs_td.png`` (each confirmed
+sea state's FD MPM against its TD design value), and ``report.html`` (all of it on one page). The envelope table goes to
 stdout. A synthetic metocean series is named synthetic in every output. Exit status: 0 when it ran, 2 for bad
 input.
 """
@@ -76,7 +77,35 @@ def _plots(res) -> dict:
         a1.set_title(f"weather windows of T_R = {w.reference_hours:g} h{tag}")
         fig.legend(fontsize=7, loc="upper right", bbox_to_anchor=(0.88, 0.88))
         out["windows.png"] = _fig_png(fig)
+    if res.confirmations:
+        out["fd_vs_td.png"] = _fd_td_plot(res)
     return out
+
+
+def _fd_td_plot(res) -> bytes:
+    """Per confirmed sea state and criterion, the TD design value (with its standard error) against the FD MPM,
+    both as utilisations (value / allowed), with the 1:1 line: where the linear screen holds."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.4, 5.2))
+    ax = fig.subplots()
+    names = list(res.confirmations[0].fd)
+    markers = "osd^v<>ph*"
+    top = 1.0
+    for n_i, name in enumerate(names):
+        fd = np.array([c.fd[name] / c.allowed[name] for c in res.confirmations])
+        td = np.array([c.td[name] / c.allowed[name] for c in res.confirmations])
+        err = np.array([c.td_error[name] / c.allowed[name] for c in res.confirmations])
+        ax.errorbar(fd, td, yerr=err, fmt=markers[n_i % len(markers)], ms=5, capsize=2, label=name)
+        top = max(top, np.nanmax(fd), np.nanmax(td))
+    ax.plot([0, 1.05 * top], [0, 1.05 * top], "k-", lw=0.8, label="TD = FD")
+    ax.axhline(1.0, color="0.6", lw=0.8, ls=":")
+    ax.axvline(1.0, color="0.6", lw=0.8, ls=":")
+    ax.set_xlabel("FD screen: MPM / allowed")
+    ax.set_ylabel("TD design value (Gumbel MPM of the seeds) / allowed")
+    ax.set_title(f"{len(res.confirmations)} confirmed sea states: FD against TD", fontsize=10)
+    ax.legend(fontsize=6, ncol=2)
+    return _fig_png(fig)
 
 
 def _summary(res) -> dict:
@@ -90,6 +119,22 @@ def _summary(res) -> dict:
                         "hs_limit_m": env.hs_limit.tolist(), "governing": env.governing.tolist()},
            "criteria": [{"name": c.name, "response": c.response, "allowed": c.allowed} for c in res.spec.criteria],
            "seconds": res.seconds}
+    if res.source is not None:
+        out["envelope"]["source"] = res.source.tolist()
+        out["envelope"]["hs_limit_fd_m"] = res.envelope_fd.hs_limit.tolist()
+    if res.confirmations:
+        cs = res.confirmations
+        seed_hours = [w / 3600.0 for c in cs for w in c.wall_seconds]
+        sim_hours = cs[0].run_seconds / 3600.0
+        out["confirmations"] = {
+            "cases": len(cs), "seeds": sum(c.seeds for c in cs), "run_seconds_model": cs[0].run_seconds,
+            "median_wall_seconds_per_seed": float(np.median([w for c in cs for w in c.wall_seconds])) if seed_hours
+            else None,
+            "median_cpu_seconds_per_simulated_hour": float(np.median([u / sim_hours for c in cs for u in c.cpu_seconds]))
+            if seed_hours else None,
+            "sea_states": [{"hs_model_m": c.hs, "tp_model_s": c.tp, "heading_deg": math.degrees(c.heading),
+                            "fd_mpm": c.fd, "td_mpm": c.td, "td_mpm_error": c.td_error, "allowed": c.allowed,
+                            "failed": list(c.failed)} for c in cs]}
     if w is not None:
         out["metocean"] = {"file": str(res.spec.metocean), "label": res.metocean_label, "source": res.metocean_source,
                            "step_hours": w.step_hours, "samples": int(w.operable.size),
@@ -111,10 +156,12 @@ def write_outputs(res, out) -> list:
     paths = []
     with (out / "envelope.csv").open("w", newline="", encoding="utf-8") as f:
         wr = csv.writer(f)
-        wr.writerow(["heading_deg", "tp_s", "op_lim_hs_m", "governing"] + [f"hs_{n}_m" for n in env.per_criterion])
+        wr.writerow(["heading_deg", "tp_s", "op_lim_hs_m", "governing", "source"]
+                    + [f"hs_{n}_m" for n in env.per_criterion])
         for i, h in enumerate(env.headings):
             for j, t in enumerate(env.tp):
-                wr.writerow([f"{math.degrees(h):g}", f"{t:.4g}", f"{env.hs_limit[i, j]:.4g}", env.governing[i, j]]
+                src = "FD" if res.source is None else str(res.source[i, j])
+                wr.writerow([f"{math.degrees(h):g}", f"{t:.4g}", f"{env.hs_limit[i, j]:.4g}", env.governing[i, j], src]
                             + [f"{v[i, j]:.4g}" for v in env.per_criterion.values()])
     paths.append(out / "envelope.csv")
     with (out / "screen.csv").open("w", newline="", encoding="utf-8") as f:
@@ -142,6 +189,21 @@ def write_outputs(res, out) -> list:
             for t, hrs in w.windows:
                 wr.writerow([np.datetime_as_string(t, unit="s"), f"{hrs:g}"])
         paths += [out / "windows_by_month.csv", out / "windows.csv"]
+    if res.confirmations:
+        with (out / "fd_vs_td.csv").open("w", newline="", encoding="utf-8") as f:
+            f.write(f"# scenario scale 1:{res.spec.scale:g} for hs_model_m, tp_model_s and the responses' values "
+                    "(N, m, rad); hs_m, tp_s full scale\n")
+            wr = csv.writer(f)
+            wr.writerow(["heading_deg", "tp_s", "hs_m", "tp_model_s", "hs_model_m", "criterion", "allowed",
+                         "fd_mpm", "td_mpm", "td_mpm_error", "td_over_fd", "seeds", "seed_maxima"])
+            lam = res.spec.scale
+            for c in res.confirmations:
+                for name in c.fd:
+                    wr.writerow([f"{math.degrees(c.heading):g}", f"{c.tp * math.sqrt(lam):.4g}", f"{c.hs * lam:.4g}",
+                                 f"{c.tp:.5g}", f"{c.hs:.5g}", name, f"{c.allowed[name]:.5g}", f"{c.fd[name]:.5g}",
+                                 f"{c.td[name]:.5g}", f"{c.td_error[name]:.3g}", f"{c.td[name] / c.fd[name]:.4g}"
+                                 if c.fd[name] > 0 else "inf", c.seeds, " ".join(f"{v:.5g}" for v in c.maxima[name])])
+        paths.append(out / "fd_vs_td.csv")
     summary = _summary(res)
     (out / "plan.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
     paths.append(out / "plan.json")
@@ -158,7 +220,8 @@ def _html(res, summary, pngs) -> str:
     e = html.escape
     env = res.envelope
     rows = "".join("<tr><td>{:.3g}</td>{}</tr>".format(
-        t, "".join(f"<td>{env.hs_limit[i, j]:.2f} ({e(env.governing[i, j])})</td>" for i in range(env.headings.size)))
+        t, "".join(f"<td>{env.hs_limit[i, j]:.2f} ({e(env.governing[i, j])}){_mark(res, i, j)}</td>"
+                   for i in range(env.headings.size)))
         for j, t in enumerate(env.tp))
     head = "".join(f"<th>{math.degrees(h):g} deg</th>" for h in env.headings)
     alpha = f"{res.alpha:g}" if res.alpha is not None else "from the table"
@@ -172,6 +235,8 @@ def _html(res, summary, pngs) -> str:
              f"limits Hs up to the scatter's largest, {env.hs_max:g} m.</p>",
              f"<table border=1 cellpadding=3><tr><th>Tp (s)</th>{head}</tr>{rows}</table>",
              f"<img src='data:image/png;base64,{base64.b64encode(pngs['envelope.png']).decode()}'>"]
+    if res.confirmations:
+        parts += _confirm_html(res, pngs)
     m = summary.get("metocean")
     if m is not None:
         w = res.windows
@@ -191,6 +256,40 @@ def _html(res, summary, pngs) -> str:
         + "\n".join(parts) + "</body></html>\n"
 
 
+def _mark(res, i, j) -> str:
+    if res.source is None or res.source[i, j] != "TD":
+        return ""
+    return f" <b>TD</b> (FD {res.envelope_fd.hs_limit[i, j]:.2f})"
+
+
+def _confirm_html(res, pngs) -> list:
+    e = html.escape
+    lam = res.spec.scale
+    cs = res.confirmations
+    names = list(cs[0].fd)
+    head = "".join(f"<th>{e(n)}<br>FD / TD (u = TD / allowed)</th>" for n in names)
+    rows = ""
+    for c in cs:
+        cells = "".join(f"<td>{c.fd[n]:.4g} / {c.td[n]:.4g} &plusmn; {c.td_error[n]:.2g} ({c.td[n] / c.allowed[n]:.2f})"
+                        f"</td>" for n in names)
+        fail = f" ({len(c.failed)} failed)" if c.failed else ""
+        rows += (f"<tr><td>{math.degrees(c.heading):g}</td><td>{c.tp * math.sqrt(lam):.3g}</td><td>{c.hs * lam:.3g}"
+                 f"</td><td>{c.seeds}{fail}</td>{cells}</tr>")
+    cpu = [u for c in cs for u in c.cpu_seconds]
+    per_hour = (f" Cost: {np.median(cpu) / (cs[0].run_seconds / 3600.0):.0f} CPU s per simulated hour (scenario "
+                f"scale), median over {len(cpu)} runs of {cs[0].run_seconds:.0f} s.") if cpu else ""
+    return ["<h2>Time-domain confirmations: where the linear screen holds</h2>",
+            f"<p>The sea states whose FD utilisation of some criterion is within 1 &plusmn; {res.spec.confirm.margin:g} "
+            f"(at most {res.spec.confirm.max_cases}, nearest to a limit first), each run over {res.spec.confirm.seeds} "
+            f"seeds for {cs[0].run_seconds:.0f} s after the wave ramp (scenario scale). TD design value: the Gumbel "
+            f"MPM of the seeds' largest excursions from the static value over {res.spec.duration_hours:g} h, with its "
+            f"bootstrap standard error (upwards; downwards for a slack criterion). Values at the scenario's scale "
+            f"(N, m, rad); Hs, Tp full scale. The envelope above takes the TD limit where marked TD.{per_hour}</p>",
+            f"<table border=1 cellpadding=3><tr><th>heading deg</th><th>Tp s</th><th>Hs m</th><th>seeds</th>{head}"
+            f"</tr>{rows}</table>",
+            f"<img src='data:image/png;base64,{base64.b64encode(pngs['fd_vs_td.png']).decode()}'>"]
+
+
 def plan_command(args) -> int:
     from ..sweep.plan import run_plan
     from ..sweep.plan_file import PlanFileError, load_plan_file
@@ -203,10 +302,21 @@ def plan_command(args) -> int:
         for p in exc.problems:
             print(f"  {exc.path}: {p}", file=sys.stderr)
         return 2
-    res = run_plan(spec)
+    def progress(done, total, text):
+        print(f"confirmation {done}/{total}: {text}", file=sys.stderr, flush=True)
+
+    res = run_plan(spec, out=args.out, progress=progress)
     paths = write_outputs(res, args.out)
     print(f"{spec.name}: operability envelope, OP_LIM (m) per Tp (s) and heading, full scale:")
     print(res.envelope.table())
+    if res.confirmations:
+        lam = spec.scale
+        print(f"time-domain confirmations ({len(res.confirmations)} sea states; FD MPM / TD design value, scenario "
+              "scale; TD cells of the envelope above replace the screen's):")
+        for c in res.confirmations:
+            cells = "  ".join(f"{n} {c.fd[n]:.3g}/{c.td[n]:.3g}" for n in c.fd)
+            print(f"  heading {math.degrees(c.heading):g} deg, Tp {c.tp * math.sqrt(lam):.3g} s, Hs {c.hs * lam:.3g} m: "
+                  f"{cells}")
     if res.windows is not None:
         w = res.windows
         tag = f" ({res.metocean_label} series)" if res.metocean_label else ""

@@ -29,10 +29,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import waves as wv
-from .rao import at_point, model_rao
+from .rao import at_point, model_rao, point_mass_matrix, rigid_mass_matrix
 from ..errors import CraneInputError, CraneWarning, check_number
 
 __all__ = ["SpectralStatistics", "Screen", "spectral_statistics", "screen_scatter", "model_transfer", "DOF_NAMES",
+           "Responses", "bar_stiffness", "barge_mass", "coupled_matrices", "coupled_response", "model_responses",
            "COVERAGE"]
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
@@ -194,3 +195,290 @@ def model_transfer(model, barge: str, headings, omega, *, points=None, database=
             rows += [tr[:, 0], tr[:, 1], tr[:, 2]]
         out.append(np.stack(rows))
     return tuple(names), np.stack(out)
+
+
+# ------------------------------------------------------------------ a suspended load and the tensions (item 5)
+#
+# The barge's six motions xi (about O, heading axes) of model_rao are coupled to what hangs from its cranes: each
+# hook block a point mass (3 translations; its rotation is held by the model's joint and carries nothing here),
+# each object hanging from it a rigid body (6 motions about its centre of mass). Every hoist and sling is a
+# linearised bar between two points: K = k e e^T + (T / l)(I - e e^T) (axial stiffness k = parts EA / l0, the
+# static tension T along the unit vector e from end a to end b, the current length l: the geometric, pendulum
+# term), with its axial dashpot c e e^T; a static force F0 at a point r of a rotating body adds -S(F0) S(r) to
+# that body's rotational stiffness (the suspended weight acting at the boom tip: GM_eff = GM - m h / Delta). The
+# waves excite the barge only (X = Z_barge xi_free, Z_barge the impedance model_rao solved). Tension
+# responses: dT = e^T (k - i omega c) (u_b - u_a); a mooring line's fairlead tension dT = e^T K_line u_f (its
+# 3x3 tangent, the line solved at the equilibrium fairlead). Valid while every sling and hoist stays taut and the
+# load hangs free (no contact): what the screen's criteria ask about; the time domain confirms it.
+
+
+@dataclass(frozen=True)
+class Responses:
+    """The screened responses of a model: ``names`` (n_responses,), ``transfer`` (n_headings, n_responses,
+    n_omega) complex per metre of wave amplitude, ``static`` (n_responses,) the equilibrium value (N for
+    tensions, 0 for motions, m and rad), ``kinds`` (n_responses,): 'motion', 'point', 'tension'."""
+
+    names: tuple
+    transfer: np.ndarray
+    static: np.ndarray
+    kinds: tuple
+
+
+def bar_stiffness(e, axial: float, tension: float, length: float) -> np.ndarray:
+    """3x3 tangent of a bar (wire, sling) of ``axial`` stiffness (N/m) under ``tension`` (N) along the unit
+    vector ``e`` at ``length`` (m): axial e e^T + tension / length (I - e e^T)."""
+    e = np.asarray(e, dtype=float)
+    ee = np.outer(e, e)
+    return axial * ee + tension / length * (np.eye(3) - ee)
+
+
+def _skew(r):
+    x, y, z = (float(c) for c in r)
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
+def _jac(ndof, r=None):
+    """The 3 x ndof map from a body's dofs to a point's translation (r from its reference point)."""
+    if ndof == 3:
+        return np.eye(3)
+    return np.hstack([np.eye(3), -_skew(r)])
+
+
+def coupled_matrices(bodies, bars, static_forces=()) -> tuple:
+    """(M, D, K, maps) of the hanging bodies and bars (:func:`coupled_response`) over all dofs, the barge's block
+    (the first 6) holding only what the bars add; ``maps``: per bar (G, e, axial, c) with G q = u_b - u_a."""
+    sizes = [6] + [np.asarray(m).shape[0] for m, _ in bodies]
+    start = np.concatenate([[0], np.cumsum(sizes)])
+    n = int(start[-1])
+    M, D, K = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+    for k, (m, c) in enumerate(bodies, start=1):
+        s = slice(start[k], start[k + 1])
+        M[s, s] = m
+        if c is not None:
+            D[s, s] = c
+    forces = list(static_forces)
+    maps = []
+    for a, ra, b, rb, e, axial, tension, length, c in bars:
+        e = np.asarray(e, dtype=float)
+        G = np.zeros((3, n))
+        G[:, start[b]:start[b + 1]] += _jac(sizes[b], rb)
+        G[:, start[a]:start[a + 1]] -= _jac(sizes[a], ra)          # G q = u_b - u_a
+        K += G.T @ bar_stiffness(e, axial, tension, length) @ G
+        D += c * G.T @ np.outer(e, e) @ G
+        maps.append((G, e, axial, c))
+        forces += [(a, ra, tension * e), (b, rb, -tension * e)]
+    for body, r, f0 in forces:
+        if sizes[body] == 6:
+            s = slice(start[body] + 3, start[body] + 6)
+            K[s, s] += -_skew(f0) @ _skew(r)
+    return M, D, K, maps
+
+
+def coupled_response(omega, barge_impedance, barge_free, bodies, bars, static_forces=()):
+    """Solve the barge coupled to hanging bodies, linearised at the equilibrium (section comment above).
+
+    ``barge_impedance`` (n_omega, 6, 6) complex Z of the barge alone, ``barge_free`` (n_omega, 6) its motions
+    alone (so X = Z xi_free); ``bodies``: [(mass matrix (3, 3) or (6, 6), damping (same shape) or None)] of the
+    hanging bodies, dof blocks after the barge's 6; ``bars``: [(a, ra, b, rb, e, axial, tension, length, c)]
+    with a, b the body numbers (0 the barge, k the k-th hanging body), ra, rb the points from their reference
+    points (heading axes, m), e the unit vector from a to b; ``static_forces``: [(body, r, F0)] further static
+    forces at points of 6-dof bodies (the bars' own are added). Returns (q (n_omega, n_dof) complex, bar
+    tensions (n_omega, n_bars) complex), per metre of wave amplitude."""
+    w = np.asarray(omega, dtype=float)
+    M, D, K, maps = coupled_matrices(bodies, bars, static_forces)
+    Zb = np.asarray(barge_impedance)
+    Z = (-w[:, None, None] ** 2 * M - 1j * w[:, None, None] * D + K).astype(complex)
+    Z[:, :6, :6] += Zb
+    X = np.zeros((w.size, M.shape[0]), dtype=complex)
+    X[:, :6] = np.einsum("wij,wj->wi", Zb, np.asarray(barge_free))
+    q = np.linalg.solve(Z, X[..., None])[..., 0]
+    tensions = np.stack([(axial - 1j * w * c) * np.einsum("i,ij,wj->w", e, G, q) for G, e, axial, c in maps],
+                        axis=1) if maps else np.zeros((w.size, 0), dtype=complex)
+    return q, tensions
+
+
+def barge_mass(model, barge: str) -> np.ndarray:
+    """6x6 mass about O (heading axes) of ``barge`` as the time domain holds it: the model's own bodies on the
+    barge (hull body, slewing house, members: their masses and inertia tensors as the multibody system has them,
+    the rotational added mass of a simple barge in its hull body's), plus the translational added mass at the
+    hull body's centre of mass (a simple barge's; zero for a BEM barge, whose A_inf is the radiation load's)."""
+    asm = model._asm
+    bi = asm.barge_index(barge)
+    info = asm.barges[bi]
+    H = info.Rh
+    o = _barge_origin(model, barge)
+    M = np.zeros((6, 6))
+    for i, body in enumerate(asm.bodies):
+        if body.barge != bi:
+            continue
+        mass = float(asm.mbs.GetObjectParameter(body.obj, "mass"))
+        J = np.asarray(asm.mbs.GetObjectParameter(body.obj, "inertia"), dtype=float)
+        J = np.array([[J[0], J[5], J[4]], [J[5], J[1], J[3]], [J[4], J[3], J[2]]])
+        p, R = asm.pose(i)
+        M += rigid_mass_matrix(mass, H.T @ (p - o), H.T @ R @ J @ R.T @ H)
+    com = info.com - np.array([0.0, 0.0, model.scenario.barge(barge).hull.draft])
+    return M + point_mass_matrix(np.diag(np.asarray(info.added_mass, dtype=float)[:3]), com)
+
+
+def _barge_origin(model, barge: str) -> np.ndarray:
+    """The barge's reference point O (waterplane centre) at the current pose, global, m."""
+    info = model._asm.barges[model._asm.barge_index(barge)]
+    origin, _ = model.hull_pose(barge)
+    return origin + info.Rh @ np.array([0.0, 0.0, model.scenario.barge(barge).hull.draft])
+
+
+def _barge_impedance(model, barge: str, rao, mass) -> np.ndarray:
+    """Z (n_omega, 6, 6) of the barge alone with ``mass`` (6x6) and the added mass, damping, hydrostatic and
+    mooring restoring :func:`cranes.hydro.rao.model_rao` uses (radiation from the database's tables for a BEM
+    barge; the simple model's added mass is in ``mass``)."""
+    b = model.scenario.barge(barge)
+    w = rao.omega
+    bi = model._asm.barge_index(barge)
+    kind = getattr(getattr(b, "hydrodynamics", None), "model", "simple")
+    if kind == "simple":
+        A = np.zeros((w.size, 6, 6))
+        B = np.broadcast_to(np.diag(model.hydrostatics(barge).damping), (w.size, 6, 6))
+    else:
+        db = next(p for p in model._loads if type(p).__name__ == "RadiationLoad").database(bi)
+        c = db.coefs
+        sel = lambda arr: np.stack([np.interp(w, c.omega, arr[:, i, j]) for i in range(6) for j in range(6)],
+                                   axis=-1).reshape(w.size, 6, 6)
+        A, B = sel(c.added_mass), sel(c.damping)
+        A, B = 0.5 * (A + np.swapaxes(A, 1, 2)), 0.5 * (B + np.swapaxes(B, 1, 2))
+        visc = next((p for p in model._loads if type(p).__name__ == "ViscousLoad"), None)
+        if visc is not None:
+            B = B + np.diag(visc.coefficients(bi)[0])
+    return -w[:, None, None] ** 2 * (mass + A) - 1j * w[:, None, None] * B + rao.restoring + rao.mooring
+
+
+def _hanging(model, barge: str, equilibrium, objects):
+    """(bodies, bars, names, static, kinds, frames) of what hangs from ``barge``'s hooks, at the equilibrium."""
+    sc = model.scenario
+    asm = model._asm
+    b = sc.barge(barge)
+    info = asm.barges[asm.barge_index(barge)]
+    o = _barge_origin(model, barge)
+    H = info.Rh                                               # global -> heading axes: H.T
+    hooks = [h for h in sc.hooks if h.barge == barge]
+    objects = [ob for ob in sc.objects if ob.name in set(objects)]
+    index = {}
+    bodies, frames = [], []
+    for h in hooks:
+        pb, _ = asm.pose(asm.body_index(h.name))
+        index[h.name] = (len(bodies) + 1, H.T @ (pb - o), None)
+        bodies.append((h.mass * np.eye(3), None))
+        frames.append((h.name, 3, asm.bodies[asm.body_index(h.name)].heading))
+    for ob in objects:
+        pm, Rm = asm.pose(asm.body_index(ob.name))
+        I = H.T @ Rm @ np.asarray(ob.inertia_tensor, dtype=float) @ Rm.T @ H
+        m6 = np.zeros((6, 6))
+        m6[:3, :3] = ob.mass * np.eye(3)
+        m6[3:, 3:] = I
+        index[ob.name] = (len(bodies) + 1, H.T @ (pm - o), (Rm, np.asarray(ob.cog, dtype=float)))
+        bodies.append((m6, None))
+        frames.append((ob.name, 6, asm.bodies[asm.body_index(ob.name)].heading))
+    eq_hooks = list(equilibrium.hook_names)
+    eq_slings = list(equilibrium.sling_names)
+    bars, names, static = [], [], []
+    for h in hooks:
+        k, pb, _ = index[h.name]
+        tip = H.T @ (np.asarray(equilibrium.tip_position[eq_hooks.index(h.name)]) - o)
+        d = pb - tip
+        length = float(np.linalg.norm(d))
+        tension = float(equilibrium.hook_load[eq_hooks.index(h.name)])
+        l0 = float(h.length_schedule()(0.0))
+        bars.append((0, tip, k, np.zeros(3), d / length, h.stiffness_scale / l0, tension, length, h.damping))
+        names.append(f"{h.name}.load")
+        static.append(tension)
+    for sl in sc.slings:
+        if sl.object not in index or (sl.hook or sl.top_object) not in index:
+            continue
+        ka, pa, _ = index[sl.hook or sl.top_object]
+        kb, pm, (Rm, cog) = index[sl.object]
+        ra = np.zeros(3) if sl.hook else H.T @ index[sl.top_object][2][0] @ (np.asarray(sl.top_point) - index[sl.top_object][2][1])
+        rb = H.T @ Rm @ (np.asarray(sl.point, dtype=float) - cog)
+        top = pa + ra
+        d = pm + rb - top
+        length = float(np.linalg.norm(d))
+        tension = float(equilibrium.sling_tension[eq_slings.index(sl.name)])
+        bars.append((ka, ra, kb, rb, d / length, sl.stiffness_scale / sl.length, tension, length, sl.damping))
+        names.append(f"{sl.name}.tension")
+        static.append(tension)
+    return bodies, bars, names, static, frames, H
+
+
+def _line_rows(model, barge: str, xi):
+    """(names, static tensions, rows (n_omega,) complex per line) of the barge's catenary lines' fairlead tension."""
+    asm = model._asm
+    info = asm.barges[asm.barge_index(barge)]
+    o = _barge_origin(model, barge)
+    names, static, rows = [], [], []
+    for ln in model._mooring.lines:
+        if asm.bodies[ln["body"]].barge != asm.barge_index(barge) or not hasattr(ln["spec"].line, "solve"):
+            continue
+        p, R = asm.pose(ln["body"])
+        x = p + R @ ln["local"]
+        sol = ln["spec"].line.solve(ln["anchor"], x)
+        f = np.asarray(sol.fairlead_force, dtype=float)
+        t0 = float(np.linalg.norm(f))
+        u = at_point(xi, info.Rh.T @ (x - o)) @ info.Rh.T           # fairlead translation, global axes
+        rows.append(u @ (np.asarray(sol.stiffness, dtype=float).T @ (f / t0)))
+        names.append(f"{ln['spec'].name}.tension")
+        static.append(t0)
+    return names, static, rows
+
+
+def model_responses(model, barge: str, headings, omega, equilibrium, *, points=None, hanging=(),
+                    database=None) -> Responses:
+    """Every screened response of a built ``model`` at its ``equilibrium`` (:meth:`cranes.Model.equilibrium`'s
+    value) in waves travelling towards each of ``headings`` (rad): the barge's six motions and the named points'
+    translations (as :func:`model_transfer`), coupled to the hook blocks and objects hanging from its cranes
+    (section comment above); each hook's load (N), each sling's tension (N), each block's and object's motions
+    (translations of its centre of mass in its own heading frame, m, as :attr:`cranes.Results.motion`, and an
+    object's small rotations, rad), each catenary line's fairlead tension (N). ``hanging``: the names of the
+    objects hanging free from the barge's hooks (:func:`cranes.scenario.lifting.hung_from`)."""
+    hd = _grid("headings", headings, positive=False)
+    pts = dict(points or {})
+    bodies, bars, bar_names, bar_static, frames, H = _hanging(model, barge, equilibrium, hanging)
+    names = [f"{barge}.{d}" for d in DOF_NAMES] + [f"{p}.{c}" for p in pts for c in "xyz"]
+    kinds = ["motion"] * 6 + ["point"] * (3 * len(pts))
+    names += [f"{n}.{d}" for n, nd, _ in frames for d in DOF_NAMES[:nd]]
+    kinds += ["motion"] * sum(nd for _, nd, _ in frames)
+    names += bar_names
+    kinds += ["tension"] * len(bar_names)
+    static = [0.0] * (len(names) - len(bar_names)) + list(bar_static)
+    line_static = None
+    mass = barge_mass(model, barge)
+    out = []
+    for beta in hd:
+        r = model_rao(model, barge, float(beta), omega, database=database)
+        z_rao = _barge_impedance(model, barge, r, r.mass)                  # X = Z_rao xi_rao: model_rao's X
+        x = np.einsum("wij,wj->wi", z_rao, r.xi)
+        z = _barge_impedance(model, barge, r, mass)
+        q, tension = coupled_response(r.omega, z, np.linalg.solve(z, x[..., None])[..., 0], bodies, bars)
+        xi = q[:, :6]
+        info = model._asm.barges[model._asm.barge_index(barge)]
+        com = at_point(xi, info.com - np.array([0.0, 0.0, model.scenario.barge(barge).hull.draft]))
+        rows = [com[:, 0], com[:, 1], com[:, 2], xi[:, 3], xi[:, 4], xi[:, 5]]
+        for xyz in pts.values():
+            tr = at_point(xi, np.asarray(xyz, dtype=float))
+            rows += [tr[:, 0], tr[:, 1], tr[:, 2]]
+        k = 6
+        for _, nd, heading in frames:
+            g = q[:, k:k + nd]
+            tr = g[:, :3] @ H.T @ heading                        # heading axes -> global -> the body's frame
+            rows += [tr[:, 0], tr[:, 1], tr[:, 2]]
+            if nd == 6:
+                rot = g[:, 3:] @ H.T @ heading
+                rows += [rot[:, 0], rot[:, 1], rot[:, 2]]
+            k += nd
+        rows += [tension[:, j] for j in range(tension.shape[1])]
+        ln_names, ln_static, ln_rows = _line_rows(model, barge, xi)
+        if line_static is None:
+            line_static = ln_static
+        out.append(np.stack(rows + ln_rows))
+    names += ln_names
+    kinds += ["tension"] * len(ln_names)
+    static += line_static
+    return Responses(names=tuple(names), transfer=np.stack(out), static=np.asarray(static, dtype=float),
+                     kinds=tuple(kinds))

@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import CraneWarning, check_number
 from ..output.statistics import gumbel_from_seed_maxima
 
-__all__ = ["seed_dimension", "design_value_rows", "DESIGN_HEADER"]
+__all__ = ["seed_dimension", "design_value_rows", "seed_design_value", "DESIGN_HEADER"]
 
 DESIGN_HEADER = ("case", "response", "seeds", "run (s)", "MPM", "MPM standard error", "quantile", "units")
 _KINDS = (("line_tension", "line", "N"), ("wire_tension", "wire", "N"),
@@ -79,3 +79,11 @@ def design_value_rows(ds, duration: float, *, probability: float = 0.9) -> tuple
                      f"1 / sqrt(seeds)); quantile: the {probability:g} non-exceedance maximum")
     return rows, notes
 
+
+
+def seed_design_value(maxima, run_seconds: float, duration: float, *, probability: float = 0.9):
+    """The design value of one response from its seeds' maxima (one per seed, each over ``run_seconds``): the
+    Gumbel MPM (and quantile) over ``duration`` s, as :func:`design_value_rows` forms each row
+    (:func:`cranes.output.statistics.gumbel_from_seed_maxima`; its warning for fewer than 10 seeds passes on)."""
+    return gumbel_from_seed_maxima(np.asarray(maxima, dtype=float), float(run_seconds), float(duration),
+                                   probability=probability)

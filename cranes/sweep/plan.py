@@ -5,25 +5,34 @@ planned operation period, and the weather windows of the reference period in a m
 The scenario may be at model scale (``plan.scale``, e.g. 40 for the shipped 1:40 barges): the screen runs at the
 scenario's scale, with the plan's full-scale Hs, Tp, duration and criteria brought down by Froude's laws
 (lengths / scale, periods / sqrt(scale), rotations unchanged), and the envelope is scaled back up; the metocean
-series and every number reported are full scale. Time-domain confirmation of the cases near a limit is not
-part of this yet (the screen's own verification against time-domain runs: tests/test_screening.py).
+series and every number reported are full scale, but for the tensions and the FD-against-TD comparison, which
+are at the scenario's scale (Hs, Tp full scale).
+
+The screen's responses (:func:`cranes.hydro.screening.model_responses`): the barge's motions, named points, the
+hook loads and sling tensions of what hangs from its cranes (coupled: the pendulum and rigging modes), the
+mooring lines' tensions. With ``[confirm]`` the sea states within a margin of a limit are run in the time domain
+(:mod:`cranes.sweep.confirm`) and the envelope takes the TD limit there.
 """
 from __future__ import annotations
 
+import fnmatch
 import math
 import time
 import warnings
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from ..errors import CraneInputError, CraneWarning
-from ..hydro.screening import Screen, model_transfer, screen_scatter
+from ..hydro.screening import Screen, model_responses, screen_scatter
 from ..model import build
 from ..output.alpha import alpha_factor, load_alpha_table, reference_period
 from ..output.operability_envelope import Criterion, Envelope, operability_envelope
 from ..output.weather_windows import Windows, forecast_limits, read_metocean_csv, weather_windows
 from ..scenario.file import load_scenario_document
+from ..scenario.lifting import hung_from
+from .confirm import confirmed_envelope, run_confirmations
 from .plan_file import PlanSpec
 
 __all__ = ["PlanResult", "run_plan", "ROTATIONS"]
@@ -38,7 +47,10 @@ class PlanResult:
     (the number, or None with a table), ``alpha_source`` (the table file's stated source, or 'given in the plan
     file'), ``reference_hours`` T_R, the metocean series' ``metocean_label`` / ``metocean_source``, the
     ``windows`` (None without a series), ``op_wf_median`` (m, over the series' samples), ``out_of_range`` (the
-    samples whose Tp lies outside the envelope), ``seconds`` {step: wall s}."""
+    samples whose Tp lies outside the envelope), ``seconds`` {step: wall s}; ``envelope_fd`` the screen's own
+    envelope (full scale) and ``source`` (n_headings, n_tp) 'TD' where confirmations replaced it;
+    ``confirmations`` (:class:`cranes.sweep.confirm.Confirmation`, scenario scale); ``criteria`` [(Criterion at
+    the scenario's scale, down)]; ``static`` {response: its static value, scenario scale}."""
 
     spec: PlanSpec
     screen: Screen
@@ -52,23 +64,48 @@ class PlanResult:
     op_wf_median: float
     out_of_range: int
     seconds: dict
+    envelope_fd: Envelope | None = None
+    source: np.ndarray | None = None
+    confirmations: tuple = ()
+    criteria: tuple = ()
+    static: dict | None = None
 
 
-def _model_scale_criteria(spec: PlanSpec) -> list:
+def _model_scale_criteria(spec: PlanSpec, names, static) -> list:
+    """[(Criterion at the scenario's scale, down)] of the plan's criteria, globs expanded over ``names``."""
     out = []
     for c in spec.criteria:
-        rotation = c.response.rsplit(".", 1)[-1] in ROTATIONS
-        out.append(Criterion(c.response, c.allowed if rotation else c.allowed / spec.scale, name=c.name))
+        hits = [n for n in names if fnmatch.fnmatchcase(n, c.response)]
+        if not hits:
+            raise CraneInputError(f"criteria {c.name!r}: response {c.response!r} matches no screened response (the "
+                                  f"screen has {', '.join(names)})")
+        for r in hits:
+            name = c.name if len(hits) == 1 else f"{c.name}:{r.rsplit('.', 1)[0]}"
+            s0 = float(static[r])
+            if c.kind in ("daf", "slack") and not s0 > 0:
+                raise CraneInputError(f"criteria {c.name!r}: {c.kind} needs a tension with a positive static value; "
+                                      f"{r!r} has {s0!r}")
+            if c.kind == "daf":
+                allowed = (c.allowed - 1.0) * s0
+            elif c.kind == "slack":
+                allowed = (1.0 - c.allowed) * s0
+            elif r.rsplit(".", 1)[-1] in ROTATIONS:
+                allowed = c.allowed
+            else:
+                allowed = c.allowed / spec.scale
+            out.append((Criterion(r, allowed, name=name), c.kind == "slack"))
     return out
 
 
-def run_plan(spec: PlanSpec) -> PlanResult:
-    """Screen, envelope, OP_WF and windows of a checked plan (:func:`cranes.sweep.plan_file.load_plan_file`)."""
+def run_plan(spec: PlanSpec, *, out=None, progress=None, scheduler=None) -> PlanResult:
+    """Screen, confirmations, envelope, OP_WF and windows of a checked plan
+    (:func:`cranes.sweep.plan_file.load_plan_file`); the confirmations' case files go into ``out``/confirm
+    (a temporary folder without ``out``); ``progress(done, total, text)`` after each confirmation run."""
     secs = {}
     t0 = time.perf_counter()
     doc = load_scenario_document(spec.scenario)
     model = build(doc.scenario)
-    model.equilibrium()
+    eq = model.equilibrium()
     if spec.barge not in [b.name for b in doc.scenario.barges]:
         raise CraneInputError(f"plan.barge: no barge {spec.barge!r} in {spec.scenario} (it has "
                               f"{', '.join(b.name for b in doc.scenario.barges)})")
@@ -77,13 +114,30 @@ def run_plan(spec: PlanSpec) -> PlanResult:
     t0 = time.perf_counter()
     headings = np.radians(spec.headings_deg)
     omega = np.asarray(spec.omega)
-    names, H = model_transfer(model, spec.barge, headings, omega, points=spec.points)
+    sc = doc.scenario
+    hanging = set().union(*[hung_from(sc, h) for h in sc.hooks if h.barge == spec.barge]) if sc.hooks else set()
+    resp = model_responses(model, spec.barge, headings, omega, eq, points=spec.points, hanging=sorted(hanging))
+    static = dict(zip(resp.names, resp.static.tolist()))
     secs["transfer functions"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    screen = screen_scatter(omega, H, headings, np.asarray(spec.hs) / lam, np.asarray(spec.tp) / math.sqrt(lam),
-                            names=names, gamma=spec.gamma, duration=spec.duration_hours * 3600.0 / math.sqrt(lam))
-    envelope = operability_envelope(screen, _model_scale_criteria(spec)).froude_scaled(lam)
+    duration = spec.duration_hours * 3600.0 / math.sqrt(lam)
+    screen = screen_scatter(omega, resp.transfer, headings, np.asarray(spec.hs) / lam,
+                            np.asarray(spec.tp) / math.sqrt(lam), names=resp.names, gamma=spec.gamma,
+                            duration=duration)
+    criteria = _model_scale_criteria(spec, screen.names, static)
+    env_model = operability_envelope(screen, [c for c, _ in criteria])
     secs["screen and envelope"] = time.perf_counter() - t0
+    confirmations, env_source = (), np.full(env_model.hs_limit.shape, "FD")
+    env_confirmed = env_model
+    if spec.confirm is not None:
+        t0 = time.perf_counter()
+        folder = None if out is None else Path(out) / "confirm"
+        confirmations = tuple(run_confirmations(model, spec.barge, spec.scenario, screen, criteria, spec.confirm,
+                                                points=spec.points, duration=duration, folder=folder,
+                                                progress=progress, scheduler=scheduler))
+        env_confirmed, env_source = confirmed_envelope(env_model, confirmations)
+        secs["time-domain confirmations"] = time.perf_counter() - t0
+    envelope = env_confirmed.froude_scaled(lam)
     t_r = reference_period(spec.t_pop_hours, spec.contingency_hours)
     if spec.alpha is not None:
         alpha, alpha_of, source = spec.alpha, spec.alpha, "given in the plan file"
@@ -112,4 +166,6 @@ def run_plan(spec: PlanSpec) -> PlanResult:
         secs["weather windows"] = time.perf_counter() - t0
     return PlanResult(spec=spec, screen=screen, envelope=envelope, alpha=alpha, alpha_source=source,
                       reference_hours=t_r, metocean_label=label, metocean_source=msource, windows=windows,
-                      op_wf_median=median, out_of_range=outside, seconds=secs)
+                      op_wf_median=median, out_of_range=outside, seconds=secs,
+                      envelope_fd=env_model.froude_scaled(lam), source=env_source, confirmations=confirmations,
+                      criteria=tuple(criteria), static=static)

@@ -17,14 +17,16 @@ import numpy as np
 
 from ..errors import CraneInputError
 from ..scenario.paper import default_data_dir
+from .confirm import ConfirmSpec
 
 __all__ = ["PlanFileError", "PlanCriterion", "PlanSpec", "load_plan_file"]
 
-_TOP = ("plan", "operation", "screen", "criteria", "metocean")
+_TOP = ("plan", "operation", "screen", "criteria", "metocean", "confirm")
 _PLAN = ("name", "scenario", "barge", "scale")
 _OPERATION = ("t_pop_hours", "contingency_hours", "alpha", "alpha_table", "forecast_level")
 _SCREEN = ("headings_deg", "mirror", "tp", "hs", "gamma", "duration_hours", "omega", "points")
-_CRITERION = ("name", "response", "max", "max_deg")
+_CRITERION = ("name", "response", "max", "max_deg", "daf", "slack_fraction")
+_CONFIRM = ("margin", "seeds", "run_seconds", "dt", "max_cases", "workers", "first_seed")
 _METOCEAN = ("file", "direction", "wind_limit")
 
 
@@ -39,11 +41,15 @@ class PlanFileError(CraneInputError):
 
 @dataclass(frozen=True)
 class PlanCriterion:
-    """MPM of ``response`` at most ``allowed`` (full scale: m for translations, rad for rotations)."""
+    """MPM of ``response`` (a name or a glob over the screened responses) at most ``allowed``: for ``kind``
+    'max', full scale (m for translations, rad for rotations); 'daf': ``allowed`` is the design DAF, the MPM of a
+    tension (hook load) above its static value at most (DAF - 1) x static; 'slack': ``allowed`` is the least
+    fraction f of the static tension a sling may fall to, the MPM of its drop at most (1 - f) x static."""
 
     name: str
     response: str
     allowed: float
+    kind: str = "max"
 
 
 @dataclass(frozen=True)
@@ -72,6 +78,7 @@ class PlanSpec:
     metocean: Path | None
     direction: str
     wind_limit: float
+    confirm: ConfirmSpec | None = None
     raw: dict = field(default_factory=dict, repr=False)
 
 
@@ -191,14 +198,18 @@ def load_plan_file(path) -> PlanSpec:
         if not isinstance(resp, str) or not resp:
             problems.append(f"{where}.response: required: a screened response, e.g. '<barge>.roll' or '<point>.z'")
             continue
-        given = [k for k in ("max", "max_deg") if k in c]
-        if len(given) != 1 or not _num(c[given[0]]) or c[given[0]] <= 0:
-            problems.append(f"{where}: give one positive max (m, full scale) or max_deg (got "
+        given = [k for k in ("max", "max_deg", "daf", "slack_fraction") if k in c]
+        if len(given) != 1 or not _num(c[given[0]]) or c[given[0]] < 0 or \
+                (given[0] in ("max", "max_deg") and c[given[0]] <= 0) or \
+                (given[0] == "daf" and c[given[0]] <= 1) or (given[0] == "slack_fraction" and c[given[0]] >= 1):
+            problems.append(f"{where}: give one of max (m, full scale, > 0), max_deg (> 0), daf (a design DAF > 1, "
+                            f"for a tension) or slack_fraction (in [0, 1), for a sling's tension) (got "
                             f"{ {k: c[k] for k in given} or 'none'})")
             continue
         v = float(c[given[0]])
+        kind = {"max": "max", "max_deg": "max", "daf": "daf", "slack_fraction": "slack"}[given[0]]
         crit.append(PlanCriterion(name=str(c.get("name", resp)), response=resp,
-                                  allowed=math.radians(v) if given[0] == "max_deg" else v))
+                                  allowed=math.radians(v) if given[0] == "max_deg" else v, kind=kind))
     names = [c.name for c in crit]
     if len(set(names)) != len(names):
         problems.append(f"criteria: names must differ (got {names})")
@@ -217,6 +228,23 @@ def load_plan_file(path) -> PlanSpec:
         problems.append(f"metocean.direction: must be 'towards' or 'from_nautical' (got {direction!r})")
     wind_limit = _positive(met, "wind_limit", "metocean", problems, default=math.inf) if "wind_limit" in met \
         else math.inf
+    confirm = None
+    if "confirm" in doc:
+        cf = _keys(doc["confirm"], "confirm", _CONFIRM, problems)
+        margin = _positive(cf, "margin", "confirm", problems, default=0.2)
+        if not margin < 1:
+            problems.append(f"confirm.margin: must be in (0, 1) (got {margin!r})")
+        ints = {}
+        for key, default, least in (("seeds", 4, 2), ("max_cases", 6, 1), ("workers", 2, 1), ("first_seed", 1, 0)):
+            v = cf.get(key, default)
+            if isinstance(v, bool) or not isinstance(v, int) or v < least:
+                problems.append(f"confirm.{key}: must be a whole number >= {least} (got {v!r})")
+                v = default
+            ints[key] = v
+        run = _positive(cf, "run_seconds", "confirm", problems, default=1200.0)
+        dt = _positive(cf, "dt", "confirm", problems) if "dt" in cf else None
+        confirm = ConfirmSpec(margin=margin, seeds=ints["seeds"], run_seconds=run / math.sqrt(scale), dt=dt,
+                              max_cases=ints["max_cases"], workers=ints["workers"], first_seed=ints["first_seed"])
     spec = PlanSpec(path=str(path), name=str(plan.get("name", path.stem)), scenario=scenario, barge=str(barge),
                     scale=scale, t_pop_hours=t_pop, contingency_hours=contingency, alpha=alpha, alpha_table=table,
                     forecast_level=str(level), headings_deg=tuple(float(h) for h in headings),
@@ -226,7 +254,7 @@ def load_plan_file(path) -> PlanSpec:
                     duration_hours=_positive(sc, "duration_hours", "screen", problems, default=3.0),
                     omega=_grid(sc, "omega", "screen", problems, {"start": 0.05, "stop": 40.0, "num": 800}),
                     points={k: tuple(float(x) for x in v) for k, v in points.items()}, criteria=tuple(crit),
-                    metocean=metocean, direction=str(direction), wind_limit=wind_limit, raw=doc)
+                    metocean=metocean, direction=str(direction), wind_limit=wind_limit, confirm=confirm, raw=doc)
     if spec.gamma < 1.0:
         problems.append(f"screen.gamma: must be >= 1 (got {spec.gamma!r})")
     if problems:
