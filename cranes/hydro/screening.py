@@ -207,8 +207,8 @@ def model_transfer(model, barge: str, headings, omega, *, points=None, database=
 # term), with its axial dashpot c e e^T; a static force F0 at a point r of a rotating body adds -S(F0) S(r) to
 # that body's rotational stiffness (the suspended weight acting at the boom tip: GM_eff = GM - m h / Delta). The
 # waves excite the barge only (X = Z_barge xi_free, Z_barge the impedance model_rao solved). Tension
-# responses: dT = e^T (k - i omega c) (u_b - u_a); a mooring line's fairlead tension dT = e^T K_line u_f (its
-# 3x3 tangent, the line solved at the equilibrium fairlead). Valid while every sling and hoist stays taut and the
+# responses: dT = e^T (k - i omega c) (u_b - u_a); a mooring line's fairlead tension dT = grad|F| . u_f (the
+# gradient by central differences of the line solved about the equilibrium fairlead). Valid while every sling and hoist stays taut and the
 # load hangs free (no contact): what the screen's criteria ask about; the time domain confirms it.
 
 
@@ -407,6 +407,20 @@ def _hanging(model, barge: str, equilibrium, objects):
     return bodies, bars, names, static, frames, H
 
 
+def _tension_gradient(line, anchor, x) -> np.ndarray:
+    """d|F_fairlead| / dx (3,) N/m of a line at fairlead ``x``, by central differences of its solver (the solver's
+    own ``stiffness`` is its Newton tangent, with the small sideways stiffness its grounded nodes get there: about
+    9 % stiffer than the solution's derivative on the lift's grounded lines)."""
+    h = 1e-6 * max(1.0, float(np.linalg.norm(np.asarray(x) - np.asarray(anchor))))
+    g = np.empty(3)
+    for i in range(3):
+        d = np.zeros(3)
+        d[i] = h
+        g[i] = (np.linalg.norm(line.solve(anchor, x + d).fairlead_force)
+                - np.linalg.norm(line.solve(anchor, x - d).fairlead_force)) / (2 * h)
+    return g
+
+
 def _line_rows(model, barge: str, xi):
     """(names, static tensions, rows (n_omega,) complex per line) of the barge's catenary lines' fairlead tension."""
     asm = model._asm
@@ -418,11 +432,10 @@ def _line_rows(model, barge: str, xi):
             continue
         p, R = asm.pose(ln["body"])
         x = p + R @ ln["local"]
-        sol = ln["spec"].line.solve(ln["anchor"], x)
-        f = np.asarray(sol.fairlead_force, dtype=float)
-        t0 = float(np.linalg.norm(f))
+        line = ln["spec"].line
+        t0 = float(np.linalg.norm(line.solve(ln["anchor"], x).fairlead_force))
         u = at_point(xi, info.Rh.T @ (x - o)) @ info.Rh.T           # fairlead translation, global axes
-        rows.append(u @ (np.asarray(sol.stiffness, dtype=float).T @ (f / t0)))
+        rows.append(u @ _tension_gradient(line, ln["anchor"], x))
         names.append(f"{ln['spec'].name}.tension")
         static.append(t0)
     return names, static, rows

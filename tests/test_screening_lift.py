@@ -1,0 +1,151 @@
+"""The screen's suspended load and tensions (issue 24, item 5; cranes.hydro.screening.model_responses): the
+linearised hook block, payload, hoist and slings against closed forms (a pendulum, a double pendulum, the axial
+spring), against the model's own linearisation (Exudyn's modes of the lift held over the platform,
+validation/data/plans/lift_module_hanging.toml), the mooring lines' tension rows against finite differences of
+the line solver, and the responses' standard deviations against a time-domain run of the same model in a small sea.
+"""
+import dataclasses
+import functools
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+import scipy.linalg as sl
+
+import cranes
+from cranes.hydro import screening as scr
+from cranes.hydro import waves as wv
+from cranes.scenario.file import load_scenario_document
+from cranes.sweep.confirm import response_series
+
+ROOT = Path(__file__).resolve().parents[1]
+HANGING = ROOT / "validation" / "data" / "plans" / "lift_module_hanging.toml"
+G = 9.81
+
+
+def _clamped_periods(bodies, bars):
+    """Undamped periods (s, longest first) with the barge's dofs held (a very stiff, heavy barge)."""
+    M, _, K, _ = scr.coupled_matrices(bodies, bars)
+    M[:6, :6] += 1e9 * np.eye(6)
+    K[:6, :6] += 1e15 * np.eye(6)
+    ev = sl.eigvals(K[6:, 6:], M[6:, 6:]).real
+    ev = ev[ev > 1e-9]
+    return np.sort(2 * math.pi / np.sqrt(ev))[::-1]
+
+
+def test_a_block_on_a_fixed_tip_is_a_pendulum_and_an_axial_spring():
+    m, L, k = 2.0, 0.8, 5e4
+    tip = np.array([1.0, 0.0, 2.0])
+    bars = [(0, tip, 1, np.zeros(3), np.array([0.0, 0.0, -1.0]), k, m * G, L, 0.0)]
+    T = _clamped_periods([(m * np.eye(3), None)], bars)
+    assert T[0] == pytest.approx(2 * math.pi * math.sqrt(L / G), rel=1e-9)           # two lateral swings
+    assert T[1] == pytest.approx(2 * math.pi * math.sqrt(L / G), rel=1e-9)
+    assert T[2] == pytest.approx(2 * math.pi * math.sqrt(m / k), rel=1e-9)           # the hoist's spring
+
+
+def test_a_block_and_a_point_payload_are_a_double_pendulum():
+    m1, m2, l1, l2 = 1.0, 3.0, 0.5, 0.45
+    down = np.array([0.0, 0.0, -1.0])
+    bars = [(0, np.array([0.0, 0.0, 2.0]), 1, np.zeros(3), down, 1e9, (m1 + m2) * G, l1, 0.0),
+            (1, np.zeros(3), 2, np.zeros(3), down, 1e9, m2 * G, l2, 0.0)]
+    T = _clamped_periods([(m1 * np.eye(3), None), (m2 * np.eye(3), None)], bars)
+    mt = m1 + m2
+    root = math.sqrt(mt * (mt * (l1 + l2) ** 2 - 4 * m1 * l1 * l2))
+    w2 = [G / (2 * m1 * l1 * l2) * (mt * (l1 + l2) + s * root) for s in (-1.0, 1.0)]   # the double pendulum
+    swings = T[:4]
+    assert swings[0] == pytest.approx(2 * math.pi / math.sqrt(w2[0]), rel=1e-7)
+    assert swings[1] == pytest.approx(2 * math.pi / math.sqrt(w2[0]), rel=1e-7)
+    assert swings[2] == pytest.approx(2 * math.pi / math.sqrt(w2[1]), rel=1e-7)
+    assert swings[3] == pytest.approx(2 * math.pi / math.sqrt(w2[1]), rel=1e-7)
+
+
+@functools.lru_cache(maxsize=1)
+def _lift():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        doc = load_scenario_document(HANGING)
+        model = cranes.build(doc.scenario)
+        eq = model.equilibrium()
+    return doc, model, eq
+
+
+def test_the_hanging_lift_s_modes_match_the_model_s_own_linearisation():
+    """Every mode Exudyn's linearisation of the whole lift finds (the moored barge, the module's and the block's
+    pendulums, the rigging's axial and rocking modes) against the screen's hand linearisation: within 1 %."""
+    doc, model, eq = _lift()
+    bodies, bars, *_ = scr._hanging(model, "crane_2000", eq, ["module"])
+    M, _, K, _ = scr.coupled_matrices(bodies, bars)
+    r = scr.model_rao(model, "crane_2000", 0.0, [1.0])
+    M[:6, :6] += scr.barge_mass(model, "crane_2000")
+    K[:6, :6] += r.restoring + r.mooring
+    ev = sl.eigvals(K, M).real
+    ours = np.sort(2 * math.pi / np.sqrt(ev[ev > 1e-6]))[::-1]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        theirs = np.array([md.period for md in model.modes()])
+    assert theirs.size == 14 and ours.size == 14               # the module's free yaw on one hook point is dropped
+    np.testing.assert_allclose(ours, theirs, rtol=0.01)
+    names = [md.name for md in model.modes()]
+    assert "module sway (pendulum)" in names and "hook heave" in names
+
+
+def test_the_line_tension_rows_against_finite_differences_of_the_line():
+    doc, model, eq = _lift()
+    asm = model._asm
+    xi = np.zeros((6, 6), dtype=complex)
+    xi[np.arange(6), np.arange(6)] = 1.0                        # a unit motion per dof
+    names, static, rows = scr._line_rows(model, "crane_2000", xi)
+    assert names[0] == "DF01.tension" and static[0] == pytest.approx(eq.fairlead_tension[0], rel=1e-9)
+    info = asm.barges[0]
+    o = scr._barge_origin(model, "crane_2000")
+    ln = model._mooring.lines[0]
+    p, R = asm.pose(ln["body"])
+    x = p + R @ ln["local"]
+    r = info.Rh.T @ (x - o)
+    for dof in range(6):
+        h = 1e-6
+        du = np.zeros(3, dtype=float)
+        unit = np.zeros(6)
+        unit[dof] = h
+        du = info.Rh @ (unit[:3] + np.cross(unit[3:], r))
+        t = [np.linalg.norm(ln["spec"].line.solve(ln["anchor"], x + s * du).fairlead_force) for s in (1, -1)]
+        assert rows[0][dof].real == pytest.approx((t[0] - t[1]) / (2 * h), rel=2e-4, abs=1e-6)
+
+
+def test_the_screen_s_sigma_against_a_time_domain_run_in_a_small_sea():
+    """The lift held in Hs 0.8 m, Tp 9 s (full scale) waves from astern: one seed, 40 s at the scenario's dt.
+    The standard deviation of a response over 32 s (about 22 wave periods) is known to about 15 % (one seed);
+    the hook load, a sling and the barge's pitch agree within 6 % here, the line tension within 8 %, so 15 % is
+    the bound (the module's slow swing, period 2 s and barely damped, does not reach its stationary level in
+    40 s and is not checked)."""
+    doc, _, _ = _lift()
+    waves = dataclasses.replace(doc.scenario.waves, hs=0.02, tp=9.0 / math.sqrt(40.0), heading=math.pi / 2)
+    sc = dataclasses.replace(doc.scenario, waves=waves)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        model = cranes.build(sc)
+        eq = model.equilibrium()
+        w = np.linspace(0.3, 40.0, 800)
+        r = scr.model_responses(model, "crane_2000", [waves.heading], w, eq, hanging=["module"])
+        res = model.simulate(40.0, 0.005)
+    st = scr.spectral_statistics(w, r.transfer[0], wv.jonswap(w, waves.hs, waves.tp, waves.gamma)[None], 100.0)
+    keep = res.time > 8.0
+    for name in ("hook.load", "sling_1.tension", "sling_4.tension", "crane_2000.pitch", "DF01.tension"):
+        x = response_series(res, name, model, "crane_2000")[keep]
+        assert x.std() == pytest.approx(st.sigma[r.names.index(name), 0], rel=0.15), name
+    assert r.static[r.names.index("hook.load")] == pytest.approx(4.125 * 9.81, rel=1e-6)    # block + module
+
+
+def test_the_barge_mass_is_the_multibody_s():
+    """The screen's barge mass comes from the multibody model's own bodies. Without a slewing house it equals
+    :func:`cranes.hydro.rao.vessel_mass_matrix`'s (with the simple added mass, as model_rao holds it) to 1e-9; with
+    the lift's slewing house the latter's roll inertia about O is 24.2 kg m^2 against the bodies' 35.5 (less the
+    rotational added mass), and the bodies' is what the time domain and Exudyn's modes have (the test above)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = cranes.build(cranes.load_scenario_file(cranes.example_path("moored_1200")))
+        m.equilibrium()
+    r = scr.model_rao(m, "crane_1200", 0.0, [1.0])
+    np.testing.assert_allclose(scr.barge_mass(m, "crane_1200"), r.mass, rtol=1e-9, atol=1e-9 * np.abs(r.mass).max())
