@@ -279,7 +279,7 @@ def _confirm_html(res, pngs) -> list:
     per_hour = (f" Cost: {np.median(cpu) / (cs[0].run_seconds / 3600.0):.0f} CPU s per simulated hour (scenario "
                 f"scale), median over {len(cpu)} runs of {cs[0].run_seconds:.0f} s.") if cpu else ""
     return ["<h2>Time-domain confirmations: where the linear screen holds</h2>",
-            f"<p>The sea states whose FD utilisation of some criterion is within 1 &plusmn; {res.spec.confirm.margin:g} "
+            f"<p>The sea states whose governing FD utilisation is within 1 &plusmn; {res.spec.confirm.margin:g} "
             f"(at most {res.spec.confirm.max_cases}, nearest to a limit first), each run over {res.spec.confirm.seeds} "
             f"seeds for {cs[0].run_seconds:.0f} s after the wave ramp (scenario scale). TD design value: the Gumbel "
             f"MPM of the seeds' largest excursions from the static value over {res.spec.duration_hours:g} h, with its "

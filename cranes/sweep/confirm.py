@@ -1,8 +1,9 @@
 """Time-domain confirmation of a plan's frequency-domain screen (issue 24, item 5; ``docs/planning.md``).
 
 The screen is linear; the time domain is the model itself (the sweep's :func:`cranes.sweep.case.run_case`, run
-through :mod:`cranes.sweep.dask_engine`). Only the sea states near a limit are run: those where some criterion's
-FD utilisation u = MPM / allowed lies within 1 +- ``margin`` (nearest to 1 first, at most ``max_cases``), each
+through :mod:`cranes.sweep.dask_engine`). Only the sea states near a limit are run: those where the largest FD
+utilisation over the criteria, u = MPM / allowed, lies within 1 +- ``margin`` (near the envelope's OP_LIM;
+nearest to 1 first, at most ``max_cases``), each
 over ``seeds`` random seeds of the wave phases. Per confirmed sea state and criterion the TD design value is the
 Gumbel MPM (:func:`cranes.sweep.design_values.seed_design_value`) of the seeds' largest excursions from the
 static value (the record's first sample: a run starts from the static equilibrium) after the wave ramp, moved
@@ -80,13 +81,13 @@ class Confirmation:
 
 
 def select_sea_states(screen, criteria, margin: float, max_cases: int) -> list:
-    """[(i, j, k)] (heading, Tp, Hs indices) of the screen's sea states where some criterion's u = MPM / allowed
-    is within 1 +- ``margin``, nearest to 1 first, at most ``max_cases``. ``criteria``: :class:`Criterion` s
+    """[(i, j, k)] (heading, Tp, Hs indices) of the screen's sea states where the largest u = MPM / allowed over
+    the criteria is within 1 +- ``margin``, nearest to 1 first, at most ``max_cases``. ``criteria``: :class:`Criterion` s
     at the screen's scale."""
     if not (isinstance(margin, (int, float)) and 0 < margin < 1):
         raise CraneInputError(f"confirm.margin must be in (0, 1), got {margin!r}")
     u = np.stack([screen.mpm[screen.names.index(c.response)] / c.allowed for c in criteria])   # (c, i, j, k)
-    near = np.min(np.abs(u - 1.0), axis=0)
+    near = np.abs(u.max(axis=0) - 1.0)              # the governing criterion's: the envelope's limit
     idx = np.argwhere(near <= margin)
     order = np.argsort(near[tuple(idx.T)], kind="stable")
     return [tuple(int(x) for x in idx[n]) for n in order[:max_cases]]
