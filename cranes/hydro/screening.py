@@ -352,10 +352,11 @@ def _barge_impedance(model, barge: str, rao, mass) -> np.ndarray:
 
 
 def _hanging(model, barge: str, equilibrium, objects):
-    """(bodies, bars, names, static, kinds, frames) of what hangs from ``barge``'s hooks, at the equilibrium."""
+    """(bodies, bars, names, static, frames, H) of what hangs from ``barge``'s hooks at the equilibrium: the
+    :func:`coupled_response` inputs, the tension responses' names and static values, each hanging body's (name,
+    dofs, heading frame), and the barge's heading frame H."""
     sc = model.scenario
     asm = model._asm
-    b = sc.barge(barge)
     info = asm.barges[asm.barge_index(barge)]
     o = _barge_origin(model, barge)
     H = info.Rh                                               # global -> heading axes: H.T
@@ -395,7 +396,11 @@ def _hanging(model, barge: str, equilibrium, objects):
             continue
         ka, pa, _ = index[sl.hook or sl.top_object]
         kb, pm, (Rm, cog) = index[sl.object]
-        ra = np.zeros(3) if sl.hook else H.T @ index[sl.top_object][2][0] @ (np.asarray(sl.top_point) - index[sl.top_object][2][1])
+        if sl.hook:
+            ra = np.zeros(3)
+        else:                                                     # from a spreader: its point about its centre
+            r_top, cog_top = index[sl.top_object][2]
+            ra = H.T @ r_top @ (np.asarray(sl.top_point, dtype=float) - cog_top)
         rb = H.T @ Rm @ (np.asarray(sl.point, dtype=float) - cog)
         top = pa + ra
         d = pm + rb - top
