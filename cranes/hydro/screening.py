@@ -413,9 +413,9 @@ def _hanging(model, barge: str, equilibrium, objects):
 
 
 def _tension_gradient(line, anchor, x) -> np.ndarray:
-    """d|F_fairlead| / dx (3,) N/m of a line at fairlead ``x``, by central differences of its solver (the solver's
-    own ``stiffness`` is its Newton tangent, with the small sideways stiffness its grounded nodes get there: about
-    9 % stiffer than the solution's derivative on the lift's grounded lines)."""
+    """d|F_fairlead| / dx (3,) N/m of a line at fairlead ``x``, by central differences of its solver (of the
+    solution itself, whatever model of line it is; the FEM's own tangent agrees with it to 0.15 % on the lift's
+    grounded lines)."""
     h = 1e-6 * max(1.0, float(np.linalg.norm(np.asarray(x) - np.asarray(anchor))))
     g = np.empty(3)
     for i in range(3):
