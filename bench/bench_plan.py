@@ -104,11 +104,14 @@ FD screen of {headings.size} headings x {tp.size} Tp x {hs.size} Hs = {headings.
         s = json.loads((out / "plan.json").read_text(encoding="utf-8"))
         conf = s["confirmations"]
         doc = load_scenario_document(sorted((out / "confirm").glob("*.toml"))[0])
+        fails = [f"{c['heading_deg']:g} deg, Tp {c['tp_model_s'] * math.sqrt(40):.3g} s, Hs {c['hs_model_m'] * 40:.3g} m, "
+                 f"{e}" for c in conf["sea_states"] for e in c["failed"]]
+        failed = f" (failed: {'; '.join(fails)})" if fails else ""
         text += f"""
 The whole example plan `{PLAN.relative_to(ROOT)}` (exit {code}), once: **{wall / 60:.1f} min wall, {cpu / 60:.1f} CPU min**
 (the process and its Dask workers; 2 workers; load average {load2:.2f} before, {load3:.2f} after: other jobs shared the
 2 cores, so the CPU time over 2 is what it takes on 2 free cores, **{cpu / 120:.1f} min**, target < 30 min).
-{conf['cases']} confirmed sea states x {conf['seeds'] // conf['cases']} seeds, each run {doc.run.t_end:.1f} s at the scenario's
+{conf['cases']} confirmed sea states, {conf['seeds']} runs ok of {sum(1 for _ in (out / 'confirm').glob('*.toml'))}{failed}, each run {doc.run.t_end:.1f} s at the scenario's
 scale ({conf['run_seconds_model']:.1f} s after the {doc.run.t_end - conf['run_seconds_model']:.1f} s ramp; dt {doc.run.dt} s).
 Steps (wall s): {', '.join(f'{k} {v:.1f}' for k, v in s['seconds'].items())}.
 

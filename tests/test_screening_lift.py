@@ -117,7 +117,7 @@ def test_the_line_tension_rows_against_finite_differences_of_the_line():
 def test_the_screen_s_sigma_against_a_time_domain_run_in_a_small_sea():
     """The lift held in Hs 0.8 m, Tp 9 s (full scale) waves from astern: one seed, 40 s at the scenario's dt.
     The standard deviation of a response over 32 s (about 22 wave periods) is known to about 15 % (one seed);
-    the hook load, a sling and the barge's pitch agree within 6 % here, the line tension within 8 %, so 15 % is
+    the hook load, the slings, the barge's pitch and the line's tension agree within 6 % here, so 15 % is
     the bound (the module's slow swing, period 2 s and barely damped, does not reach its stationary level in
     40 s and is not checked)."""
     doc, _, _ = _lift()
