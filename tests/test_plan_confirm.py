@@ -130,16 +130,14 @@ def test_the_lift_plan_end_to_end_with_one_confirmation(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_the_whole_lift_example_plan(tmp_path):
-    """The shipped example as it is (6 sea states x 4 seeds of 1200 s full scale: about 8 CPU minutes). A run that
-    fails is recorded with its error and the sea state's design values come from the other seeds: on main at
-    2026-12-25 13:20 UTC one of the 24 (45 deg, Tp 6 s, Hs 1 m, seed 3) stops with a SolverError at its last
-    step, t = 194.745 s (it passed before the moving touchdown; open)."""
+    """The shipped example as it is (6 sea states x 4 seeds of 1200 s full scale: about 8 CPU minutes), every run
+    ok (on main between the moving touchdown and 4694aee one of them, 45 deg, Tp 6 s, Hs 1 m, seed 3, stopped with
+    a SolverError at its last step; it runs again on 4694aee)."""
     out = tmp_path / "out"
     assert main(["plan", str(EXAMPLE), "--out", str(out)]) == 0
     summary = json.loads((out / "plan.json").read_text(encoding="utf-8"))
     conf = summary["confirmations"]
-    failed = [e for s in conf["sea_states"] for e in s["failed"]]
-    assert conf["cases"] == 6 and conf["seeds"] + len(failed) == 24 and len(failed) <= 1
-    assert all(e.startswith("seed ") and "Error" in e for e in failed)
+    assert conf["cases"] == 6 and conf["seeds"] == 24
+    assert all(not s["failed"] for s in conf["sea_states"])
     assert all(math.isfinite(v) for s in conf["sea_states"] for v in s["td_mpm"].values())
     assert sum(v == "TD" for row in summary["envelope"]["source"] for v in row) == 6
