@@ -42,6 +42,19 @@ def _omega(qt, i, e0, e1, e2, e3):
             2.0 * (-e3 * d0 - e2 * d1 + e1 * d2 + e0 * d3))
 
 
+@njit(cache=True, inline="always")
+def _body_point(q, qt, i, ref, k, a, b, c, R):
+    """Global position and velocity (x, y, z, vx, vy, vz) of the point (a, b, c) in the frame of the body whose
+    coordinates start at q[i] (reference ``ref[k]``: 3 positions, 4 Euler parameters); ``R``: a 3x3 work array."""
+    e0, e1, e2, e3 = _rotation(q, i, ref, k, R)
+    rx = R[0, 0] * a + R[0, 1] * b + R[0, 2] * c
+    ry = R[1, 0] * a + R[1, 1] * b + R[1, 2] * c
+    rz = R[2, 0] * a + R[2, 1] * b + R[2, 2] * c
+    wx, wy, wz = _omega(qt, i, e0, e1, e2, e3)
+    return (q[i] + ref[k, 0] + rx, q[i + 1] + ref[k, 1] + ry, q[i + 2] + ref[k, 2] + rz,
+            qt[i] + (wy * rz - wz * ry), qt[i + 1] + (wz * rx - wx * rz), qt[i + 2] + (wx * ry - wy * rx))
+
+
 @njit(cache=True)
 def gaps(q, qt, p_start, p_ref, p_local, s_start, s_ref, s_com, level, extent, pos, under, gap, inside, vn, R, Rs):
     """Every contact point k: ``pos[k]`` its global position (its body's coordinates from ``p_start[k]``, reference
@@ -123,36 +136,12 @@ def stretches(q, qt, p_start, p_ref, p_local, s_start, s_ref, m0, offset, d, v, 
     ``v[k]`` = v1 - v0, global (p1 the object's point, as :func:`gaps`; p0 its surface marker: at ``m0[k]`` global on a
     fixed surface, or at ``m0[k]`` in the barge body's frame from its centre of mass on a deck)."""
     for k in range(p_start.shape[0]):
-        i = p_start[k]
-        e0, e1, e2, e3 = _rotation(q, i, p_ref, k, R)
-        u, w_, z_ = p_local[k, 0], p_local[k, 1], p_local[k, 2]
-        rx = R[0, 0] * u + R[0, 1] * w_ + R[0, 2] * z_
-        ry = R[1, 0] * u + R[1, 1] * w_ + R[1, 2] * z_
-        rz = R[2, 0] * u + R[2, 1] * w_ + R[2, 2] * z_
-        x = q[i] + p_ref[k, 0] + rx
-        y = q[i + 1] + p_ref[k, 1] + ry
-        z = q[i + 2] + p_ref[k, 2] + rz
-        wx, wy, wz = _omega(qt, i, e0, e1, e2, e3)
-        vx = qt[i] + (wy * rz - wz * ry)
-        vy = qt[i + 1] + (wz * rx - wx * rz)
-        vz = qt[i + 2] + (wx * ry - wy * rx)
-        j = s_start[k]
-        if j < 0:
+        x, y, z, vx, vy, vz = _body_point(q, qt, p_start[k], p_ref, k, p_local[k, 0], p_local[k, 1], p_local[k, 2], R)
+        if s_start[k] < 0:
             px, py, pz = m0[k, 0], m0[k, 1], m0[k, 2]
             ux, uy, uz = 0.0, 0.0, 0.0
         else:
-            f0, f1, f2, f3 = _rotation(q, j, s_ref, k, Rs)
-            a, b, c = m0[k, 0], m0[k, 1], m0[k, 2]
-            sx = Rs[0, 0] * a + Rs[0, 1] * b + Rs[0, 2] * c
-            sy = Rs[1, 0] * a + Rs[1, 1] * b + Rs[1, 2] * c
-            sz = Rs[2, 0] * a + Rs[2, 1] * b + Rs[2, 2] * c
-            px = q[j] + s_ref[k, 0] + sx
-            py = q[j + 1] + s_ref[k, 1] + sy
-            pz = q[j + 2] + s_ref[k, 2] + sz
-            gx, gy, gz = _omega(qt, j, f0, f1, f2, f3)
-            ux = qt[j] + (gy * sz - gz * sy)
-            uy = qt[j + 1] + (gz * sx - gx * sz)
-            uz = qt[j + 2] + (gx * sy - gy * sx)
+            px, py, pz, ux, uy, uz = _body_point(q, qt, s_start[k], s_ref, k, m0[k, 0], m0[k, 1], m0[k, 2], Rs)
         d[k, 0] = x - px - offset[k, 0]
         d[k, 1] = y - py - offset[k, 1]
         d[k, 2] = z - pz - offset[k, 2]
