@@ -323,7 +323,7 @@ def inertia_period_ratios(dofs=("surge", "sway", "yaw"), segments: int = DECAY_S
     return out
 
 
-def predicted_period_ratio(dof: str, period: float, segments: int = DECAY_SEGMENTS) -> float:
+def predicted_period_ratio(dof: str, period: float, segments: int = PREDICT_SEGMENTS) -> float:
     """T_dynamic / T_quasi-static that the lines' own dynamics imply for the 2000-ton crane's ``dof`` mode
     at ``period``: each line forced alone along the direction its fairlead moves in that mode (at half the
     decay's offset), its first-harmonic stiffness at ``period`` less the same at 5 x ``period`` (nearly the
@@ -414,7 +414,7 @@ def compare_decay(dof: str, t_end: float, dt: float, predict: bool = False, segm
     (rq, sq), (rd, sd) = decay_runs(dof, t_end, dt, segments)
     j = {"surge": 0, "sway": 1, "yaw": 5}[dof]
     eq = [decay.analyse(r.time, r.motion[0, :, j], mean=0.0) for r in (rq, rd)]
-    pred = predicted_period_ratio(dof, eq[1].undamped_period, PREDICT_SEGMENTS) if predict else math.nan
+    pred = predicted_period_ratio(dof, eq[1].undamped_period) if predict else math.nan
     cmp = DecayComparison(dof, eq[0].undamped_period, eq[1].undamped_period, eq[0].damping_ratio, eq[1].damping_ratio,
                           sq, sd, pred, inertia_period_ratios((dof,), segments)[dof])
     return cmp, (rq.time, rq.motion[0, :, j], rd.motion[0, :, j])
