@@ -29,7 +29,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import waves as wv
+from .drag import above_water
 from .rao import at_point, model_rao, point_mass_matrix, rigid_mass_matrix
+from .wind_screen import WindResponse, gust_coverage, gust_density, hull_item, member_item, object_item, wind_forcing
 from ..errors import CraneInputError, CraneWarning, check_number
 
 __all__ = ["SpectralStatistics", "Screen", "spectral_statistics", "screen_scatter", "model_transfer", "DOF_NAMES",
@@ -113,6 +115,10 @@ class Screen:
     tz: np.ndarray
     mpm: np.ndarray
     per_unit_hs: np.ndarray
+    wind: WindResponse | None = None
+    wind_m0: np.ndarray | None = None
+    wind_m2: np.ndarray | None = None
+    wave_m2: np.ndarray | None = None
 
     @property
     def significant(self) -> np.ndarray:
@@ -120,13 +126,44 @@ class Screen:
         return 2.0 * self.sigma
 
     @property
+    def mean(self) -> np.ndarray:
+        """(n_responses, n_headings) the mean wind's response about the calm equilibrium (zeros without wind)."""
+        if self.wind is None:
+            return np.zeros(self.per_unit_hs.shape[:2])
+        return self.wind.mean.T
+
+    def mpm_at(self, response: int, hs) -> np.ndarray:
+        """The MPM (n_headings, n_tp) of response number ``response`` at ``hs`` (m; a number or (n_headings, n_tp)):
+        the waves' and the gusts' independent Gaussian parts together, m0 = Hs^2 m0_waves + m0_gusts (likewise
+        m2, for T_z)."""
+        hs = np.broadcast_to(np.asarray(hs, dtype=float), self.per_unit_hs.shape[1:])
+        s1 = self.per_unit_hs[response]
+        if self.wind is None:
+            return hs * s1 * np.sqrt(2.0 * np.log(self.duration / self.tz[response, ..., 0]))
+        m0 = hs ** 2 * s1 ** 2 + self.wind_m0[response][:, None]
+        m2 = hs ** 2 * self.wave_m2[response] + self.wind_m2[response][:, None]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tz = np.where(m2 > 0, 2.0 * math.pi * np.sqrt(m0 / np.where(m2 > 0, m2, 1.0)), np.inf)
+            n = self.duration / tz
+        return np.where(n > 1.0, np.sqrt(m0) * np.sqrt(2.0 * np.log(np.maximum(n, 1.0))), 0.0)
+
+    @property
     def headings_deg(self) -> np.ndarray:
         return np.degrees(self.headings)
 
     @property
     def mpm_per_unit_hs(self) -> np.ndarray:
-        """MPM per metre of Hs, (n_responses, n_headings, n_tp) (the MPM is linear in Hs)."""
-        return self.mpm[..., 0] / self.hs[0]
+        """The waves' MPM per metre of Hs, (n_responses, n_headings, n_tp) (linear in Hs; without the wind's gusts
+        and mean: :meth:`mpm_at` holds them)."""
+        if self.wind is None:
+            return self.mpm[..., 0] / self.hs[0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tz = np.where(self.wave_m2 > 0, 2.0 * math.pi * self.per_unit_hs / np.sqrt(np.where(self.wave_m2 > 0,
+                                                                                             self.wave_m2, 1.0)), 0.0)
+        out = np.zeros_like(self.per_unit_hs)
+        ok = self.per_unit_hs > 0
+        out[ok] = _mpm(self.per_unit_hs[ok], tz[ok], self.duration)
+        return out
 
 
 def _grid(name, values, positive=True) -> np.ndarray:
@@ -138,10 +175,14 @@ def _grid(name, values, positive=True) -> np.ndarray:
 
 
 def screen_scatter(omega, transfer, headings, hs, tp, *, names=None, gamma: float = 3.3,
-                   duration: float = 10800.0) -> Screen:
+                   duration: float = 10800.0, wind: WindResponse | None = None) -> Screen:
     """Screen the scatter ``hs`` (m) x ``tp`` (s) x ``headings`` (rad) with JONSWAP seas of peak factor
     ``gamma`` over ``duration`` s; ``transfer`` (n_headings, n_responses, n_omega) complex per metre of wave
-    amplitude at ``omega`` (rad/s). Warns when the grid holds less than :data:`COVERAGE` of a sea's variance."""
+    amplitude at ``omega`` (rad/s). Warns when the grid holds less than :data:`COVERAGE` of a sea's variance.
+
+    With a ``wind`` (:attr:`Responses.wind`) its gusts add to every sea state (independent of the waves: the
+    variances and second moments add; T_z and the MPM follow from the sums, :meth:`Screen.mpm_at`) and its mean
+    response is :attr:`Screen.mean`; ``per_unit_hs`` stays the waves' part."""
     w = np.asarray(omega, dtype=float)
     hd = _grid("headings", headings, positive=False)
     h = _grid("hs", hs)
@@ -164,6 +205,8 @@ def screen_scatter(omega, transfer, headings, hs, tp, *, names=None, gamma: floa
     for i in range(hd.size):
         st = spectral_statistics(w, H[i], spectra, duration)
         sigma1[:, i, :], tz[:, i, :] = st.sigma, st.tz
+    if wind is not None:
+        return _windy_screen(names, h, p, hd, gamma, duration, sigma1, tz, wind)
     sigma = sigma1[..., None] * h
     tz4 = np.broadcast_to(tz[..., None], sigma.shape).copy()
     mpm = np.zeros_like(sigma)
@@ -172,6 +215,29 @@ def screen_scatter(omega, transfer, headings, hs, tp, *, names=None, gamma: floa
         mpm[ok] = _mpm(sigma[ok], tz4[ok], float(duration))
     return Screen(names=names, hs=h, tp=p, headings=hd, gamma=float(gamma), duration=float(duration), sigma=sigma,
                   tz=tz4, mpm=mpm, per_unit_hs=sigma1)
+
+
+def _windy_screen(names, h, p, hd, gamma, duration, sigma1, tz, wind) -> Screen:
+    spec = np.asarray(wind.spectrum)
+    if spec.shape[:2] != (hd.size, len(names)) or np.asarray(wind.mean).shape != (hd.size, len(names)):
+        raise CraneInputError(f"wind: spectrum (n_headings={hd.size}, n_responses={len(names)}, n_w) and mean "
+                              f"(n_headings, n_responses) expected, got {spec.shape} and {np.shape(wind.mean)}")
+    w = np.asarray(wind.omega, dtype=float)
+    m0g = np.trapezoid(spec, w, axis=-1).T                                 # (n_r, n_h)
+    m2g = np.trapezoid(spec * w ** 2, w, axis=-1).T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        m2w = np.where(tz > 0, sigma1 ** 2 * (2.0 * math.pi / np.where(tz > 0, tz, 1.0)) ** 2, 0.0)
+    m0 = sigma1[..., None] ** 2 * h ** 2 + m0g[:, :, None, None]
+    m2 = m2w[..., None] * h ** 2 + m2g[:, :, None, None]
+    sigma = np.sqrt(m0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tz4 = np.where(m2 > 0, 2.0 * math.pi * np.sqrt(m0 / np.where(m2 > 0, m2, 1.0)), 0.0)
+    mpm = np.zeros_like(sigma)
+    ok = sigma > 0
+    if ok.any():
+        mpm[ok] = _mpm(sigma[ok], tz4[ok], float(duration))
+    return Screen(names=names, hs=h, tp=p, headings=hd, gamma=float(gamma), duration=float(duration), sigma=sigma,
+                  tz=tz4, mpm=mpm, per_unit_hs=sigma1, wind=wind, wind_m0=m0g, wind_m2=m2g, wave_m2=m2w)
 
 
 def model_transfer(model, barge: str, headings, omega, *, points=None, database=None,
@@ -216,12 +282,14 @@ def model_transfer(model, barge: str, headings, omega, *, points=None, database=
 class Responses:
     """The screened responses of a model: ``names`` (n_responses,), ``transfer`` (n_headings, n_responses,
     n_omega) complex per metre of wave amplitude, ``static`` (n_responses,) the equilibrium value (N for
-    tensions, 0 for motions, m and rad), ``kinds`` (n_responses,): 'motion', 'point', 'tension'."""
+    tensions, 0 for motions, m and rad), ``kinds`` (n_responses,): 'motion', 'point', 'tension'; ``wind`` the
+    wind's mean response and gust spectra (:class:`cranes.hydro.wind_screen.WindResponse`) or None."""
 
     names: tuple
     transfer: np.ndarray
     static: np.ndarray
     kinds: tuple
+    wind: WindResponse | None = None
 
 
 def bar_stiffness(e, axial: float, tension: float, length: float) -> np.ndarray:
@@ -270,11 +338,18 @@ def coupled_matrices(bodies, bars, static_forces=()) -> tuple:
     for body, r, f0 in forces:
         if sizes[body] == 6:
             s = slice(start[body] + 3, start[body] + 6)
-            K[s, s] += -_skew(f0) @ _skew(r)
+            k_rot = -_skew(f0) @ _skew(r)
+            if body == 0:
+                # the floating barge: the buoyancy that carries a vertical force f0_z balances its moment, and
+                # turns with the hull as it yaws: the yaw column's roll and pitch terms -r_x f0_z, -r_y f0_z
+                # of the force cancel with the buoyancy's (section comment above)
+                k_rot[:2, 2] += np.asarray(r, dtype=float)[:2] * float(f0[2])
+            K[s, s] += k_rot
     return M, D, K, maps
 
 
-def coupled_response(omega, barge_impedance, barge_free, bodies, bars, static_forces=()):
+def coupled_response(omega, barge_impedance, barge_free, bodies, bars, static_forces=(), *, forcing=None,
+                     damping=None):
     """Solve the barge coupled to hanging bodies, linearised at the equilibrium (section comment above).
 
     ``barge_impedance`` (n_omega, 6, 6) complex Z of the barge alone, ``barge_free`` (n_omega, 6) its motions
@@ -282,15 +357,21 @@ def coupled_response(omega, barge_impedance, barge_free, bodies, bars, static_fo
     hanging bodies, dof blocks after the barge's 6; ``bars``: [(a, ra, b, rb, e, axial, tension, length, c)]
     with a, b the body numbers (0 the barge, k the k-th hanging body), ra, rb the points from their reference
     points (heading axes, m), e the unit vector from a to b; ``static_forces``: [(body, r, F0)] further static
-    forces at points of 6-dof bodies (the bars' own are added). Returns (q (n_omega, n_dof) complex, bar
-    tensions (n_omega, n_bars) complex), per metre of wave amplitude."""
+    forces at points of 6-dof bodies (the bars' own are added); ``forcing`` (n_omega, n_dof) a further force on
+    all dofs (the wind's gusts, :mod:`cranes.hydro.wind_screen`) and ``damping`` (n_dof, n_dof) a further
+    damper (the wind's). Returns (q (n_omega, n_dof) complex, bar tensions (n_omega, n_bars) complex), per
+    metre of wave amplitude (per unit of ``forcing``)."""
     w = np.asarray(omega, dtype=float)
     M, D, K, maps = coupled_matrices(bodies, bars, static_forces)
+    if damping is not None:
+        D = D + np.asarray(damping, dtype=float)
     Zb = np.asarray(barge_impedance)
     Z = (-w[:, None, None] ** 2 * M - 1j * w[:, None, None] * D + K).astype(complex)
     Z[:, :6, :6] += Zb
     X = np.zeros((w.size, M.shape[0]), dtype=complex)
     X[:, :6] = np.einsum("wij,wj->wi", Zb, np.asarray(barge_free))
+    if forcing is not None:
+        X = X + np.asarray(forcing)
     q = np.linalg.solve(Z, X[..., None])[..., 0]
     tensions = np.stack([(axial - 1j * w * c) * np.einsum("i,ij,wj->w", e, G, q) for G, e, axial, c in maps],
                         axis=1) if maps else np.zeros((w.size, 0), dtype=complex)
@@ -352,9 +433,10 @@ def _barge_impedance(model, barge: str, rao, mass) -> np.ndarray:
 
 
 def _hanging(model, barge: str, equilibrium, objects):
-    """(bodies, bars, names, static, frames, H) of what hangs from ``barge``'s hooks at the equilibrium: the
+    """(bodies, bars, names, static, frames, H, index) of what hangs from ``barge``'s hooks at the equilibrium: the
     :func:`coupled_response` inputs, the tension responses' names and static values, each hanging body's (name,
-    dofs, heading frame), and the barge's heading frame H."""
+    dofs, heading frame), the barge's heading frame H, and {name: (block, position from O (heading axes), None
+    for a hook or (R, cog) for an object)}."""
     sc = model.scenario
     asm = model._asm
     info = asm.barges[asm.barge_index(barge)]
@@ -409,7 +491,7 @@ def _hanging(model, barge: str, equilibrium, objects):
         bars.append((ka, ra, kb, rb, d / length, sl.stiffness_scale / sl.length, tension, length, sl.damping))
         names.append(f"{sl.name}.tension")
         static.append(tension)
-    return bodies, bars, names, static, frames, H
+    return bodies, bars, names, static, frames, H, index
 
 
 def _tension_gradient(line, anchor, x) -> np.ndarray:
@@ -426,38 +508,106 @@ def _tension_gradient(line, anchor, x) -> np.ndarray:
     return g
 
 
-def _line_rows(model, barge: str, xi):
-    """(names, static tensions, rows (n_omega,) complex per line) of the barge's catenary lines' fairlead tension."""
+def _line_gradients(model, barge: str):
+    """(names, static tensions, [(fairlead from O, heading axes; d|F| / dx (3,), global)]) of the barge's catenary
+    lines at the equilibrium."""
     asm = model._asm
     info = asm.barges[asm.barge_index(barge)]
     o = _barge_origin(model, barge)
-    names, static, rows = [], [], []
+    names, static, grads = [], [], []
     for ln in model._mooring.lines:
         if asm.bodies[ln["body"]].barge != asm.barge_index(barge) or not hasattr(ln["spec"].line, "solve"):
             continue
         p, R = asm.pose(ln["body"])
         x = p + R @ ln["local"]
         line = ln["spec"].line
-        t0 = float(np.linalg.norm(line.solve(ln["anchor"], x).fairlead_force))
-        u = at_point(xi, info.Rh.T @ (x - o)) @ info.Rh.T           # fairlead translation, global axes
-        rows.append(u @ _tension_gradient(line, ln["anchor"], x))
+        static.append(float(np.linalg.norm(line.solve(ln["anchor"], x).fairlead_force)))
+        grads.append((info.Rh.T @ (x - o), _tension_gradient(line, ln["anchor"], x)))
         names.append(f"{ln['spec'].name}.tension")
-        static.append(t0)
-    return names, static, rows
+    return names, static, grads
+
+
+def _line_rows(xi, grads, Rh) -> list:
+    """Each catenary line's fairlead tension row (n_omega,) complex from the barge's motions ``xi``."""
+    return [(at_point(xi, r) @ Rh.T) @ g for r, g in grads]
+
+
+def _wind_items(model, barge: str, sizes, index, wind) -> list:
+    """The drag items (:func:`cranes.hydro.wind_screen.wind_forcing`) of ``barge`` and the hanging objects with a
+    shape, on the coupled dofs of block sizes ``sizes`` (heading axes, at the equilibrium)."""
+    asm = model._asm
+    sc = model.scenario
+    bi = asm.barge_index(barge)
+    H = asm.barges[bi].Rh
+    o = _barge_origin(model, barge)
+    start = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
+    n = int(start[-1])
+
+    def G_of(block, r):
+        G = np.zeros((3, n))
+        G[:, start[block]:start[block + 1]] = _jac(sizes[block], r)
+        return G
+
+    hull = sc.barge(barge).hull
+    _, _, z_p = above_water(hull)
+    r_p = np.array([0.0, 0.0, z_p - hull.draft])
+    items = [(f"{barge}.hull", G_of(0, r_p), float(o[2] + r_p[2]), hull_item(hull, wind))]
+    for j in getattr(asm, "joints", ()):
+        member = next((m for m in sc.barge(j["barge"]).members if m.name == j["member"]), None)
+        if member is None or j["barge"] != barge:
+            continue
+        p, R = asm.pose(j["body"])
+        items.append((f"{barge}.{member.name}", G_of(0, H.T @ (p - o)), float(p[2]),
+                      member_item(H.T @ R[:, 0], 2.0 * member.radius, member.length, wind)))
+    for ob in sc.objects:
+        if ob.name not in index or ob.shape is None:
+            continue
+        k, r, (Rm, _) = index[ob.name]
+        items.append((ob.name, G_of(k, np.zeros(3)), float(o[2] + r[2]),
+                      object_item(H.T @ Rm, np.asarray(ob.shape.projected_areas(), dtype=float), wind)))
+    return items
+
+
+def _response_rows(model, barge, q, tension, pts, frames, H, grads) -> list:
+    """The responses' rows (each (n_omega,) complex) from the coupled dofs ``q`` (n_omega, n_dof) and the bars'
+    ``tension`` (n_omega, n_bars), in :func:`model_responses`' order (lines last)."""
+    xi = q[:, :6]
+    info = model._asm.barges[model._asm.barge_index(barge)]
+    com = at_point(xi, info.com - np.array([0.0, 0.0, model.scenario.barge(barge).hull.draft]))
+    rows = [com[:, 0], com[:, 1], com[:, 2], xi[:, 3], xi[:, 4], xi[:, 5]]
+    for xyz in pts.values():
+        tr = at_point(xi, np.asarray(xyz, dtype=float))
+        rows += [tr[:, 0], tr[:, 1], tr[:, 2]]
+    k = 6
+    for _, nd, heading in frames:
+        g = q[:, k:k + nd]
+        tr = g[:, :3] @ H.T @ heading                        # heading axes -> global -> the body's frame
+        rows += [tr[:, 0], tr[:, 1], tr[:, 2]]
+        if nd == 6:
+            rot = g[:, 3:] @ H.T @ heading
+            rows += [rot[:, 0], rot[:, 1], rot[:, 2]]
+        k += nd
+    rows += [tension[:, j] for j in range(tension.shape[1])]
+    return rows + _line_rows(xi, grads, H)
 
 
 def model_responses(model, barge: str, headings, omega, equilibrium, *, points=None, hanging=(),
-                    database=None) -> Responses:
+                    database=None, wind=None, wind_headings=None, wind_omega=None) -> Responses:
     """Every screened response of a built ``model`` at its ``equilibrium`` (:meth:`cranes.Model.equilibrium`'s
     value) in waves travelling towards each of ``headings`` (rad): the barge's six motions and the named points'
     translations (as :func:`model_transfer`), coupled to the hook blocks and objects hanging from its cranes
     (section comment above); each hook's load (N), each sling's tension (N), each block's and object's motions
     (translations of its centre of mass in its own heading frame, m, as :attr:`cranes.Results.motion`, and an
     object's small rotations, rad), each catenary line's fairlead tension (N). ``hanging``: the names of the
-    objects hanging free from the barge's hooks (:func:`cranes.scenario.lifting.hung_from`)."""
+    objects hanging free from the barge's hooks (:func:`cranes.scenario.lifting.hung_from`).
+
+    ``wind`` (:class:`cranes.hydro.wind.Wind`, at the scenario's scale; the model built without it: its
+    equilibrium is the calm one): blowing towards ``wind_headings`` (rad, global, one per heading; default the
+    waves' headings: collinear), its mean response and gust spectra over ``wind_omega`` (rad/s) go into
+    :attr:`Responses.wind` (:mod:`cranes.hydro.wind_screen`) and its aerodynamic damping into every response."""
     hd = _grid("headings", headings, positive=False)
     pts = dict(points or {})
-    bodies, bars, bar_names, bar_static, frames, H = _hanging(model, barge, equilibrium, hanging)
+    bodies, bars, bar_names, bar_static, frames, H, index = _hanging(model, barge, equilibrium, hanging)
     names = [f"{barge}.{d}" for d in DOF_NAMES] + [f"{p}.{c}" for p in pts for c in "xyz"]
     kinds = ["motion"] * 6 + ["point"] * (3 * len(pts))
     names += [f"{n}.{d}" for n, nd, _ in frames for d in DOF_NAMES[:nd]]
@@ -465,38 +615,46 @@ def model_responses(model, barge: str, headings, omega, equilibrium, *, points=N
     names += bar_names
     kinds += ["tension"] * len(bar_names)
     static = [0.0] * (len(names) - len(bar_names)) + list(bar_static)
-    line_static = None
+    ln_names, line_static, grads = _line_gradients(model, barge)
     mass = barge_mass(model, barge)
+    if wind is not None:
+        wh = hd if wind_headings is None else _grid("wind_headings", wind_headings, positive=False)
+        if wh.size != hd.size:
+            raise CraneInputError(f"wind_headings must give one wind heading per wave heading ({hd.size}), got {wh.size}")
+        ww = _grid("wind_omega", wind_omega)
+        sizes = [6] + [np.asarray(m).shape[0] for m, _ in bodies]
+        items = _wind_items(model, barge, sizes, index, wind)
+        yaw = math.atan2(H[1, 0], H[0, 0])
+        r_w = model_rao(model, barge, float(hd[0]), ww, database=database)
+        z_w = _barge_impedance(model, barge, r_w, mass)
+        z_0 = (r_w.restoring + r_w.mooring)[None].astype(complex)
+        w_spec, w_mean = [], []
     out = []
-    for beta in hd:
+    for n_h, beta in enumerate(hd):
         r = model_rao(model, barge, float(beta), omega, database=database)
         z_rao = _barge_impedance(model, barge, r, r.mass)                  # X = Z_rao xi_rao: model_rao's X
         x = np.einsum("wij,wj->wi", z_rao, r.xi)
         z = _barge_impedance(model, barge, r, mass)
-        q, tension = coupled_response(r.omega, z, np.linalg.solve(z, x[..., None])[..., 0], bodies, bars)
-        xi = q[:, :6]
-        info = model._asm.barges[model._asm.barge_index(barge)]
-        com = at_point(xi, info.com - np.array([0.0, 0.0, model.scenario.barge(barge).hull.draft]))
-        rows = [com[:, 0], com[:, 1], com[:, 2], xi[:, 3], xi[:, 4], xi[:, 5]]
-        for xyz in pts.values():
-            tr = at_point(xi, np.asarray(xyz, dtype=float))
-            rows += [tr[:, 0], tr[:, 1], tr[:, 2]]
-        k = 6
-        for _, nd, heading in frames:
-            g = q[:, k:k + nd]
-            tr = g[:, :3] @ H.T @ heading                        # heading axes -> global -> the body's frame
-            rows += [tr[:, 0], tr[:, 1], tr[:, 2]]
-            if nd == 6:
-                rot = g[:, 3:] @ H.T @ heading
-                rows += [rot[:, 0], rot[:, 1], rot[:, 2]]
-            k += nd
-        rows += [tension[:, j] for j in range(tension.shape[1])]
-        ln_names, ln_static, ln_rows = _line_rows(model, barge, xi)
-        if line_static is None:
-            line_static = ln_static
-        out.append(np.stack(rows + ln_rows))
+        aero = None
+        if wind is not None:
+            forcing = wind_forcing(items, wind, float(wh[n_h]) - yaw, sizes[0] + sum(sizes[1:]))
+            if n_h == 0:
+                gust_coverage(forcing, ww)
+            aero = forcing.damping
+            qg, tg = coupled_response(ww, z_w, np.zeros((ww.size, 6)), bodies, bars,
+                                      forcing=gust_density(forcing, ww), damping=aero)
+            w_spec.append(np.abs(np.stack(_response_rows(model, barge, qg, tg, pts, frames, H, grads))) ** 2)
+            q0, t0 = coupled_response(np.zeros(1), z_0, np.zeros((1, 6)), bodies, bars, forcing=forcing.mean[None])
+            w_mean.append(np.real(np.stack(_response_rows(model, barge, q0, t0, pts, frames, H, grads)))[:, 0])
+        q, tension = coupled_response(r.omega, z, np.linalg.solve(z, x[..., None])[..., 0], bodies, bars,
+                                      damping=aero)
+        out.append(np.stack(_response_rows(model, barge, q, tension, pts, frames, H, grads)))
     names += ln_names
     kinds += ["tension"] * len(ln_names)
     static += line_static
+    wind_resp = None
+    if wind is not None:
+        wind_resp = WindResponse(omega=ww, spectrum=np.stack(w_spec), mean=np.stack(w_mean), speed=float(wind.speed),
+                                 headings=wh)
     return Responses(names=tuple(names), transfer=np.stack(out), static=np.asarray(static, dtype=float),
-                     kinds=tuple(kinds))
+                     kinds=tuple(kinds), wind=wind_resp)

@@ -148,7 +148,14 @@ class Wind:
     'npd', 'api' with ``intensity``, 'table' with ``table_frequencies`` (Hz) and ``table_densities``
     (m^2/s^2 per Hz)) generated with ``seed`` over ``gust_duration`` s (then repeated) every ``gust_dt`` s.
     ``air_density`` kg/m^3 (1.226: 15 deg C at sea level); ``hull_drag`` the above-water hull's drag
-    coefficients (x, y) of its frontal and lateral areas, an assumption (1.0: a blunt box; give the hull's)."""
+    coefficients (x, y) of its frontal and lateral areas, an assumption (1.0: a blunt box; give the hull's).
+
+    ``scale``: the Froude scale of the scenario the wind blows on (1: full scale; 40: a 1:40 model). The wind's
+    own numbers (``speed``, ``height``, the table's frequencies and densities) are full scale, as the standards'
+    formulas take them; heights ``z`` asked of it are the scenario's (model) heights, and what it gives is at
+    model scale: U_m(z) = U(scale z) / sqrt(scale), S_m(f) = S(f / sqrt(scale); scale z) / scale^1.5 (speeds
+    scale with sqrt(scale), frequencies with 1 / sqrt(scale), so the variance with 1 / scale). ``gust_duration``
+    and ``gust_dt`` are the run's (model) seconds."""
 
     speed: float
     heading: float = 0.0
@@ -166,6 +173,7 @@ class Wind:
     gust_dt: float = 0.25
     air_density: float = 1.226
     hull_drag: tuple = (1.0, 1.0)
+    scale: float = 1.0
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731
@@ -188,9 +196,15 @@ class Wind:
         if len(cd) != 2:
             raise CraneInputError(f"wind.hull_drag must be two coefficients (x, y), got {self.hull_drag!r}")
         set_("hull_drag", cd)
+        set_("scale", check_number("wind.scale", self.scale, positive=True))
 
     def mean_speed(self, z) -> np.ndarray:
-        """The mean speed (m/s) at heights ``z`` (m above the water), over the wind's averaging period."""
+        """The mean speed (m/s) at heights ``z`` (m above the water, the scenario's scale), over the wind's
+        averaging period."""
+        lam = self.scale
+        return self._full_scale_speed(np.asarray(z, dtype=float) * lam) / math.sqrt(lam)
+
+    def _full_scale_speed(self, z) -> np.ndarray:
         if self.profile == "npd":
             return npd_mean_speed(z, self.speed, 3600.0)
         if self.profile == "power":
@@ -200,14 +214,22 @@ class Wind:
         return np.full(np.shape(z), self.speed) + 0.0 * _heights(z)
 
     def gust_spectrum(self, z: float):
-        """The gust spectrum S(f) at height ``z`` as a callable of the frequency (Hz), or None (steady)."""
+        """The gust spectrum S(f) at height ``z`` (the scenario's scale) as a callable of the frequency (Hz), or
+        None (steady)."""
+        full = self._full_scale_spectrum(float(z) * self.scale)
+        if full is None or self.scale == 1.0:
+            return full
+        root = math.sqrt(self.scale)
+        return lambda f: full(np.asarray(f, dtype=float) / root) / self.scale ** 1.5
+
+    def _full_scale_spectrum(self, z: float):
         if self.spectrum is None or self.speed == 0.0:
             return None
         if self.spectrum == "npd":
-            u0 = self.speed if self.profile == "npd" else float(self.mean_speed(10.0))
+            u0 = self.speed if self.profile == "npd" else float(self._full_scale_speed(10.0))
             return lambda f: npd_spectrum(f, u0, z)
         if self.spectrum == "api":
-            u = float(self.mean_speed(z))
+            u = float(self._full_scale_speed(z))
             return lambda f: api_spectrum(f, u, z, intensity=self.intensity)
         return lambda f: table_spectrum(f, self.table_frequencies, self.table_densities)
 

@@ -24,16 +24,9 @@ import exudyn.itemInterface as eii
 from exudyn.rigidBodyUtilities import HomogeneousTransformation
 
 from ..engine.load import Load
+from ..hydro.drag import hull_drag
 
 __all__ = ["CurrentLoad", "hull_drag", "add_drag_point", "set_drag", "mooring_current", "lines_in_current"]
-
-
-def hull_drag(u_rel, rho, cd, areas):
-    """(force (2,), tangent dF/dv (2,)) of the quadratic drag at the relative velocity ``u_rel`` (2,) (heading
-    frame, m/s): F = 1/2 rho C A |u| u, dF/dv = -rho C A |u| (u = U - v)."""
-    u = np.asarray(u_rel, dtype=float)
-    k = 0.5 * rho * np.asarray(cd, dtype=float) * np.asarray(areas, dtype=float)
-    return k * np.abs(u) * u, -2.0 * k * np.abs(u)
 
 
 def add_drag_point(asm, info, p_hull) -> tuple:

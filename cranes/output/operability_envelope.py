@@ -17,7 +17,11 @@ import numpy as np
 
 from ..errors import CraneInputError, check_number
 
-__all__ = ["Criterion", "Envelope", "operability_envelope"]
+__all__ = ["Criterion", "Envelope", "operability_envelope", "utilisation", "SENSES"]
+
+SENSES = ("abs", "up", "down")
+"""How a criterion's response exceeds: in magnitude, upwards (a load above its static value), downwards (a
+sling's tension below it): which way a mean response counts against the allowance (:meth:`Criterion.adverse`)."""
 
 
 @dataclass(frozen=True)
@@ -28,11 +32,20 @@ class Criterion:
     response: str
     allowed: float
     name: str = ""
+    sense: str = "abs"
 
     def __post_init__(self):
         check_number(f"criterion {self.response!r} allowed", self.allowed, positive=True)
+        if self.sense not in SENSES:
+            raise CraneInputError(f"criterion {self.response!r}: sense must be one of {SENSES!r}, got {self.sense!r}")
         if not self.name:
             object.__setattr__(self, "name", self.response)
+
+    def adverse(self, mean):
+        """The part of a mean response (the wind's) that uses up the allowance: |mean| ('abs'), mean ('up':
+        a total load's excess), -mean ('down': a sling's loss of tension)."""
+        m = np.asarray(mean, dtype=float)
+        return np.abs(m) if self.sense == "abs" else (m if self.sense == "up" else -m)
 
 
 @dataclass(frozen=True)
@@ -81,7 +94,11 @@ def operability_envelope(screen, criteria) -> Envelope:
         if c.response not in screen.names:
             raise CraneInputError(f"criterion {c.name!r}: no response {c.response!r} in the screen (it has "
                                   f"{', '.join(screen.names)})")
-        unit = screen.mpm_per_unit_hs[screen.names.index(c.response)]
+        r = screen.names.index(c.response)
+        if getattr(screen, "wind", None) is not None:
+            per[c.name] = _windy_limit(screen, r, c)
+            continue
+        unit = screen.mpm_per_unit_hs[r]
         with np.errstate(divide="ignore"):
             per[c.name] = np.where(unit > 0, c.allowed / np.where(unit > 0, unit, 1.0), np.inf)
     stack = np.stack([per[n] for n in names])
@@ -91,3 +108,34 @@ def operability_envelope(screen, criteria) -> Envelope:
     governing = np.where(low > hs_max, "none", np.array(names, dtype=object)[k]).astype(str)
     return Envelope(tp=np.asarray(screen.tp), headings=np.asarray(screen.headings), hs_limit=np.minimum(low, hs_max),
                     governing=governing, per_criterion=per, hs_max=hs_max, duration=float(screen.duration))
+
+
+def utilisation(screen, criterion: Criterion) -> np.ndarray:
+    """(n_headings, n_tp, n_hs) the criterion's utilisation in each sea state of ``screen``: (the adverse mean
+    wind response + the MPM) / allowed (the MPM alone without wind)."""
+    r = screen.names.index(criterion.response)
+    mean = criterion.adverse(screen.mean[r])[:, None, None] if getattr(screen, "wind", None) is not None else 0.0
+    return (mean + screen.mpm[r]) / criterion.allowed
+
+
+def _windy_limit(screen, r: int, c: Criterion, iterations: int = 200) -> np.ndarray:
+    """(n_headings, n_tp) the Hs at which the adverse mean plus the MPM of waves and gusts reaches the allowance
+    (bisection; 0 where the wind alone exceeds it, inf where no Hs does within 1e6 x the screen's largest)."""
+    room = c.allowed - c.adverse(screen.mean[r])[:, None] + np.zeros(screen.per_unit_hs.shape[1:])
+    over = lambda hs: screen.mpm_at(r, hs) >= room                          # noqa: E731
+    lo = np.zeros_like(room)
+    hi = np.full_like(room, float(screen.hs.max()))
+    dead = over(lo)
+    for _ in range(60):
+        grow = ~over(hi) & ~dead & (hi < 1e6 * screen.hs.max())
+        if not grow.any():
+            break
+        hi = np.where(grow, 2.0 * hi, hi)
+    never = ~over(hi) & ~dead
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        o = over(mid)
+        hi, lo = np.where(o, mid, hi), np.where(o, lo, mid)
+        if np.all(hi - lo <= 1e-12 * np.maximum(hi, 1e-300)):
+            break
+    return np.where(dead, 0.0, np.where(never, np.inf, 0.5 * (lo + hi)))

@@ -16,6 +16,11 @@ irregular: ``spectrum = "jonswap" | "pierson_moskowitz" | "table"``, ``hs`` (m),
 """
 from __future__ import annotations
 
+try:
+    import tomllib
+except ImportError:          # Python 3.10
+    import tomli as tomllib
+
 import math
 
 from ._checks import _attempt
@@ -30,7 +35,7 @@ _WAVE_KEYS = {"none": (), "regular": ("height", "period", "phase", "phase_deg"),
                             "duration", "omega_min", "omega_max", "spreading")}
 _CURRENT_KEYS = ("speed", "heading", "heading_deg", "profile", "hull_drag_coefficients")
 _WIND_KEYS = ("speed", "heading", "heading_deg", "height", "averaging", "profile", "alpha", "roughness", "spectrum",
-              "intensity", "table", "seed", "gust_duration", "gust_dt", "air_density", "hull_drag")
+              "intensity", "table", "seed", "gust_duration", "gust_dt", "air_density", "hull_drag", "scale")
 
 
 def _waves(c, doc, seabed_depth):
@@ -148,7 +153,8 @@ def _wind(c, doc):
               gust_duration=c.number(t, "gust_duration", p, default=3600.0, positive=True, unit="s"),
               gust_dt=c.number(t, "gust_dt", p, default=0.25, positive=True, unit="s"),
               air_density=c.number(t, "air_density", p, default=1.226, positive=True, unit="kg/m^3"),
-              hull_drag=c.vector(t, "hull_drag", p, 2, default=(1.0, 1.0), nonnegative=True))
+              hull_drag=c.vector(t, "hull_drag", p, 2, default=(1.0, 1.0), nonnegative=True),
+              scale=c.number(t, "scale", p, default=1.0, positive=True))
     spectrum = c.string(t, "spectrum", p, default="none", choices=SPECTRA + ("none",))
     if spectrum == "table":
         tab, tp = t.get("table"), "wind.table"
@@ -211,9 +217,25 @@ def environment_toml(scenario) -> list:
                 f"intensity = {_num(wind.intensity)}", f"seed = {int(wind.seed)}",
                 f"gust_duration = {_num(wind.gust_duration)}  # s", f"gust_dt = {_num(wind.gust_dt)}  # s",
                 f"air_density = {_num(wind.air_density)}  # kg/m^3",
-                "hull_drag = [%s]" % ", ".join(_num(x) for x in wind.hull_drag)]
+                "hull_drag = [%s]" % ", ".join(_num(x) for x in wind.hull_drag),
+                f"scale = {_num(wind.scale)}  # the scenario's Froude scale (the wind's numbers are full scale)"]
         if wind.spectrum == "table":
             out.append("table = { frequencies = [%s], densities = [%s] }" % (
                 ", ".join(_num(x) for x in wind.table_frequencies), ", ".join(_num(x) for x in wind.table_densities)))
         out.append("")
     return out
+
+
+def wind_table(wind) -> dict:
+    """The ``[wind]`` table (a dict, as a scenario file's) of a :class:`cranes.hydro.wind.Wind`: what
+    :func:`environment_toml` writes, read back."""
+    lines = environment_toml(_WindOnly(wind))
+    return tomllib.loads("\n".join(lines))["wind"]
+
+
+class _WindOnly:
+    waves = None
+    current = None
+
+    def __init__(self, wind):
+        self.wind = wind

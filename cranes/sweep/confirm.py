@@ -28,7 +28,8 @@ except ImportError:          # Python 3.10
 import numpy as np
 
 from ..errors import CraneInputError
-from ..output.operability_envelope import Envelope
+from ..output.operability_envelope import Envelope, utilisation
+from ..scenario._environment import wind_table
 from ..scenario._paths import absolute_paths
 from ..scenario.file import load_scenario_document
 from .case import CaseTask
@@ -60,7 +61,8 @@ class Confirmation:
     """One confirmed sea state (scenario scale): ``hs`` (m), ``tp`` (s), ``heading`` (rad), indices ``i``
     (heading), ``j`` (Tp), ``k`` (Hs) into the screen; per criterion name: ``fd`` (FD MPM), ``td`` (TD design
     value), ``td_error`` (its bootstrap standard error), ``allowed``; ``maxima`` {criterion: seeds' excursions};
-    ``seeds`` run, ``failed`` (seeds that failed, with their errors), ``wall_seconds`` / ``cpu_seconds`` per seed."""
+    ``seeds`` run, ``failed`` (seeds that failed, with their errors), ``wall_seconds`` / ``cpu_seconds`` per seed;
+    ``no_waves`` {criterion: the screen's utilisation at Hs = 0, the wind's alone} (None without wind)."""
 
     hs: float
     tp: float
@@ -78,6 +80,7 @@ class Confirmation:
     wall_seconds: tuple
     cpu_seconds: tuple
     run_seconds: float
+    no_waves: dict | None = None
 
 
 def select_sea_states(screen, criteria, margin: float, max_cases: int) -> list:
@@ -86,17 +89,18 @@ def select_sea_states(screen, criteria, margin: float, max_cases: int) -> list:
     at the screen's scale."""
     if not (isinstance(margin, (int, float)) and 0 < margin < 1):
         raise CraneInputError(f"confirm.margin must be in (0, 1), got {margin!r}")
-    u = np.stack([screen.mpm[screen.names.index(c.response)] / c.allowed for c in criteria])   # (c, i, j, k)
+    u = np.stack([utilisation(screen, c) for c in criteria])                # (c, i, j, k)
     near = np.abs(u.max(axis=0) - 1.0)              # the governing criterion's: the envelope's limit
     idx = np.argwhere(near <= margin)
     order = np.argsort(near[tuple(idx.T)], kind="stable")
     return [tuple(int(x) for x in idx[n]) for n in order[:max_cases]]
 
 
-def confirmation_tasks(scenario_path, cases, spec: ConfirmSpec, screen, folder) -> list:
+def confirmation_tasks(scenario_path, cases, spec: ConfirmSpec, screen, folder, wind=None) -> list:
     """[(case number, seed, CaseTask)]: each case (i, j, k) x seed as a scenario file in ``folder`` (the
     scenario's ``[waves]`` with the sea state's hs, tp, heading_deg and seed; ``simulation.t_end`` the ramp
-    plus ``run_seconds``; ``dt``)."""
+    plus ``run_seconds``; ``dt``); with a ``wind`` (:class:`cranes.hydro.wind.Wind`) its ``[wind]`` blowing
+    towards the screen's wind heading of the case (``screen.wind.headings``) with the case's seed."""
     path = Path(scenario_path)
     raw = absolute_paths(tomllib.loads(path.read_bytes().decode("utf-8-sig")), path.parent)
     waves = raw.get("waves")
@@ -120,6 +124,8 @@ def confirmation_tasks(scenario_path, cases, spec: ConfirmSpec, screen, folder) 
                                         ("waves.seed", seed), ("waves.gamma", float(screen.gamma)),
                                         ("simulation.t_end", t_end), ("simulation.dt", float(dt))])
             doc.get("waves", {}).pop("heading", None)
+            if wind is not None:
+                doc["wind"] = wind_table(replace(wind, heading=float(screen.wind.headings[i]), seed=seed))
             cid = f"c{c:03d}-s{seed}"
             f = folder / f"{cid}.toml"
             f.write_text(to_toml(doc, header=f"plan confirmation {cid}: Hs {screen.hs[k]:.6g} m, Tp "
@@ -170,10 +176,13 @@ def excursion(t, x, start: float, down: bool = False) -> float:
 
 
 def run_confirmations(plan_model, barge, scenario_path, screen, criteria, spec: ConfirmSpec, *, points, duration,
-                      folder=None, progress=None, scheduler=None) -> list:
+                      folder=None, progress=None, scheduler=None, wind=None) -> list:
     """Run the confirmations (module docstring); returns [:class:`Confirmation`]. ``criteria``: [(Criterion at
     the screen's scale, down)]; ``duration``: the design duration (s, scenario scale); ``progress(done, total,
-    text)`` after each run."""
+    text)`` after each run; ``wind``: the screen's (:func:`confirmation_tasks`). With a wind the runs start from
+    the equilibrium in the mean wind, so their excursions are the dynamic part: the TD value is the screen's
+    (linear) adverse mean plus the Gumbel MPM of the excursions, taken downwards where that mean is
+    (``down``, or a magnitude criterion whose mean is negative)."""
     from .dask_engine import run_tasks
 
     cases = select_sea_states(screen, [c for c, _ in criteria], spec.margin, spec.max_cases)
@@ -183,7 +192,7 @@ def run_confirmations(plan_model, barge, scenario_path, screen, criteria, spec: 
     if folder is None:
         tmp = tempfile.TemporaryDirectory(prefix="cranesim-confirm-")
         folder = tmp.name
-    tasks = confirmation_tasks(scenario_path, cases, spec, screen, folder)
+    tasks = confirmation_tasks(scenario_path, cases, spec, screen, folder, wind=wind)
     ramp = float(tasks[0][2].document.scenario.waves.ramp or 0.0)
     by_id = {t.id: (c, seed) for c, seed, t in tasks}
     got = {c: {"maxima": {cr.name: [] for cr, _ in criteria}, "failed": [], "wall": [], "cpu": []}
@@ -199,9 +208,10 @@ def run_confirmations(plan_model, barge, scenario_path, screen, criteria, spec: 
         else:
             g["wall"].append(float(record["wall_seconds"]))
             g["cpu"].append(float(record["cpu_seconds"]))
+            i = cases[c][0]
             for cr, down in criteria:
                 x = _series(results, cr.response, plan_model, barge, points)
-                g["maxima"][cr.name].append(excursion(results.time, x, ramp, down))
+                g["maxima"][cr.name].append(excursion(results.time, x, ramp, _downwards(screen, cr, down, i)))
         if progress is not None:
             i, j, k = cases[c]
             progress(done[0], len(tasks), f"Hs {screen.hs[k]:.4g} m, Tp {screen.tp[j]:.4g} s, heading "
@@ -217,21 +227,35 @@ def run_confirmations(plan_model, barge, scenario_path, screen, criteria, spec: 
     for c, (i, j, k) in enumerate(cases):
         g = got[c]
         fd, td, err, allowed, maxima = {}, {}, {}, {}, {}
+        no_waves = {} if screen.wind is not None else None
         for cr, _ in criteria:
-            fd[cr.name] = float(screen.mpm[screen.names.index(cr.response), i, j, k])
+            fd[cr.name] = float(utilisation(screen, cr)[i, j, k] * cr.allowed)
+            mean = float(cr.adverse(screen.mean[screen.names.index(cr.response), i])) if screen.wind is not None \
+                else 0.0
             allowed[cr.name] = cr.allowed
+            if no_waves is not None:
+                r = screen.names.index(cr.response)
+                no_waves[cr.name] = float((mean + screen.mpm_at(r, 0.0)[i, j]) / cr.allowed)
             m = np.asarray(g["maxima"][cr.name])
             maxima[cr.name] = tuple(float(v) for v in m)
             if m.size >= 2:
                 est = seed_design_value(m, spec.run_seconds, duration)
-                td[cr.name], err[cr.name] = est.mpm, est.mpm_error
+                td[cr.name], err[cr.name] = mean + est.mpm, est.mpm_error
             else:
                 td[cr.name], err[cr.name] = math.nan, math.nan
         out.append(Confirmation(hs=float(screen.hs[k]), tp=float(screen.tp[j]), heading=float(screen.headings[i]),
                                 i=i, j=j, k=k, fd=fd, td=td, td_error=err, allowed=allowed, maxima=maxima,
                                 seeds=len(g["wall"]), failed=tuple(g["failed"]), wall_seconds=tuple(g["wall"]),
-                                cpu_seconds=tuple(g["cpu"]), run_seconds=spec.run_seconds))
+                                cpu_seconds=tuple(g["cpu"]), run_seconds=spec.run_seconds, no_waves=no_waves))
     return out
+
+
+def _downwards(screen, criterion, down: bool, i: int) -> bool:
+    """Whether the criterion's excursions are taken downwards in heading ``i``: a slack criterion's, or a
+    magnitude criterion's whose mean wind response there is negative."""
+    if down or screen.wind is None or criterion.sense != "abs":
+        return down
+    return bool(screen.mean[screen.names.index(criterion.response), i] < 0)
 
 
 def _series(res, name, model, barge, points):
@@ -241,16 +265,20 @@ def _series(res, name, model, barge, points):
     return response_series(res, name, model, barge)
 
 
-def _limit_hs(hs, u) -> float:
-    """The Hs where u reaches 1 from confirmed (hs, u) pairs: linear between bracketing ones, else hs / u of the
-    one nearest to 1."""
+def _limit_hs(hs, u, u0: float = 0.0) -> float:
+    """The Hs where u reaches 1 from confirmed (hs, u) pairs: linear between bracketing ones, else on the line
+    from (0, ``u0``) (the utilisation without waves: the wind's, 0 in calm air) through the one nearest to 1."""
     order = np.argsort(hs)
     hs, u = np.asarray(hs, dtype=float)[order], np.asarray(u, dtype=float)[order]
     for a in range(hs.size - 1):
         if (u[a] - 1.0) * (u[a + 1] - 1.0) <= 0 and u[a] != u[a + 1]:
             return float(hs[a] + (1.0 - u[a]) * (hs[a + 1] - hs[a]) / (u[a + 1] - u[a]))
     n = int(np.argmin(np.abs(u - 1.0)))
-    return float(hs[n] / u[n]) if u[n] > 0 else math.inf
+    if u0 >= 1.0:
+        return 0.0
+    if u0 == 0.0:
+        return float(hs[n] / u[n]) if u[n] > 0 else math.inf
+    return float(hs[n] * (1.0 - u0) / (u[n] - u0)) if u[n] > u0 else math.inf
 
 
 def confirmed_envelope(envelope: Envelope, confirmations) -> tuple:
@@ -266,7 +294,8 @@ def confirmed_envelope(envelope: Envelope, confirmations) -> tuple:
             cells.setdefault((c.i, c.j), []).append(c)
     for (i, j), cs in cells.items():
         for name in per:
-            per[name][i, j] = _limit_hs([c.hs for c in cs], [c.td[name] / c.allowed[name] for c in cs])
+            u0 = cs[0].no_waves[name] if cs[0].no_waves is not None else 0.0
+            per[name][i, j] = _limit_hs([c.hs for c in cs], [c.td[name] / c.allowed[name] for c in cs], u0)
         names = list(per)
         vals = np.array([per[n][i, j] for n in names])
         low = float(vals.min())

@@ -19,7 +19,7 @@ import fnmatch
 import math
 import time
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -93,8 +93,24 @@ def _model_scale_criteria(spec: PlanSpec, names, static) -> list:
                 allowed = c.allowed
             else:
                 allowed = c.allowed / spec.scale
-            out.append((Criterion(r, allowed, name=name), c.kind == "slack"))
+            sense = {"daf": "up", "slack": "down"}.get(c.kind, "abs")
+            out.append((Criterion(r, allowed, name=name, sense=sense), c.kind == "slack"))
     return out
+
+
+def _plan_wind(spec: PlanSpec, scenario):
+    """The wind of the screen: the plan's ``[wind]`` (at the plan's scale), else the scenario's own ``[wind]`` (its
+    heading fixed), else None; with a wind the model is built without it (the calm equilibrium), the screen
+    linearising the wind about it (:mod:`cranes.hydro.wind_screen`)."""
+    own = getattr(scenario, "wind", None)
+    if spec.wind is not None and own is not None:
+        raise CraneInputError(f"wind: the plan gives a [wind] and its scenario {spec.scenario} has one too: give it "
+                              f"in one place (the plan's is screened with every sea state)")
+    wind = spec.wind if spec.wind is not None else own
+    if wind is not None and spec.metocean is not None and spec.wind_limit > wind.speed:
+        warnings.warn(f"metocean.wind_limit {spec.wind_limit:g} m/s lies above the screened wind {wind.speed:g} m/s: "
+                      f"the envelope holds for winds up to {wind.speed:g} m/s only", CraneWarning, stacklevel=3)
+    return wind
 
 
 def run_plan(spec: PlanSpec, *, out=None, progress=None, scheduler=None) -> PlanResult:
@@ -104,7 +120,8 @@ def run_plan(spec: PlanSpec, *, out=None, progress=None, scheduler=None) -> Plan
     secs = {}
     t0 = time.perf_counter()
     doc = load_scenario_document(spec.scenario)
-    model = build(doc.scenario)
+    wind = _plan_wind(spec, doc.scenario)
+    model = build(replace(doc.scenario, wind=None) if wind is not None else doc.scenario)
     eq = model.equilibrium()
     if spec.barge not in [b.name for b in doc.scenario.barges]:
         raise CraneInputError(f"plan.barge: no barge {spec.barge!r} in {spec.scenario} (it has "
@@ -116,14 +133,21 @@ def run_plan(spec: PlanSpec, *, out=None, progress=None, scheduler=None) -> Plan
     omega = np.asarray(spec.omega)
     sc = doc.scenario
     hanging = set().union(*[hung_from(sc, h) for h in sc.hooks if h.barge == spec.barge]) if sc.hooks else set()
-    resp = model_responses(model, spec.barge, headings, omega, eq, points=spec.points, hanging=sorted(hanging))
+    wind_kw = {}
+    if wind is not None:
+        wh = headings if (spec.wind is not None and spec.wind_heading_deg is None) else \
+            np.full(headings.size, math.radians(spec.wind_heading_deg) if spec.wind is not None else wind.heading)
+        ww = np.asarray(spec.wind_omega) if spec.wind_omega else np.geomspace(omega[0] / 300.0, omega[-1], 1200)
+        wind_kw = dict(wind=wind, wind_headings=wh, wind_omega=ww)
+    resp = model_responses(model, spec.barge, headings, omega, eq, points=spec.points, hanging=sorted(hanging),
+                           **wind_kw)
     static = dict(zip(resp.names, resp.static.tolist()))
     secs["transfer functions"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     duration = spec.duration_hours * 3600.0 / math.sqrt(lam)
     screen = screen_scatter(omega, resp.transfer, headings, np.asarray(spec.hs) / lam,
                             np.asarray(spec.tp) / math.sqrt(lam), names=resp.names, gamma=spec.gamma,
-                            duration=duration)
+                            duration=duration, wind=resp.wind)
     criteria = _model_scale_criteria(spec, screen.names, static)
     env_model = operability_envelope(screen, [c for c, _ in criteria])
     secs["screen and envelope"] = time.perf_counter() - t0
@@ -134,7 +158,7 @@ def run_plan(spec: PlanSpec, *, out=None, progress=None, scheduler=None) -> Plan
         folder = None if out is None else Path(out) / "confirm"
         confirmations = tuple(run_confirmations(model, spec.barge, spec.scenario, screen, criteria, spec.confirm,
                                                 points=spec.points, duration=duration, folder=folder,
-                                                progress=progress, scheduler=scheduler))
+                                                progress=progress, scheduler=scheduler, wind=wind))
         env_confirmed, env_source = confirmed_envelope(env_model, confirmations)
         secs["time-domain confirmations"] = time.perf_counter() - t0
     envelope = env_confirmed.froude_scaled(lam)

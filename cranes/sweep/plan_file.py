@@ -16,18 +16,23 @@ except ImportError:          # Python 3.10
 import numpy as np
 
 from ..errors import CraneInputError
+from ..hydro.wind import Wind
 from ..scenario.paper import default_data_dir
 from .confirm import ConfirmSpec
 
 __all__ = ["PlanFileError", "PlanCriterion", "PlanSpec", "load_plan_file"]
 
-_TOP = ("plan", "operation", "screen", "criteria", "metocean", "confirm")
+_TOP = ("plan", "operation", "screen", "criteria", "metocean", "confirm", "wind")
 _PLAN = ("name", "scenario", "barge", "scale")
 _OPERATION = ("t_pop_hours", "contingency_hours", "alpha", "alpha_table", "forecast_level")
 _SCREEN = ("headings_deg", "mirror", "tp", "hs", "gamma", "duration_hours", "omega", "points")
 _CRITERION = ("name", "response", "max", "max_deg", "daf", "slack_fraction")
 _CONFIRM = ("margin", "seeds", "run_seconds", "dt", "max_cases", "workers", "first_seed")
 _METOCEAN = ("file", "direction", "wind_limit")
+_WIND = ("speed", "heading", "heading_deg", "profile", "height", "averaging", "alpha", "roughness", "spectrum",
+         "intensity", "table", "air_density", "hull_drag", "gust_duration", "gust_dt", "omega")
+_WIND_NUMBERS = ("speed", "height", "averaging", "alpha", "roughness", "intensity", "air_density", "gust_duration",
+                 "gust_dt")
 
 
 class PlanFileError(CraneInputError):
@@ -80,6 +85,9 @@ class PlanSpec:
     wind_limit: float
     confirm: ConfirmSpec | None = None
     raw: dict = field(default_factory=dict, repr=False)
+    wind: Wind | None = None
+    wind_heading_deg: float | None = None
+    wind_omega: tuple | None = None
 
 
 def _num(v) -> bool:
@@ -104,8 +112,8 @@ def _positive(t, key, where, problems, default=None, zero=False):
     return float(v)
 
 
-def _grid(t, key, where, problems, default):
-    """An array of values, or {start, stop, num} (linspace)."""
+def _grid(t, key, where, problems, default, log=False):
+    """An array of values, or {start, stop, num} (linspace; geomspace with ``log``)."""
     v = t.get(key, default)
     if isinstance(v, dict):
         ok = set(v) == {"start", "stop", "num"} and _num(v.get("start")) and _num(v.get("stop")) and \
@@ -115,7 +123,8 @@ def _grid(t, key, where, problems, default):
             problems.append(f"{where}.{key}: must be {{ start = a, stop = b, num = n }} with 0 < a <= b, 1 <= n <= "
                             f"2000 (got {v!r})")
             return tuple(default) if isinstance(default, (list, tuple)) else (1.0,)
-        return tuple(float(x) for x in np.linspace(v["start"], v["stop"], v["num"]))
+        space = np.geomspace if log else np.linspace
+        return tuple(float(x) for x in space(v["start"], v["stop"], v["num"]))
     if not (isinstance(v, list) and v and all(_num(x) and x > 0 for x in v) and all(b > a for a, b in zip(v, v[1:]))):
         problems.append(f"{where}.{key}: must be increasing positive values or {{ start, stop, num }} (got {v!r})")
         return (1.0,)
@@ -135,6 +144,55 @@ def _scenario(text, folder: Path, problems) -> Path:
     problems.append(f"plan.scenario: no scenario file {text!r} (relative to {folder}) and no shipped scenario of "
                     "that name")
     return Path()
+
+
+def _wind(t, scale, problems):
+    """(Wind at the plan's scale, heading in deg or None: with the waves, omega grid or None) of ``[wind]``."""
+    t = _keys(t, "wind", _WIND, problems)
+    kw = {}
+    for k in _WIND_NUMBERS:
+        if k in t:
+            if not _num(t[k]):
+                problems.append(f"wind.{k}: must be a number (got {t[k]!r})")
+                return None, None, None
+            kw[k] = float(t[k])
+    if "speed" not in kw:
+        problems.append("wind.speed: required: the mean wind speed (m/s, full scale; the 1 h mean at 10 m for the "
+                        "'npd' profile)")
+        return None, None, None
+    for k in ("profile", "spectrum"):
+        if k in t:
+            kw[k] = None if t[k] == "none" else t[k]
+    kw.setdefault("spectrum", "npd")
+    if "table" in t:
+        tab = t["table"]
+        if not isinstance(tab, dict) or set(tab) != {"frequencies", "densities"}:
+            problems.append(f"wind.table: must be {{ frequencies = [...] (Hz), densities = [...] (m^2/s^2 per Hz) }}, "
+                            f"full scale (got {tab!r})")
+            return None, None, None
+        kw["table_frequencies"], kw["table_densities"] = tuple(tab["frequencies"]), tuple(tab["densities"])
+    if "hull_drag" in t:
+        kw["hull_drag"] = tuple(t["hull_drag"]) if isinstance(t["hull_drag"], list) else t["hull_drag"]
+    heading = None
+    if "heading" in t and "heading_deg" in t:
+        problems.append("wind: give heading = \"waves\" (collinear with each screened heading) or heading_deg, "
+                        "not both")
+    elif "heading_deg" in t:
+        if not _num(t["heading_deg"]):
+            problems.append(f"wind.heading_deg: must be a direction in deg, towards (got {t['heading_deg']!r})")
+        else:
+            heading = float(t["heading_deg"])
+    elif t.get("heading", "waves") != "waves":
+        problems.append(f"wind.heading: must be \"waves\" (or give heading_deg) (got {t['heading']!r})")
+    omega = None
+    if "omega" in t:
+        omega = _grid(t, "omega", "wind", problems, None, log=True)
+    try:
+        wind = Wind(scale=scale, **kw)
+    except (CraneInputError, TypeError) as exc:
+        problems.append(f"wind: {exc}")
+        return None, None, None
+    return wind, heading, omega
 
 
 def load_plan_file(path) -> PlanSpec:
@@ -228,6 +286,7 @@ def load_plan_file(path) -> PlanSpec:
         problems.append(f"metocean.direction: must be 'towards' or 'from_nautical' (got {direction!r})")
     wind_limit = _positive(met, "wind_limit", "metocean", problems, default=math.inf) if "wind_limit" in met \
         else math.inf
+    wind, wind_heading, wind_omega = _wind(doc["wind"], scale, problems) if "wind" in doc else (None, None, None)
     confirm = None
     if "confirm" in doc:
         cf = _keys(doc["confirm"], "confirm", _CONFIRM, problems)
@@ -254,7 +313,8 @@ def load_plan_file(path) -> PlanSpec:
                     duration_hours=_positive(sc, "duration_hours", "screen", problems, default=3.0),
                     omega=_grid(sc, "omega", "screen", problems, {"start": 0.05, "stop": 40.0, "num": 800}),
                     points={k: tuple(float(x) for x in v) for k, v in points.items()}, criteria=tuple(crit),
-                    metocean=metocean, direction=str(direction), wind_limit=wind_limit, confirm=confirm, raw=doc)
+                    metocean=metocean, direction=str(direction), wind_limit=wind_limit, confirm=confirm, raw=doc,
+                    wind=wind, wind_heading_deg=wind_heading, wind_omega=wind_omega)
     if spec.gamma < 1.0:
         problems.append(f"screen.gamma: must be >= 1 (got {spec.gamma!r})")
     if problems:

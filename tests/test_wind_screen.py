@@ -1,0 +1,160 @@
+"""The wind in the frequency-domain screen (issue 24, item 5; cranes.hydro.wind_screen): the Froude-scaled wind
+against the full-scale formulas, the linearised drag against its closed form, the screen's mean wind response
+against the model's own nonlinear equilibrium in that wind, the gusts' response against a time-domain run in
+gusty wind, and the envelope in wind against its defining equation.
+"""
+import dataclasses
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import cranes
+from cranes.hydro import screening as scr
+from cranes.hydro.wind import Wind, npd_mean_speed, npd_spectrum
+from cranes.hydro.wind_screen import gust_density, wind_forcing
+from cranes.output.operability_envelope import Criterion, operability_envelope, utilisation
+from cranes.scenario.file import load_scenario_document
+from cranes.sweep.confirm import response_series
+
+ROOT = Path(__file__).resolve().parents[1]
+HANGING = ROOT / "validation" / "data" / "plans" / "lift_module_hanging.toml"
+
+
+def test_a_model_scale_wind_is_the_full_scale_one_by_froude():
+    """At scale 40 the mean speed at a model height z is U(40 z) / sqrt(40) and the gust spectrum
+    S(f / sqrt(40); 40 z) / 40^1.5 (NPD formulas, DNV-RP-C205 (2010) 2.3.2.12, 2.3.3.3): to 1e-12; the variance
+    scales with 1 / 40."""
+    w = Wind(speed=12.0, spectrum="npd", scale=40.0)
+    z = np.array([0.1, 0.5, 1.5])
+    np.testing.assert_allclose(w.mean_speed(z), npd_mean_speed(40 * z, 12.0) / math.sqrt(40), rtol=1e-12)
+    f = np.geomspace(1e-3, 10, 50)
+    np.testing.assert_allclose(w.gust_spectrum(0.5)(f), npd_spectrum(f / math.sqrt(40), 12.0, 20.0) / 40 ** 1.5,
+                               rtol=1e-12)
+    full = np.trapezoid(npd_spectrum(np.geomspace(1e-5, 100, 20000), 12.0, 20.0), np.geomspace(1e-5, 100, 20000))
+    f_m = np.geomspace(1e-5, 100, 20000) * math.sqrt(40)
+    assert np.trapezoid(w.gust_spectrum(0.5)(f_m), f_m) == pytest.approx(full / 40, rel=1e-9)
+    assert Wind(speed=12.0).mean_speed(10.0) == pytest.approx(12.0, rel=1e-12)
+
+
+def test_the_linearised_drag_of_one_item_against_its_closed_form():
+    """F = 1/2 rho C A |u| u on a point of a 6-dof block at r: mean G^T F, gust force 2 F / U per m/s, and the
+    aerodynamic damping rho C A U along the wind (and none across it), on the dofs."""
+    rho, cda = 1.226, 3.0
+    force = lambda u: 0.5 * rho * cda * np.abs(u) * u                          # noqa: E731
+    r = np.array([0.0, 0.0, 2.0])
+    G = np.hstack([np.eye(3), -scr._skew(r)])
+    w = Wind(speed=10.0, profile="uniform")
+    f = wind_forcing([("item", G, 5.0, force)], w, 0.0, 6)
+    f0 = 0.5 * rho * cda * 100.0
+    np.testing.assert_allclose(f.mean, [f0, 0, 0, 0, 2.0 * f0, 0], atol=1e-9 * f0)
+    np.testing.assert_allclose(f.gust[0], 2.0 * f.mean / 10.0, rtol=1e-12, atol=1e-12)
+    assert f.damping[0, 0] == pytest.approx(rho * cda * 10.0, rel=1e-8)
+    assert f.damping[4, 4] == pytest.approx(rho * cda * 10.0 * 4.0, rel=1e-8)        # at r_z = 2: the lever squared
+    assert abs(f.damping[1, 1]) < 1e-5 * f.damping[0, 0]            # |u|u's kink at 0: the difference step's size
+    assert np.all(gust_density(f, [0.1, 1.0]) == 0.0)                     # a steady wind: no gusts
+
+
+def _lift(wind=None, waves=True):
+    doc = load_scenario_document(HANGING)
+    sc = doc.scenario if waves else dataclasses.replace(doc.scenario, waves=None)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        model = cranes.build(sc if wind is None else dataclasses.replace(sc, wind=wind))
+        eq = model.equilibrium()
+    return sc, model, eq
+
+
+def test_the_mean_wind_response_against_the_model_s_equilibrium_in_that_wind():
+    """The lift held over the platform in a 15 m/s (1 h at 10 m, full scale) NPD wind beam on (towards +x): the
+    screen's linear mean response (Z(0)^-1 of the mean drag on hull, boom, backstay and module) against the
+    difference of the model's nonlinear equilibria with and without the wind: the barge's sway, roll and yaw
+    within 3 % (found: 0.8, 1.8, 0.2 %), the line tensions within 0.3 % of their static value, the hook load
+    within 1e-4 of it."""
+    wind = Wind(speed=15.0, spectrum=None, scale=40.0, heading=0.0)
+    sc, m0, eq0 = _lift()
+    _, m1, eq1 = _lift(wind)
+    r = scr.model_responses(m0, "crane_2000", [0.0], np.linspace(0.3, 40, 40), eq0, hanging=["module"], wind=wind,
+                            wind_omega=np.geomspace(0.01, 40, 40))
+    H = m0._asm.barges[0].Rh
+    (p0, R0), (p1, R1) = (m._asm.pose(m._asm.barges[0].body) for m in (m0, m1))
+    dR = H.T @ R1 @ R0.T @ H
+    theirs = {"sway": (H.T @ (p1 - p0))[1], "roll": dR[2, 1], "yaw": dR[1, 0]}
+    mean = dict(zip(r.names, r.wind.mean[0]))
+    for dof, value in theirs.items():
+        assert mean[f"crane_2000.{dof}"] == pytest.approx(value, rel=0.03), dof
+    lines = [n for n in r.names if n.startswith("DF")]
+    for i, n in enumerate(lines):
+        t0 = eq0.fairlead_tension[i]
+        assert abs(mean[n] - (eq1.fairlead_tension[i] - t0)) < 3e-3 * t0, n
+    assert abs(mean["hook.load"] - (eq1.hook_load[0] - eq0.hook_load[0])) < 1e-4 * eq0.hook_load[0]
+
+
+def test_the_gusts_response_against_a_time_domain_run_in_gusty_wind():
+    """Gusts in a band (a table spectrum, 40 m^2/s^2 per Hz from 0.040 to 0.055 Hz full scale, about 10 of the
+    run's components; between the barge's yaw and the module's pendulum) on the lift with a 15 m/s mean, no
+    waves, one seed, 100 s at dt 0.005: each response's standard deviation in the band (the record's Fourier
+    components there) against the screen's gust spectrum integrated over the same band. The barge's sway, roll
+    and yaw and the module's swing within 10 % (found 2-5 %); the tensions' responses, 1e-5 of their static
+    values for the hook, are only bounded here within a factor 1.5 (found 0.71 hook, 0.81 sling, 0.89 line)."""
+    band = (0.04, 0.055)
+    fr = np.linspace(band[0], band[1], 12)
+    wind = Wind(speed=15.0, spectrum="table", table_frequencies=(band[0] - 1e-4, *fr, band[1] + 1e-4),
+                table_densities=(0.0,) + (40.0,) * 12 + (0.0,), scale=40.0, heading=0.0, gust_duration=100.0,
+                gust_dt=0.05, seed=3)
+    sc, m0, eq0 = _lift(waves=False)
+    ww = np.geomspace(0.01, 40, 3000)
+    r = scr.model_responses(m0, "crane_2000", [0.0], np.linspace(0.3, 40, 40), eq0, hanging=["module"], wind=wind,
+                            wind_omega=ww)
+    _, m1, _ = _lift(wind, waves=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = m1.simulate(100.0, 0.005)
+    lo, hi = 2 * math.pi * band[0] * math.sqrt(40) * 0.9, 2 * math.pi * band[1] * math.sqrt(40) * 1.1
+    sel = (ww >= lo) & (ww <= hi)
+    for name, rel in (("crane_2000.sway", 0.1), ("crane_2000.roll", 0.1), ("crane_2000.yaw", 0.1),
+                      ("module.surge", 0.1), ("hook.load", 0.5), ("sling_1.tension", 0.5), ("DF01.tension", 0.5)):
+        x = response_series(res, name, m1, "crane_2000")
+        X = np.fft.rfft(x - x.mean())
+        om = 2 * math.pi * np.fft.rfftfreq(x.size, res.time[1] - res.time[0])
+        X[(om < lo) | (om > hi)] = 0.0
+        td = np.fft.irfft(X, x.size).std()
+        fd = math.sqrt(np.trapezoid(r.wind.spectrum[0, r.names.index(name)][sel], ww[sel]))
+        if rel < 0.5:
+            assert td == pytest.approx(fd, rel=rel), name
+        else:
+            assert fd / 1.5 < td < 1.5 * fd, name
+
+
+def _synthetic_screen(mean, gust):
+    """A screen of one response from a flat transfer, a mean wind response and a flat gust spectrum ``gust``
+    over 0.5..1.5 rad/s."""
+    w = np.linspace(0.2, 6.0, 400)
+    H = np.full((1, 1, w.size), 0.5 + 0.0j)
+    wind = scr.WindResponse(omega=np.array([0.5, 1.0, 1.5]), spectrum=np.full((1, 1, 3), gust),
+                            mean=np.array([[mean]]), speed=10.0, headings=np.array([0.0]))
+    return scr.screen_scatter(w, H, [0.0], [0.5, 1.0, 2.0], [6.0, 9.0], names=["r"], duration=10800.0, wind=wind)
+
+
+def test_the_envelope_in_wind_solves_its_defining_equation():
+    """With a mean wind response m and gusts (m0_g, m2_g) the limiting Hs satisfies adverse(m) + MPM(Hs) =
+    allowed, MPM from m0 = Hs^2 m0_w + m0_g, m2 likewise (to 1e-9); a calm screen's MPM at Hs is :meth:`mpm_at`'s
+    (1e-12); the wind alone over the allowance gives Hs 0; a slack criterion counts a negative mean against."""
+    calm = _synthetic_screen(0.0, 0.0)
+    for k, hs in enumerate(calm.hs):
+        np.testing.assert_allclose(calm.mpm_at(0, hs), calm.mpm[0, ..., k], rtol=1e-12)
+    s = _synthetic_screen(0.1, 0.01)
+    assert s.wind_m0[0, 0] == pytest.approx(0.01, rel=1e-12)
+    c = Criterion("r", 1.0, sense="abs")
+    env = operability_envelope(s, [c])
+    lim = env.per_criterion["r"]
+    np.testing.assert_allclose(0.1 + s.mpm_at(0, lim), 1.0, rtol=1e-9)
+    down = Criterion("r", 1.0, name="d", sense="down")
+    np.testing.assert_allclose(-0.1 + s.mpm_at(0, operability_envelope(s, [down]).per_criterion["d"]), 1.0, rtol=1e-9)
+    assert np.all(operability_envelope(s, [down]).per_criterion["d"] > lim)
+    assert np.all(operability_envelope(_synthetic_screen(0.95, 0.01), [c]).per_criterion["r"] == 0.0)
+    u = utilisation(s, c)
+    np.testing.assert_allclose(u[..., 1], 0.1 + s.mpm_at(0, 1.0), rtol=1e-12)
+    np.testing.assert_allclose(s.mpm[0, ..., 1], s.mpm_at(0, 1.0), rtol=1e-12)
