@@ -5,7 +5,8 @@
    in one process (medians): the shipped moored 1200-ton barge (nine responses: six motions, a point) and the lift
    held over the platform (validation/data/plans/lift_module_hanging.toml: 24 responses, the barge coupled to the
    hook block and the module, the hook load, four slings, four lines). 800 frequencies, 4 headings (0, 45, 90,
-   135 deg), 20 Tp x 20 Hs at model scale (4..16 s, 0.2..4 m at 1:40), JONSWAP 3.3, 3 h at full scale.
+   135 deg), 20 Tp x 20 Hs at model scale (4..16 s, 0.2..4 m at 1:40), JONSWAP 3.3, 3 h at full scale; and the lift
+   again in the example plan's wind (8 m/s NPD with the waves: the gusts' spectra over 1200 more frequencies).
 2. With ``--example``: the whole lift example plan (validation/data/plans/lift_module_plan.toml: the screen, its
    6 x 4 time-domain confirmations on 2 Dask workers, the windows) once, its wall time, the CPU time of the process
    and its children (the workers), and per confirmation run its CPU seconds per hour of simulated time (the
@@ -38,22 +39,24 @@ import numpy as np  # noqa: E402
 
 import cranes  # noqa: E402
 from cranes.hydro.screening import model_responses, screen_scatter  # noqa: E402
+from cranes.hydro.wind import Wind  # noqa: E402
 from cranes.scenario.file import load_scenario_document  # noqa: E402
 
 LIFT = ROOT / "validation" / "data" / "plans" / "lift_module_hanging.toml"
 PLAN = ROOT / "validation" / "data" / "plans" / "lift_module_plan.toml"
 
 
-def one(path, barge, points, hanging, omega, headings, hs, tp, duration):
+def one(path, barge, points, hanging, omega, headings, hs, tp, duration, wind=None):
     t0 = time.perf_counter()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         m = cranes.build(load_scenario_document(path).scenario)
         eq = m.equilibrium()
         t1 = time.perf_counter()
-        r = model_responses(m, barge, headings, omega, eq, points=points, hanging=hanging)
+        kw = {} if wind is None else dict(wind=wind, wind_omega=np.geomspace(omega[0] / 3000.0, omega[-1], 1200))
+        r = model_responses(m, barge, headings, omega, eq, points=points, hanging=hanging, **kw)
         t2 = time.perf_counter()
-        sc = screen_scatter(omega, r.transfer, headings, hs, tp, names=r.names, duration=duration)
+        sc = screen_scatter(omega, r.transfer, headings, hs, tp, names=r.names, duration=duration, wind=r.wind)
     t3 = time.perf_counter()
     return t1 - t0, t2 - t1, t3 - t2, t3 - t0, sc
 
@@ -74,13 +77,15 @@ def main(argv=None):
     hs = np.linspace(0.005, 0.1, 20)
     tp = np.linspace(4.0, 16.0, 20) / math.sqrt(40.0)
     duration = 10800.0 / math.sqrt(40.0)
-    cases = [("moored_1200", cranes.example_path("moored_1200"), "crane_1200", {"tip": (0.5, 0.0, 1.0)}, ()),
-             ("lift held (lift_module_hanging)", LIFT, "crane_2000", {}, ("module",))]
+    wind = Wind(speed=8.0, spectrum="npd", scale=40.0)
+    cases = [("moored_1200", cranes.example_path("moored_1200"), "crane_1200", {"tip": (0.5, 0.0, 1.0)}, (), None),
+             ("lift held (lift_module_hanging)", LIFT, "crane_2000", {}, ("module",), None),
+             ("lift held, in an 8 m/s NPD wind (1200 wind frequencies)", LIFT, "crane_2000", {}, ("module",), wind)]
     load0 = os.getloadavg()[0]
     rows = ["| scenario | responses | build + equilibrium | transfer functions (4 headings) | scatter integrals | "
             "**whole screen** (target < 60 s) | runs |", "|---|---|---|---|---|---|---|"]
-    for label, path, barge, points, hanging in cases:
-        runs = [one(path, barge, points, hanging, omega, headings, hs, tp, duration) for _ in range(args.runs)]
+    for label, path, barge, points, hanging, w in cases:
+        runs = [one(path, barge, points, hanging, omega, headings, hs, tp, duration, w) for _ in range(args.runs)]
         med = [statistics.median(r[k] for r in runs) for k in range(4)]
         rows.append(f"| {label} | {len(runs[-1][4].names)} | {med[0]:.3f} s | {med[1]:.3f} s | {med[2]:.4f} s | "
                     f"**{med[3]:.3f} s** | {', '.join(f'{r[3]:.2f}' for r in runs)} |")

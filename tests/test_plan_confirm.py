@@ -113,9 +113,15 @@ def test_the_lift_plan_end_to_end_with_one_confirmation(tmp_path, capsys):
     env = summary["envelope"]
     (j,) = [j for j, _ in enumerate(env["tp_s"]) if env["source"][0][j] == "TD"]
     assert float(rows[0]["tp_s"]) == pytest.approx(env["tp_s"][j], rel=1e-3)
-    # the TD cell: each criterion's Hs / u from the one confirmed sea state, the least of them (full scale)
+    # the TD cell: each criterion's Hs where the line from (0, u0) (the wind's utilisation without waves) through
+    # the one confirmed sea state's u = TD / allowed reaches 1, the least of them (full scale)
     lam = 40.0
-    limits = {r["criterion"]: float(r["hs_model_m"]) * float(r["allowed"]) / float(r["td_mpm"]) * lam for r in rows}
+    u0 = summary["confirmations"]["sea_states"][0]["no_waves_utilisation"]
+    assert set(u0) == {r["criterion"] for r in rows} and all(0 < v < 1 for v in u0.values())
+    limits = {}
+    for r in rows:
+        u, z = float(r["td_mpm"]) / float(r["allowed"]), u0[r["criterion"]]
+        limits[r["criterion"]] = float(r["hs_model_m"]) * (1 - z) / (u - z) * lam if u > z else math.inf
     assert env["hs_limit_m"][0][j] == pytest.approx(min(min(limits.values()), 2.0), rel=1e-3)
     for r in rows:
         maxima = [float(v) for v in r["seed_maxima"].split()]

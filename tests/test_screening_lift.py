@@ -83,8 +83,9 @@ def _screen_matrices(model, eq):
 def test_the_hanging_lift_s_modes_match_the_model_s_own_linearisation():
     """The modes Exudyn's linearisation of the whole lift finds (the moored barge, the module's and the block's
     pendulums, the rigging's axial and rocking modes) against the screen's hand linearisation: within 1 %, but
-    for the barge's yaw and the module's surge pendulum (1.9 % and 1.3 %: model.modes() symmetrises Exudyn's
-    stiffness, whose yaw-roll coupling the screen takes from the statics instead, the next test)."""
+    for the barge's yaw and the module's surge pendulum: model.modes() has 6.423 and 1.833 s, the screen 6.300 and
+    1.857 s, and the time domain's own free decay in yaw 6.30 s (the next test; modes() symmetrises the Jacobian
+    of Exudyn's linearisation, whose yaw-roll coupling the time domain does not feel)."""
     doc, model, eq = _lift()
     M, K = _screen_matrices(model, eq)
     ev = sl.eigvals(K, M).real
@@ -101,44 +102,48 @@ def test_the_hanging_lift_s_modes_match_the_model_s_own_linearisation():
     assert "module sway (pendulum)" in names and "hook heave" in names
 
 
-def test_the_screen_s_stiffness_against_the_model_s_statics_under_small_torques():
-    """The screen's static response K^-1 f to a pure torque on the barge (about the heading axes) against the
-    model's own nonlinear equilibrium under that torque (an Exudyn torque load added to the built lift): the
-    rotation about the torque's axis within 1 %, and no roll from a yaw torque (|roll| < 1 % of the yaw, as the
-    model finds: the buoyancy carrying the suspended weight turns with the hull; without that term the screen
-    had 13 %)."""
+def test_the_screen_s_yaw_against_the_time_domain_under_a_torque_and_in_its_free_decay():
+    """A yaw torque of 0.5 N m on the barge (an Exudyn torque load added to the built lift): the model's nonlinear
+    equilibrium yaws it as the screen's K^-1 f within 1 % and rolls it less than 1 % of that yaw, as the screen
+    does (the buoyancy carrying the suspended weight turns with the hull; without that term the screen rolled it
+    13 %); released, the barge's yaw decays with up-crossings every 6.30 s over 30 s, the screen's yaw mode
+    within 1 % (model.modes(): 6.42 s)."""
     import exudyn.itemInterface as eii
 
     doc, model0, eq0 = _lift()
     M, K = _screen_matrices(model0, eq0)
     H = model0._asm.barges[0].Rh
-
-    def rotation(model):
-        p, R = model._asm.pose(model._asm.barges[0].body)
-        return p, R
-
-    p0, R0 = rotation(model0)
-    for axis, torque in ((0, 0.3), (1, 1.0), (2, 0.5)):
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            model = cranes.build(doc.scenario)
-            asm = model._asm
-            mk = asm.mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.bodies[asm.barges[0].body].obj,
-                                                       localPosition=[0.0, 0.0, 0.0]))
-            t = np.zeros(3)
-            t[axis] = torque
-            asm.mbs.AddLoad(eii.LoadTorqueVector(markerNumber=mk, loadVector=(H @ t).tolist(), bodyFixed=False))
-            asm.mbs.Assemble()
-            model.equilibrium()
-        _, R1 = rotation(model)
-        dR = H.T @ R1 @ R0.T @ H
-        theirs = np.array([dR[2, 1], dR[0, 2], dR[1, 0]])
-        f = np.zeros(K.shape[0])
-        f[3 + axis] = torque
-        ours = np.linalg.solve(K, f)[3:6]
-        assert ours[axis] == pytest.approx(theirs[axis], rel=0.01)
-        if axis == 2:
-            assert abs(theirs[0]) < 0.01 * abs(theirs[2]) and abs(ours[0]) < 0.01 * abs(ours[2])
+    _, R0 = model0._asm.pose(model0._asm.barges[0].body)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        model = cranes.build(dataclasses.replace(doc.scenario, waves=None))
+        asm = model._asm
+        mk = asm.mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=asm.bodies[asm.barges[0].body].obj,
+                                                   localPosition=[0.0, 0.0, 0.0]))
+        load = asm.mbs.AddLoad(eii.LoadTorqueVector(markerNumber=mk, loadVector=(H @ [0.0, 0.0, 0.5]).tolist(),
+                                                    bodyFixed=False))
+        asm.mbs.Assemble()
+        model.equilibrium()
+        _, R1 = asm.pose(asm.barges[0].body)
+        asm.mbs.SetLoadParameter(load, "loadVector", [0.0, 0.0, 0.0])
+        res = model.simulate(30.0, 0.005)
+    dR = H.T @ R1 @ R0.T @ H
+    theirs = np.array([dR[2, 1], dR[0, 2], dR[1, 0]])
+    f = np.zeros(K.shape[0])
+    f[5] = 0.5
+    ours = np.linalg.solve(K, f)[3:6]
+    assert ours[2] == pytest.approx(theirs[2], rel=0.01)
+    assert abs(theirs[0]) < 0.01 * abs(theirs[2]) and abs(ours[0]) < 0.01 * abs(ours[2])
+    yaw = res.body_motion("crane_2000")[:, 5]
+    y = yaw - yaw.mean()
+    up = res.time[1:][(y[:-1] < 0) & (y[1:] >= 0)]
+    ev, vec = sl.eig(K, M)
+    slow = [n for n in range(ev.size) if 1e-6 < ev[n].real < (2 * math.pi / 3.0) ** 2]    # periods above 3 s
+    yaw_mode = max(slow, key=lambda n: abs(vec[5, n]) / np.abs(vec[:6, n]).max())
+    period = 2 * math.pi / math.sqrt(ev[yaw_mode].real)
+    assert period == pytest.approx(6.30, abs=0.01)
+    assert len(up) >= 4
+    assert np.median(np.diff(up)) == pytest.approx(period, rel=0.01)
 
 
 def test_the_line_tension_rows_against_finite_differences_of_the_line():

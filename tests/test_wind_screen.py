@@ -3,24 +3,18 @@ against the full-scale formulas, the linearised drag against its closed form, th
 against the model's own nonlinear equilibrium in that wind, the gusts' response against a time-domain run in
 gusty wind, and the envelope in wind against its defining equation.
 """
-import dataclasses
 import math
-import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-import cranes
 from cranes.hydro import screening as scr
 from cranes.hydro.wind import Wind, npd_mean_speed, npd_spectrum
 from cranes.hydro.wind_screen import gust_density, wind_forcing
 from cranes.output.operability_envelope import Criterion, operability_envelope, utilisation
-from cranes.scenario.file import load_scenario_document
-from cranes.sweep.confirm import response_series
-
-ROOT = Path(__file__).resolve().parents[1]
-HANGING = ROOT / "validation" / "data" / "plans" / "lift_module_hanging.toml"
+from cranes.sweep.plan_file import PlanFileError, load_plan_file
+from validation.planning import GUST_CHECKED, GUST_RESPONSES, gust_band_check, wind_mean_check
 
 
 def test_a_model_scale_wind_is_the_full_scale_one_by_froude():
@@ -57,75 +51,34 @@ def test_the_linearised_drag_of_one_item_against_its_closed_form():
     assert np.all(gust_density(f, [0.1, 1.0]) == 0.0)                     # a steady wind: no gusts
 
 
-def _lift(wind=None, waves=True):
-    doc = load_scenario_document(HANGING)
-    sc = doc.scenario if waves else dataclasses.replace(doc.scenario, waves=None)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        model = cranes.build(sc if wind is None else dataclasses.replace(sc, wind=wind))
-        eq = model.equilibrium()
-    return sc, model, eq
-
-
 def test_the_mean_wind_response_against_the_model_s_equilibrium_in_that_wind():
     """The lift held over the platform in a 15 m/s (1 h at 10 m, full scale) NPD wind beam on (towards +x): the
     screen's linear mean response (Z(0)^-1 of the mean drag on hull, boom, backstay and module) against the
-    difference of the model's nonlinear equilibria with and without the wind: the barge's sway, roll and yaw
-    within 3 % (found: 0.8, 1.8, 0.2 %), the line tensions within 0.3 % of their static value, the hook load
-    within 1e-4 of it."""
-    wind = Wind(speed=15.0, spectrum=None, scale=40.0, heading=0.0)
-    sc, m0, eq0 = _lift()
-    _, m1, eq1 = _lift(wind)
-    r = scr.model_responses(m0, "crane_2000", [0.0], np.linspace(0.3, 40, 40), eq0, hanging=["module"], wind=wind,
-                            wind_omega=np.geomspace(0.01, 40, 40))
-    H = m0._asm.barges[0].Rh
-    (p0, R0), (p1, R1) = (m._asm.pose(m._asm.barges[0].body) for m in (m0, m1))
-    dR = H.T @ R1 @ R0.T @ H
-    theirs = {"sway": (H.T @ (p1 - p0))[1], "roll": dR[2, 1], "yaw": dR[1, 0]}
-    mean = dict(zip(r.names, r.wind.mean[0]))
-    for dof, value in theirs.items():
-        assert mean[f"crane_2000.{dof}"] == pytest.approx(value, rel=0.03), dof
-    lines = [n for n in r.names if n.startswith("DF")]
-    for i, n in enumerate(lines):
-        t0 = eq0.fairlead_tension[i]
-        assert abs(mean[n] - (eq1.fairlead_tension[i] - t0)) < 3e-3 * t0, n
-    assert abs(mean["hook.load"] - (eq1.hook_load[0] - eq0.hook_load[0])) < 1e-4 * eq0.hook_load[0]
+    difference of the model's nonlinear equilibria with and without the wind (validation/planning.py): the
+    barge's sway, roll and yaw within 3 % (found: 0.8, 1.8, 0.2 %), the line tensions within 0.3 % of their
+    static value, the hook load within 1e-4 of it."""
+    got = wind_mean_check(15.0, 0.0)
+    for n in ("crane_2000.sway", "crane_2000.roll", "crane_2000.yaw"):
+        assert got[n][0] == pytest.approx(got[n][1], rel=0.03), n
+    static = got["static"]
+    for n, t0 in static.items():
+        tol = 1e-4 if n == "hook.load" else 3e-3
+        assert abs(got[n][0] - got[n][1]) < tol * t0, n
 
 
 def test_the_gusts_response_against_a_time_domain_run_in_gusty_wind():
     """Gusts in a band (a table spectrum, 40 m^2/s^2 per Hz from 0.040 to 0.055 Hz full scale, about 10 of the
     run's components; between the barge's yaw and the module's pendulum) on the lift with a 15 m/s mean, no
-    waves, one seed, 100 s at dt 0.005: each response's standard deviation in the band (the record's Fourier
-    components there) against the screen's gust spectrum integrated over the same band. The barge's sway, roll
-    and yaw and the module's swing within 10 % (found 2-5 %); the tensions' responses, 1e-5 of their static
-    values for the hook, are only bounded here within a factor 1.5 (found 0.71 hook, 0.81 sling, 0.89 line)."""
-    band = (0.04, 0.055)
-    fr = np.linspace(band[0], band[1], 12)
-    wind = Wind(speed=15.0, spectrum="table", table_frequencies=(band[0] - 1e-4, *fr, band[1] + 1e-4),
-                table_densities=(0.0,) + (40.0,) * 12 + (0.0,), scale=40.0, heading=0.0, gust_duration=100.0,
-                gust_dt=0.05, seed=3)
-    sc, m0, eq0 = _lift(waves=False)
-    ww = np.geomspace(0.01, 40, 3000)
-    r = scr.model_responses(m0, "crane_2000", [0.0], np.linspace(0.3, 40, 40), eq0, hanging=["module"], wind=wind,
-                            wind_omega=ww)
-    _, m1, _ = _lift(wind, waves=False)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        res = m1.simulate(100.0, 0.005)
-    lo, hi = 2 * math.pi * band[0] * math.sqrt(40) * 0.9, 2 * math.pi * band[1] * math.sqrt(40) * 1.1
-    sel = (ww >= lo) & (ww <= hi)
-    for name, rel in (("crane_2000.sway", 0.1), ("crane_2000.roll", 0.1), ("crane_2000.yaw", 0.1),
-                      ("module.surge", 0.1), ("hook.load", 0.5), ("sling_1.tension", 0.5), ("DF01.tension", 0.5)):
-        x = response_series(res, name, m1, "crane_2000")
-        X = np.fft.rfft(x - x.mean())
-        om = 2 * math.pi * np.fft.rfftfreq(x.size, res.time[1] - res.time[0])
-        X[(om < lo) | (om > hi)] = 0.0
-        td = np.fft.irfft(X, x.size).std()
-        fd = math.sqrt(np.trapezoid(r.wind.spectrum[0, r.names.index(name)][sel], ww[sel]))
-        if rel < 0.5:
-            assert td == pytest.approx(fd, rel=rel), name
-        else:
-            assert fd / 1.5 < td < 1.5 * fd, name
+    waves, one seed, 100 s at dt 0.005 (validation/planning.py): each response's standard deviation in the band
+    against the screen's gust spectrum integrated over the same band. The barge's sway, roll and yaw and the
+    module's swing within 10 % (found 2-5 %); the tensions' responses, 1e-5 of their static values for the hook,
+    only bounded within a factor 1.5 (found 0.71 hook, 0.81 sling, 0.89 line)."""
+    got = gust_band_check()
+    for name in GUST_RESPONSES[:GUST_CHECKED]:
+        assert got[name][1] == pytest.approx(got[name][0], rel=0.1), name
+    for name in GUST_RESPONSES[GUST_CHECKED:]:
+        fd, td = got[name]
+        assert fd / 1.5 < td < 1.5 * fd, name
 
 
 def _synthetic_screen(mean, gust):
@@ -158,3 +111,31 @@ def test_the_envelope_in_wind_solves_its_defining_equation():
     u = utilisation(s, c)
     np.testing.assert_allclose(u[..., 1], 0.1 + s.mpm_at(0, 1.0), rtol=1e-12)
     np.testing.assert_allclose(s.mpm[0, ..., 1], s.mpm_at(0, 1.0), rtol=1e-12)
+
+
+PLAN = Path(__file__).resolve().parents[1] / "validation" / "data" / "plans" / "lift_module_plan.toml"
+
+
+def test_the_example_plan_screens_its_wind():
+    spec = load_plan_file(PLAN)
+    assert spec.wind is not None and spec.wind.speed == 8.0 and spec.wind.spectrum == "npd"
+    assert spec.wind.scale == 40.0 and spec.wind_heading_deg is None and spec.wind_limit == 8.0
+
+
+@pytest.mark.parametrize("edit, message", [
+    (('speed = 8.0 ', 'sped = 8.0 '), r"wind\.sped: unknown key"),
+    (('speed = 8.0 ', 'height = 10.0 '), r"wind\.speed: required"),
+    (('spectrum = "npd"', 'spectrum = "kaimal"'), r"wind: wind\.spectrum must be one of"),
+    (('heading = "waves"', 'heading = "north"'), r"wind\.heading: must be \"waves\""),
+    (('heading = "waves"', 'heading = "waves"\nheading_deg = 30.0'), r"give heading = \"waves\""),
+    (('speed = 8.0 ', 'speed = -8.0 '), r"wind: wind\.speed must be"),
+])
+def test_bad_wind_in_a_plan_names_the_key_and_value(tmp_path, edit, message):
+    text = PLAN.read_text(encoding="utf-8")
+    assert edit[0] in text
+    p = tmp_path / "plan.toml"
+    p.write_text(text.replace(edit[0], edit[1], 1).replace('scenario = "lift_module_hanging.toml"',
+                                                          f'scenario = "{PLAN.parent / "lift_module_hanging.toml"}"'),
+                 encoding="utf-8")
+    with pytest.raises(PlanFileError, match=message):
+        load_plan_file(p)

@@ -11,6 +11,11 @@ example plan's envelope and weather windows.
    sigma sqrt(2 ln N) (within 3 standard errors of the Gumbel estimate).
 3. **The example plan** (``validation/data/plans/moored_1200_lift.toml``): the operability envelope with its
    governing criteria and the weather windows of its SYNTHETIC metocean series (no measured series ships).
+4. **The wind in the screen** (:mod:`cranes.hydro.wind_screen`) on the lift held over the platform
+   (``validation/data/plans/lift_module_hanging.toml``): the screen's mean response to a steady wind against
+   the model's own nonlinear equilibrium in it (the barge's sway, roll and yaw within 3 %), and (full study)
+   the gusts' response in a band against a time-domain run in gusty wind (the barge's motions and the module's
+   swing within 10 %; the tensions' tiny gust responses are reported, not checked).
 """
 from __future__ import annotations
 
@@ -37,6 +42,11 @@ EXPECTED_WARNINGS = (
 )
 DATA = Path(__file__).resolve().parent / "data"
 EXAMPLE_PLAN = DATA / "plans" / "moored_1200_lift.toml"
+LIFT_HANGING = DATA / "plans" / "lift_module_hanging.toml"
+WIND_MOTIONS = ("crane_2000.sway", "crane_2000.roll", "crane_2000.yaw")
+GUST_RESPONSES = ("crane_2000.sway", "crane_2000.roll", "crane_2000.yaw", "module.surge", "hook.load",
+                  "sling_1.tension", "DF01.tension")
+GUST_CHECKED = 4                    # the first four: motions (the tensions' gust responses are reported only)
 RESPONSES = {0.0: ("surge", "heave", "pitch"), 90.0: ("sway", "heave", "roll")}
 
 
@@ -52,10 +62,14 @@ class Config:
     oscillator_seeds: int = 24
     floor: float = 0.05                 # the FD-TD check's least tolerance
     plan: bool = True                   # run the example plan
+    gusts: bool = True                  # the gusts' FD-TD check (about 10 s)
+    wind_speed: float = 8.0             # m/s, 1 h at 10 m, full scale: the example plan's
+    wind_tolerance: float = 0.03        # the mean response's (relative)
+    gust_tolerance: float = 0.10
 
 
 def quick_config() -> Config:
-    return Config(seeds=2, t_end=150.0, oscillator_seeds=8, plan=False)
+    return Config(seeds=2, t_end=150.0, oscillator_seeds=8, plan=False, gusts=False)
 
 
 @dataclass(frozen=True)
@@ -82,6 +96,82 @@ class Result:
     comparisons: tuple
     oscillator: dict                   # fd_mpm, gumbel_mpm, gumbel_error, fd_sigma, td_sigma, seeds
     plan: dict                         # the example plan's summary (empty when not run)
+    wind_mean: dict = None             # response -> (screen, model) mean wind response
+    gusts: dict = None                 # response -> (screen, time domain) gust sigma in the band (None: not run)
+
+
+def _lift(wind=None, waves=True):
+    import cranes
+    from cranes.scenario.file import load_scenario_document
+
+    sc = load_scenario_document(LIFT_HANGING).scenario
+    sc = sc if waves else replace(sc, waves=None)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        model = cranes.build(sc if wind is None else replace(sc, wind=wind))
+        eq = model.equilibrium()
+    return model, eq
+
+
+def wind_mean_check(speed: float = 8.0, heading_deg: float = 0.0) -> dict:
+    """{response: (screen, model)} the lift's mean response to a steady NPD wind of ``speed`` (m/s, 1 h at 10 m,
+    full scale) towards ``heading_deg``: the screen's Z(0)^-1 of the mean drag against the difference of the
+    model's nonlinear equilibria with and without it (the barge's sway, roll, yaw; the lines' and the hook's
+    tensions)."""
+    from cranes.hydro.screening import model_responses
+    from cranes.hydro.wind import Wind
+
+    wind = Wind(speed=speed, spectrum=None, scale=40.0, heading=math.radians(heading_deg))
+    m0, eq0 = _lift()
+    m1, eq1 = _lift(wind)
+    r = model_responses(m0, "crane_2000", [wind.heading], np.linspace(0.3, 40, 40), eq0, hanging=["module"],
+                        wind=wind, wind_omega=np.geomspace(0.01, 40, 40))
+    H = m0._asm.barges[0].Rh
+    (p0, R0), (p1, R1) = (m._asm.pose(m._asm.barges[0].body) for m in (m0, m1))
+    dR = H.T @ R1 @ R0.T @ H
+    theirs = {"crane_2000.sway": (H.T @ (p1 - p0))[1], "crane_2000.roll": dR[2, 1], "crane_2000.yaw": dR[1, 0],
+              "hook.load": eq1.hook_load[0] - eq0.hook_load[0]}
+    lines = [n for n in r.names if n.endswith(".tension") and n.startswith("DF")]
+    theirs.update({n: eq1.fairlead_tension[i] - eq0.fairlead_tension[i] for i, n in enumerate(lines)})
+    mean = dict(zip(r.names, r.wind.mean[0]))
+    out = {n: (float(mean[n]), float(v)) for n, v in theirs.items()}
+    out["static"] = {"hook.load": float(eq0.hook_load[0]),
+                     **{n: float(eq0.fairlead_tension[i]) for i, n in enumerate(lines)}}
+    return out
+
+
+def gust_band_check(band=(0.04, 0.055), density: float = 40.0, seconds: float = 100.0, seed: int = 3) -> dict:
+    """{response: (screen, time domain)} gust sigma of the lift (no waves, a 15 m/s mean) in gusts of a flat
+    ``band`` (Hz, full scale; a table spectrum of ``density`` m^2/s^2 per Hz, about 10 of the run's components):
+    the screen's gust spectrum integrated over the band against the standard deviation of the run's Fourier
+    components there (one ``seed``, ``seconds`` at dt 0.005)."""
+    from cranes.hydro.screening import model_responses
+    from cranes.hydro.wind import Wind
+    from cranes.sweep.confirm import response_series
+
+    fr = np.linspace(band[0], band[1], 12)
+    wind = Wind(speed=15.0, spectrum="table", table_frequencies=(band[0] - 1e-4, *fr, band[1] + 1e-4),
+                table_densities=(0.0,) + (density,) * 12 + (0.0,), scale=40.0, heading=0.0, gust_duration=seconds,
+                gust_dt=0.05, seed=seed)
+    m0, eq0 = _lift(waves=False)
+    ww = np.geomspace(0.01, 40, 3000)
+    r = model_responses(m0, "crane_2000", [0.0], np.linspace(0.3, 40, 40), eq0, hanging=["module"], wind=wind,
+                        wind_omega=ww)
+    m1, _ = _lift(wind, waves=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = m1.simulate(seconds, 0.005)
+    lo, hi = 2 * math.pi * band[0] * math.sqrt(40) * 0.9, 2 * math.pi * band[1] * math.sqrt(40) * 1.1
+    sel = (ww >= lo) & (ww <= hi)
+    out = {}
+    for name in GUST_RESPONSES:
+        x = response_series(res, name, m1, "crane_2000")
+        X = np.fft.rfft(x - x.mean())
+        om = 2 * math.pi * np.fft.rfftfreq(x.size, res.time[1] - res.time[0])
+        X[(om < lo) | (om > hi)] = 0.0
+        out[name] = (float(math.sqrt(np.trapezoid(r.wind.spectrum[0, r.names.index(name)][sel], ww[sel]))),
+                     float(np.fft.irfft(X, x.size).std()))
+    return out
 
 
 def _barge_runs(config: Config):
@@ -155,7 +245,8 @@ def run(config: Config = Config()) -> Result:
     plan = {}
     if config.plan:
         plan = _plan()
-    return Result(config=config, comparisons=_barge_runs(config), oscillator=_oscillator(config), plan=plan)
+    return Result(config=config, comparisons=_barge_runs(config), oscillator=_oscillator(config), plan=plan,
+                  wind_mean=wind_mean_check(config.wind_speed), gusts=gust_band_check() if config.gusts else None)
 
 
 def checks(result: Result) -> list:
@@ -168,6 +259,16 @@ def checks(result: Result) -> list:
                 dev <= lim))
     out.append(("oscillator: TD sigma vs FD", abs(o["td_sigma"] / o["fd_sigma"] - 1), 0.03,
                 abs(o["td_sigma"] / o["fd_sigma"] - 1) <= 0.03))
+    c = result.config
+    for n in WIND_MOTIONS:
+        fd, model = result.wind_mean[n]
+        dev = abs(fd / model - 1)
+        out.append((f"mean wind {n}: screen / model - 1", dev, c.wind_tolerance, dev <= c.wind_tolerance))
+    if result.gusts is not None:
+        for n in GUST_RESPONSES[:GUST_CHECKED]:
+            fd, td = result.gusts[n]
+            dev = abs(td / fd - 1)
+            out.append((f"gusts {n}: TD / FD - 1", dev, c.gust_tolerance, dev <= c.gust_tolerance))
     return out
 
 
@@ -195,6 +296,20 @@ def tables(result: Result) -> list:
                       (f"MPM over {o['duration']:g} s (m; TD: Gumbel mode of {o['seeds']} seed maxima)", o["fd_mpm"],
                        o["gumbel_mpm"], o["gumbel_mpm"] / o["fd_mpm"] - 1)),
                      f"Gumbel standard error {o['gumbel_error']:.3g} m (bootstrap over the seeds)."))
+    wm = result.wind_mean
+    out.append(Table(f"The wind's mean response: the screen (linear) against the model's equilibrium, the lift in a "
+                     f"{c.wind_speed:g} m/s wind (1 h at 10 m, full scale) beam on",
+                     ("response", "screen", "model", "screen / model - 1"),
+                     tuple((n, v[0], v[1], v[0] / v[1] - 1 if v[1] else math.nan) for n, v in wm.items()
+                           if n != "static"),
+                     "Model scale (m, rad, N); the model's static hook load "
+                     f"{wm['static']['hook.load']:.4g} N."))
+    if result.gusts is not None:
+        out.append(Table("Gusts in a band (0.040-0.055 Hz full scale, 15 m/s mean, no waves): gust sigma, the screen "
+                         "against a 100 s time-domain run", ("response", "screen", "time domain", "TD / FD - 1"),
+                         tuple((n, fd, td, td / fd - 1) for n, (fd, td) in result.gusts.items()),
+                         f"The first {GUST_CHECKED} are checked within {100 * c.gust_tolerance:g} %; the tensions' "
+                         "gust responses (1e-5 of their static values for the hook) are reported."))
     if result.plan:
         res = result.plan["result"]
         env = res.envelope
@@ -237,6 +352,7 @@ def report(result: Result, out_dir) -> list:
         paths += [q for q in result.plan["write"](result.plan["result"], out / "planning_example_plan")
                   if q.suffix == ".png"]
     data = {"comparisons": [c.__dict__ for c in result.comparisons], "oscillator": result.oscillator,
+            "wind_mean": result.wind_mean, "gusts": result.gusts,
             "checks": [(n, v, lim, ok) for n, v, lim, ok in checks(result)]}
     paths.append(write_json(data, out / f"{NAME}.json"))
     return paths

@@ -119,6 +119,9 @@ def _summary(res) -> dict:
                         "hs_limit_m": env.hs_limit.tolist(), "governing": env.governing.tolist()},
            "criteria": [{"name": c.name, "response": c.response, "allowed": c.allowed} for c in res.spec.criteria],
            "seconds": res.seconds}
+    wind = _wind_summary(res)
+    if wind is not None:
+        out["wind"] = wind
     if res.source is not None:
         out["envelope"]["source"] = res.source.tolist()
         out["envelope"]["hs_limit_fd_m"] = res.envelope_fd.hs_limit.tolist()
@@ -134,7 +137,7 @@ def _summary(res) -> dict:
             if seed_hours else None,
             "sea_states": [{"hs_model_m": c.hs, "tp_model_s": c.tp, "heading_deg": math.degrees(c.heading),
                             "fd_mpm": c.fd, "td_mpm": c.td, "td_mpm_error": c.td_error, "allowed": c.allowed,
-                            "failed": list(c.failed)} for c in cs]}
+                            "no_waves_utilisation": c.no_waves, "failed": list(c.failed)} for c in cs]}
     if w is not None:
         out["metocean"] = {"file": str(res.spec.metocean), "label": res.metocean_label, "source": res.metocean_source,
                            "step_hours": w.step_hours, "samples": int(w.operable.size),
@@ -146,6 +149,24 @@ def _summary(res) -> dict:
                            "op_wf_median_m": res.op_wf_median, "tp_out_of_range_samples": res.out_of_range,
                            "wind_limit": res.spec.wind_limit}
     return out
+
+
+def _wind_summary(res):
+    """The screened wind and, per criterion response and heading, its mean response and the gusts' sigma (the
+    scenario's scale), or None without wind."""
+    sc = res.screen
+    if sc.wind is None:
+        return None
+    spec = res.spec
+    w = spec.wind
+    source = "plan" if w is not None else "scenario"
+    responses = sorted({c.response for c, _ in res.criteria})
+    return {"source": source, "speed_m_s": sc.wind.speed,
+            "heading": "with the waves" if (w is not None and spec.wind_heading_deg is None) else
+            f"{math.degrees(float(sc.wind.headings[0])):g} deg",
+            "headings_deg": np.degrees(sc.wind.headings).tolist(),
+            "mean_model_scale": {r: sc.mean[sc.names.index(r)].tolist() for r in responses},
+            "gust_sigma_model_scale": {r: np.sqrt(sc.wind_m0[sc.names.index(r)]).tolist() for r in responses}}
 
 
 def write_outputs(res, out) -> list:
@@ -235,6 +256,16 @@ def _html(res, summary, pngs) -> str:
              f"limits Hs up to the scatter's largest, {env.hs_max:g} m.</p>",
              f"<table border=1 cellpadding=3><tr><th>Tp (s)</th>{head}</tr>{rows}</table>",
              f"<img src='data:image/png;base64,{base64.b64encode(pngs['envelope.png']).decode()}'>"]
+    wind = summary.get("wind")
+    if wind is not None:
+        cells = "".join(f"<tr><td>{e(r)}</td>" + "".join(
+            f"<td>{wind['mean_model_scale'][r][i]:.4g} / {wind['gust_sigma_model_scale'][r][i]:.4g}</td>"
+            for i in range(env.headings.size)) + "</tr>" for r in wind["mean_model_scale"])
+        parts += [f"<h2>Wind</h2><p>{wind['speed_m_s']:g} m/s (the {e(wind['source'])}'s wind), blowing "
+                  f"{e(wind['heading'])}, in every sea state of the screen: the MPMs and the envelope above hold its "
+                  f"mean response (about the calm equilibrium) and its gusts (independent of the waves). Per "
+                  f"criterion response: mean / gust sigma at the scenario's scale (N, m, rad).</p>",
+                  f"<table border=1 cellpadding=3><tr><th>response</th>{head}</tr>{cells}</table>"]
     if res.confirmations:
         parts += _confirm_html(res, pngs)
     m = summary.get("metocean")
@@ -307,7 +338,9 @@ def plan_command(args) -> int:
 
     res = run_plan(spec, out=args.out, progress=progress)
     paths = write_outputs(res, args.out)
-    print(f"{spec.name}: operability envelope, OP_LIM (m) per Tp (s) and heading, full scale:")
+    wind = res.screen.wind
+    tag = f", in a {wind.speed:g} m/s wind" if wind is not None else ""
+    print(f"{spec.name}: operability envelope{tag}, OP_LIM (m) per Tp (s) and heading, full scale:")
     print(res.envelope.table())
     if res.confirmations:
         lam = spec.scale

@@ -137,7 +137,7 @@ def run_plan(spec: PlanSpec, *, out=None, progress=None, scheduler=None) -> Plan
     if wind is not None:
         wh = headings if (spec.wind is not None and spec.wind_heading_deg is None) else \
             np.full(headings.size, math.radians(spec.wind_heading_deg) if spec.wind is not None else wind.heading)
-        ww = np.asarray(spec.wind_omega) if spec.wind_omega else np.geomspace(omega[0] / 300.0, omega[-1], 1200)
+        ww = np.asarray(spec.wind_omega) if spec.wind_omega else np.geomspace(omega[0] / 3000.0, omega[-1], 1200)
         wind_kw = dict(wind=wind, wind_headings=wh, wind_omega=ww)
     resp = model_responses(model, spec.barge, headings, omega, eq, points=spec.points, hanging=sorted(hanging),
                            **wind_kw)
