@@ -82,7 +82,8 @@ def _get(doc, key):
 
 DOC = {"mooring_deck": {"file": "decks/lines.txt"},
        "barges": [{"name": "b", "hull": {"shape": {"mesh": "meshes/hull.gdf"}},
-                   "hydrodynamics": {"database": "bem/b.nc"}}]}
+                   "hydrodynamics": {"database": "bem/b.nc"}}],
+       "objects": [{"name": "module", "shape": {"type": "mesh", "file": "meshes/module.obj"}}]}
 
 
 @pytest.mark.parametrize("key", FILE_KEYS)

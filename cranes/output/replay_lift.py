@@ -13,7 +13,8 @@ are derived from the scenario exactly as :mod:`cranes.engine.lift_bodies` builds
   :func:`cranes.engine.mass_properties.member_placement`).
 
 Drawn: each object's shape outline (a box's 12 edges; a cylinder's two rims of 8 points and 4 of its
-generators; an object without a shape: a marker at its centre of gravity), each hook block (a marker),
+generators; a mesh's vertices and the edges of its faces; an object without a shape: a marker at its centre
+of gravity), each hook block (a marker),
 each hoist wire (member tip to block) and each sling (its top end, on a hook block or on an object's
 point, to its lift point). The traces are plain plotly dicts (plotly is imported by the replay only).
 """
@@ -25,8 +26,9 @@ import numpy as np
 
 from ..engine.kinematics import rot_z
 from ..engine.mass_properties import hook_start, member_placement
+from ..scenario.mesh_shape import Mesh
 
-__all__ = ["LiftScene", "lift_nominal", "lift_scene", "lift_traces", "outline_edges"]
+__all__ = ["LiftScene", "lift_nominal", "lift_scene", "lift_traces", "outline_edges", "outline_points"]
 
 
 @dataclass(frozen=True)
@@ -37,7 +39,7 @@ class LiftScene:
     ----------
     object_names : tuple of str
     outlines : tuple of ndarray (k, n_points, 3)
-        Each object's outline points (:meth:`cranes.scenario.lifting.LiftObject.points`), posed.
+        Each object's outline points (:func:`outline_points`), posed.
     edges : tuple of tuple of (int, int)
         Per object, the outline points joined by the drawing (none for an object without a shape).
     hook_names : tuple of str
@@ -64,11 +66,20 @@ class LiftScene:
         return [a.reshape(-1, 3) for a in self.outlines + self.hooks + self.hoists + self.slings]
 
 
+def outline_points(obj) -> np.ndarray:
+    """The points drawn for an object, its frame, m: a mesh's vertices, else its outline points
+    (:meth:`cranes.scenario.lifting.LiftObject.points`: a box's or cylinder's corners, or the centre of gravity)."""
+    return obj.shape.vertex_array() if isinstance(obj.shape, Mesh) else obj.points()
+
+
 def outline_edges(shape) -> tuple:
-    """(i, j) pairs of the outline points (``shape.corners()``) the drawing joins: a box's 12 edges (its bottom
-    four corners first, then the top four), a cylinder's rims (8 points each) and 4 generators; () for None."""
+    """(i, j) pairs of the outline points (:func:`outline_points`) the drawing joins: a box's 12 edges (its bottom
+    four corners first, then the top four), a cylinder's rims (8 points each) and 4 generators, a mesh's face
+    edges (:meth:`cranes.scenario.mesh_shape.Mesh.edges`); () for None."""
     if shape is None:
         return ()
+    if isinstance(shape, Mesh):
+        return shape.edges()
     n = len(shape.corners()) // 2                                  # points per ring: 4 (box) or 8 (cylinder)
     ring = [(i, (i + 1) % n) for i in range(n)]
     up = range(n) if n == 4 else range(0, n, 2)
@@ -102,7 +113,7 @@ def lift_scene(scenario, pose) -> LiftScene:
     """The :class:`LiftScene` of ``scenario`` from ``pose`` ({body name: function of body-frame points (n, 3)
     relative to its centre of mass -> (k, n, 3) global points}, :func:`cranes.output.replay._posed`)."""
     objects = {o.name: o for o in scenario.objects}
-    outlines = tuple(pose[o.name](o.points() - np.array(o.cog)) for o in scenario.objects)
+    outlines = tuple(pose[o.name](outline_points(o) - np.array(o.cog)) for o in scenario.objects)
     hooks, hoists = [], []
     for h in scenario.hooks:
         length = scenario.barge(h.barge).member(h.member).length

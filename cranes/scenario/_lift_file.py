@@ -8,18 +8,42 @@ reach, objects inside a hull) are the values' (:mod:`cranes.scenario.lifting`), 
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 from ._checks import _attempt
 from .lifting import Box, Contact, Cylinder, Hinge, Hook, LiftObject, Sling, Slewing, Surface, Winch
+from .mesh_shape import Mesh, read_obj
 
 __all__ = ["LIFT_TABLES", "read_lift", "read_slewing"]
 
 LIFT_TABLES = ("objects", "hooks", "slings", "surfaces", "contacts")
 
 
-def _shape(c, t, path):
+def _mesh(c, t, path, base: Path):
+    """``{ type = "mesh", vertices = [[x, y, z], ...], faces = [[i, j, k], ...] }`` (0-based indices) or
+    ``{ type = "mesh", file = "name.obj" }`` (Wavefront OBJ, relative to the scenario file)."""
+    if not c.keys(t, path, ("type", "vertices", "faces", "file")):
+        return None
+    if "file" in t:
+        if "vertices" in t or "faces" in t:
+            return c.add(path, "give file, or vertices and faces, not both", sorted(t))
+        f = c.string(t, "file", path)
+        if f is None:
+            return None
+        full = base / f
+        if not full.is_file():
+            return c.add(f"{path}.file", f"file not found (looked for {str(full)!r})", f)
+        return _attempt(c, f"{path}.file", lambda: read_obj(full))
+    missing = [k for k in ("vertices", "faces") if k not in t]
+    if missing:
+        return c.add(f"{path}.{missing[0]}", "is required (or give file = an OBJ file)")
+    return _attempt(c, path, lambda: Mesh(t["vertices"], t["faces"]))
+
+
+def _shape(c, t, path, base: Path):
     if not isinstance(t, dict):
-        return c.add(path, "must be a table { type = \"box\", ... } or { type = \"cylinder\", ... }", t)
+        return c.add(path, "must be a table { type = \"box\", ... }, { type = \"cylinder\", ... } or "
+                           "{ type = \"mesh\", ... }", t)
     kind = t.get("type")
     if kind == "box":
         if not c.keys(t, path, ("type", "length", "breadth", "height"), ("type", "length", "breadth", "height")):
@@ -31,7 +55,9 @@ def _shape(c, t, path):
             return None
         v = [c.number(t, k, path, positive=True) for k in ("radius", "length")]
         return None if None in v else _attempt(c, path, lambda: Cylinder(*v))
-    return c.add(f"{path}.type", "must be \"box\" or \"cylinder\"", kind)
+    if kind == "mesh":
+        return _mesh(c, t, path, base)
+    return c.add(f"{path}.type", "must be \"box\", \"cylinder\" or \"mesh\"", kind)
 
 
 def _rotation(c, t, path):
@@ -44,7 +70,7 @@ def _rotation(c, t, path):
     return None if v is None else tuple(math.radians(x) for x in v) if keys[0].endswith("_deg") else v
 
 
-def _object(c, t, path):
+def _object(c, t, path, base: Path):
     if not c.keys(t, path, ("name", "mass", "position", "rotation", "rotation_deg", "cog", "radii_of_gyration",
                             "inertia", "shape", "hinge"), ("name", "mass", "position")):
         return None
@@ -60,7 +86,7 @@ def _object(c, t, path):
                                                         for x in r) for r in inertia)):
         inertia = c.add(f"{path}.inertia", "must be a 3x3 list of numbers (kg m^2)", inertia)
         return None
-    shape = _shape(c, t["shape"], f"{path}.shape") if "shape" in t else None
+    shape = _shape(c, t["shape"], f"{path}.shape", base) if "shape" in t else None
     hinge = None
     if "hinge" in t:
         h, hp = t["hinge"], f"{path}.hinge"
@@ -155,18 +181,19 @@ def _contact(c, t, path):
     return _attempt(c, path, lambda: Contact(obj, surf, k, d, mu, None if points is None else tuple(points)))
 
 
-_READERS = {"objects": _object, "hooks": _hook, "slings": _sling, "surfaces": _surface, "contacts": _contact}
+_READERS = {"hooks": _hook, "slings": _sling, "surfaces": _surface, "contacts": _contact}
 
 
-def read_lift(c, doc) -> tuple:
-    """(the lift's values by table, [(name key, name) for the unique-name check]) of a parsed scenario file."""
+def read_lift(c, doc, base=Path(".")) -> tuple:
+    """(the lift's values by table, [(name key, name) for the unique-name check]) of a parsed scenario file
+    (``base``: its folder, from which a mesh file's name is read)."""
     out, names = {}, []
     for key in LIFT_TABLES:
         items = []
         for p, t in c.tables(doc, key):
             if key != "contacts":
                 names.append((f"{p}.name", t.get("name") if isinstance(t.get("name"), str) else None))
-            v = _READERS[key](c, t, p)
+            v = _object(c, t, p, base) if key == "objects" else _READERS[key](c, t, p)
             if v is not None:
                 items.append(v)
         out[key] = tuple(items)

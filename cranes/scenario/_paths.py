@@ -1,8 +1,8 @@
 """The keys of a scenario document that name files, and making them absolute.
 
 A scenario file names other files relative to its own folder: ``mooring_deck`` (or
-``mooring_deck.file``), ``barges[].hydrodynamics.database`` and ``barges[].hull.shape.mesh``
-(:mod:`cranes.scenario_file`). A copy of the document written elsewhere (a sweep's
+``mooring_deck.file``), ``barges[].hydrodynamics.database``, ``barges[].hull.shape.mesh`` and
+``objects[].shape.file`` (:mod:`cranes.scenario_file`). A copy of the document written elsewhere (a sweep's
 ``DIR/cases/<id>.toml``) must carry them as absolute paths, or they would resolve from the copy's
 folder: :func:`absolute_paths`.
 """
@@ -14,7 +14,8 @@ from pathlib import Path
 
 __all__ = ["FILE_KEYS", "absolute_paths"]
 
-FILE_KEYS = ("mooring_deck.file", "barges[*].hydrodynamics.database", "barges[*].hull.shape.mesh")
+FILE_KEYS = ("mooring_deck.file", "barges[*].hydrodynamics.database", "barges[*].hull.shape.mesh",
+             "objects[*].shape.file")
 """The key paths (:func:`cranes.sweep.file.parse_key_path` notation) whose values are file names."""
 
 
@@ -48,4 +49,9 @@ def absolute_paths(doc: dict, folder) -> dict:
         shape = _table(_table(b, "hull") or {}, "shape")
         if shape is not None and "mesh" in shape:
             shape["mesh"] = _absolute(shape["mesh"], folder)
+    objects = out.get("objects")
+    for o in objects if isinstance(objects, list) else ():
+        shape = _table(o, "shape")
+        if shape is not None and "file" in shape:
+            shape["file"] = _absolute(shape["file"], folder)
     return out

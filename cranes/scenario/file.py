@@ -618,7 +618,7 @@ def load_scenario_document(path) -> ScenarioDocument:
     for wp, wt in c.tables(doc, "wires"):
         name_entries.append((f"{wp}.name", wt.get("name") if isinstance(wt.get("name"), str) else None))
         wires.append(_wire(c, wt, wp, ctx, tower, tower_given))
-    lift, lift_names = read_lift(c, doc)
+    lift, lift_names = read_lift(c, doc, path.parent)
     _unique_names(c, name_entries + lift_names)
     solver = _solver(c, doc)
     run = _run(c, doc, parts)

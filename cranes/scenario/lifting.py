@@ -5,7 +5,8 @@ Frames: an object's own frame has its origin where the user puts it (e.g. the bo
 ``position`` is that origin's initial global position and ``rotation`` its initial roll, pitch, yaw
 (R = Rz(yaw) Ry(pitch) Rx(roll)); ``cog``, lift points and contact points are given in that frame.
 A box spans x in [-length/2, length/2], y in [-breadth/2, breadth/2], z in [0, height] of it; a
-cylinder has its axis along the frame's z, from 0 to ``length``.
+cylinder has its axis along the frame's z, from 0 to ``length``; a mesh
+(:class:`cranes.scenario.mesh_shape.Mesh`) has its vertices in that frame.
 
 The paper's flare tower (:class:`cranes.scenario.values.Tower`) is the object hinged to ground of the
 first release and keeps its own table and meaning; an object here may also be hinged (``hinge``).
@@ -18,10 +19,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import CraneInputError, check_number, check_vector
+from .mesh_shape import Mesh
 from .profile import Move, schedule_limits_problem
 from .schedule import Schedule
 
-__all__ = ["Box", "Cylinder", "Hinge", "LiftObject", "Winch", "Hook", "Sling", "Surface", "Contact", "Slewing",
+__all__ = ["Box", "Cylinder", "Mesh", "Hinge", "LiftObject", "Winch", "Hook", "Sling", "Surface", "Contact", "Slewing",
            "SURFACE_KINDS", "hung_from", "lift_problems", "member_tip", "object_point", "surface_level"]
 
 SURFACE_KINDS = ("deck", "platform", "seabed")
@@ -137,8 +139,9 @@ class LiftObject:
         Centre of gravity in the object's frame, m.
     radii_of_gyration : (3,) float, or inertia : 3x3
         About the centre of gravity, the object's axes: radii (m) or the tensor (kg m^2); exactly one.
-    shape : Box or Cylinder, optional
-        For drawing, the wind area, the default contact points (its bottom corners) and clearances.
+    shape : Box, Cylinder or Mesh, optional
+        For drawing, the wind area, the default contact points (its bottom corners), clearances and the default
+        inertia (a uniform solid of the shape about its centroid).
     hinge : Hinge, optional
         Hinged to ground (as the paper's tower); default free.
     """
@@ -158,15 +161,17 @@ class LiftObject:
         object.__setattr__(self, "mass", check_number(f"{self.name}.mass", self.mass, positive=True))
         for n in ("position", "rotation", "cog"):
             object.__setattr__(self, n, check_vector(f"{self.name}.{n}", getattr(self, n)))
-        if self.shape is not None and not isinstance(self.shape, (Box, Cylinder)):
-            raise CraneInputError(f"{self.name}.shape must be a Box or a Cylinder, got {self.shape!r}")
+        if self.shape is not None and not isinstance(self.shape, (Box, Cylinder, Mesh)):
+            raise CraneInputError(f"{self.name}.shape must be a Box, a Cylinder or a Mesh, got {self.shape!r}")
         if self.hinge is not None and not isinstance(self.hinge, Hinge):
             raise CraneInputError(f"{self.name}.hinge must be a Hinge, got {self.hinge!r}")
-        radii = self.radii_of_gyration
-        if radii is None and self.inertia is None and self.shape is not None:
+        radii, inertia = self.radii_of_gyration, self.inertia
+        if radii is None and inertia is None and isinstance(self.shape, Mesh):
+            inertia = self.mass * self.shape.unit_inertia()     # the default: a uniform solid (its full tensor)
+        elif radii is None and inertia is None and self.shape is not None:
             radii = _shape_radii(self.shape)            # the default: a uniform solid of the shape
         # the tensor is derived (a copy with another mass or shape derives its own), the inputs are kept as given
-        object.__setattr__(self, "_tensor", _inertia_tensor(self.name, self.mass, radii, self.inertia))
+        object.__setattr__(self, "_tensor", _inertia_tensor(self.name, self.mass, radii, inertia))
         if self.radii_of_gyration is not None:
             object.__setattr__(self, "radii_of_gyration", check_vector(f"{self.name}.radii", self.radii_of_gyration))
         if self.inertia is not None:
@@ -191,7 +196,8 @@ class LiftObject:
 
 
 def _shape_radii(shape):
-    """Radii of gyration of a uniform solid of the shape about its centroid (the default when none are given)."""
+    """Radii of gyration of a uniform solid of the box or cylinder about its centroid (the default when none are
+    given; a mesh gives its full tensor, :meth:`Mesh.unit_inertia`)."""
     if isinstance(shape, Box):
         a, b, h = shape.length, shape.breadth, shape.height
         return (math.sqrt((b * b + h * h) / 12), math.sqrt((a * a + h * h) / 12), math.sqrt((a * a + b * b) / 12))
@@ -464,6 +470,8 @@ def _inside_object(obj: LiftObject, p) -> bool:
     """Whether the global point p lies strictly inside the object's shape at its initial pose (1 mm margin)."""
     local = obj.rotation_matrix().T @ (np.asarray(p, dtype=float) - np.array(obj.position))
     m = 1e-3
+    if isinstance(obj.shape, Mesh):
+        return obj.shape.contains(local, m)
     if isinstance(obj.shape, Box):
         return (abs(local[0]) < 0.5 * obj.shape.length - m and abs(local[1]) < 0.5 * obj.shape.breadth - m
                 and m < local[2] < obj.shape.height - m)
