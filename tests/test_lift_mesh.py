@@ -404,6 +404,8 @@ def test_an_obj_file_with_quads_slashes_and_negative_numbers(tmp_path):
     ("v 0 0 0 2\n", r"line 1: a vertex is 'v x y z' \(finite; w = 1"),
     ("v 0 0 0\nf 1 -2 1\n", r"line 2: a negative vertex number counts back from the 1 vertices"),
     ("v 0 0 0\n", "has no faces"),
+    ("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 1 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\nf 1 2 3 4 5\n",
+     r"line 10 \(face 5\) must be a triangle or a quad: 3 or 4 vertex indices, got \[1, 2, 3, 4, 5\]"),
 ])
 def test_a_bad_obj_file_is_an_error_naming_the_line(tmp_path, text, match):
     p = tmp_path / "bad.obj"

@@ -68,7 +68,7 @@ def _faces(value, n: int) -> list:
         if isinstance(f, (str, bytes)) or not hasattr(f, "__len__") or len(f) not in (3, 4) or not all(
                 _integer(i) for i in f):
             raise _FaceError(lambda b, name, k=k, f=f: f"{name(k)} must be a triangle or a quad: 3 or 4 vertex "
-                                                       f"indices, got {f!r}")
+                                                       f"indices, got {repr(f) if b == 0 else [j + b for j in f]}")
         f = tuple(int(i) for i in f)
         bad = [i for i in f if not 0 <= i < n]
         if bad:
@@ -167,8 +167,9 @@ def _bottom(v, size) -> np.ndarray:
 @dataclass(frozen=True)
 class Mesh:
     """A closed surface: ``vertices`` ((n, 3) points in the object's frame, m) and ``faces`` (triangles or quads
-    as tuples of 0-based vertex indices), checked here: finite vertices, at least 4, every one used; indices in
-    range, no face repeating a vertex or of zero area; a closed, consistently oriented surface enclosing a
+    as tuples of 0-based vertex indices; a quad (a, b, c, d) is taken as the triangles (a, b, c) and (a, c, d),
+    which matters only if it is not flat), checked here: finite vertices, at least 4, every one used; indices
+    in range, no face repeating a vertex or of zero area; a closed, consistently oriented surface enclosing a
     volume.
 
     - :meth:`corners`: the outline points for contacts, clearances and the check that objects do not start inside
