@@ -18,7 +18,9 @@ response) serves every Hs of the scatter.
 :func:`model_transfer` assembles the transfer functions of a built model's barge (its six motions and the
 translations of named points) from :func:`cranes.hydro.rao.model_rao`; :func:`screen_scatter` integrates them
 over a scatter's spectra; :func:`spectral_statistics` is the integral for any given spectra (checked against
-the closed form of a one-degree-of-freedom oscillator in white noise, tests/test_screening.py).
+the closed form of a one-degree-of-freedom oscillator in white noise, tests/test_screening.py). With a wind
+(:mod:`cranes.hydro.wind_screen`) :func:`model_responses` adds the mean wind's response and the gusts' spectra,
+and :func:`screen_scatter` their variance to the waves' in every sea state.
 """
 from __future__ import annotations
 
@@ -139,7 +141,10 @@ class Screen:
         hs = np.broadcast_to(np.asarray(hs, dtype=float), self.per_unit_hs.shape[1:])
         s1 = self.per_unit_hs[response]
         if self.wind is None:
-            return hs * s1 * np.sqrt(2.0 * np.log(self.duration / self.tz[response, ..., 0]))
+            tz = self.tz[response, ..., 0]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                return np.where(s1 > 0, hs * s1 * np.sqrt(2.0 * np.log(self.duration / np.where(tz > 0, tz, 1.0))),
+                                0.0)
         m0 = hs ** 2 * s1 ** 2 + self.wind_m0[response][:, None]
         m2 = hs ** 2 * self.wave_m2[response] + self.wind_m2[response][:, None]
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -271,7 +276,10 @@ def model_transfer(model, barge: str, headings, omega, *, points=None, database=
 # linearised bar between two points: K = k e e^T + (T / l)(I - e e^T) (axial stiffness k = parts EA / l0, the
 # static tension T along the unit vector e from end a to end b, the current length l: the geometric, pendulum
 # term), with its axial dashpot c e e^T; a static force F0 at a point r of a rotating body adds -S(F0) S(r) to
-# that body's rotational stiffness (the suspended weight acting at the boom tip: GM_eff = GM - m h / Delta). The
+# that body's rotational stiffness (the suspended weight acting at the boom tip: GM_eff = GM - m h / Delta; on the
+# floating barge without its yaw column's roll and pitch terms -r_x F0_z, -r_y F0_z, which the buoyancy carrying
+# the weight cancels as it turns with the hull: tests/test_screening_lift.py checks the yaw against the model's
+# statics under a torque and its free decay). The
 # waves excite the barge only (X = Z_barge xi_free, Z_barge the impedance model_rao solved). Tension
 # responses: dT = e^T (k - i omega c) (u_b - u_a); a mooring line's fairlead tension dT = grad|F| . u_f (the
 # gradient by central differences of the line solved about the equilibrium fairlead). Valid while every sling and hoist stays taut and the
