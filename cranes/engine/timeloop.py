@@ -215,10 +215,9 @@ class Run:
 
     def poststep(self, mbs_, t):
         # an accepted step: update every load at the new state (for the next step) and record.
-        # Exudyn also calls this for the initial state, and it ends with one extra step of the
-        # round-off size (t accumulates: 4e-13 s after 60000 steps) whose velocities are garbage
-        # (a wire damper force of +40 N was seen): skip steps much shorter than dt (and the last full step
-        # stops the solve before it, below).
+        # Exudyn also calls this for the initial state, and ends with one extra step of the round-off size (t
+        # accumulates: 1e-10 s after 38948 steps) whose velocities are garbage and whose Newton iteration (inertia
+        # / h^2) can fail a run at its end: skip steps much shorter than dt; end the solve after the last full one.
         asm, dt = self.asm, self.settings.dt
         if t <= self.last_post + 1e-6 * dt:
             return True
@@ -251,11 +250,7 @@ class Run:
                 self.failure = (t, exc)
                 raise
             return False
-        # the last full step: stop here, before Exudyn's round-off step (t accumulates; 1.05e-10 s after 38948
-        # steps of 0.005 s to 194.74 s), whose Newton iteration with the inertia over h^2 can fail the whole run
-        # (SolverError at the end time, seen in the plan's confirmations); a post-step's False ends the solve
-        # as a success
-        return t < self.settings.end_time - 1e-6 * dt
+        return t < self.settings.end_time - 1e-6 * dt     # False: a success, before the round-off step (above)
 
     # ------------------------------------------------------------------ the errors of a run
 
