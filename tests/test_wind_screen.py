@@ -139,3 +139,13 @@ def test_bad_wind_in_a_plan_names_the_key_and_value(tmp_path, edit, message):
                  encoding="utf-8")
     with pytest.raises(PlanFileError, match=message):
         load_plan_file(p)
+
+
+def test_the_td_limit_beyond_one_confirmed_sea_state_in_wind():
+    """With one confirmed sea state the TD limit lies on the line from (0, u0), the wind's utilisation without
+    waves, through it: u0 0.4, u 0.8 at Hs 1 m gives 1.5 m; u0 0 is the calm Hs / u; u0 >= 1: 0."""
+    from cranes.sweep.confirm import _limit_hs
+
+    assert _limit_hs([1.0], [0.8], 0.4) == pytest.approx(1.5, rel=1e-12)
+    assert _limit_hs([1.0], [0.8]) == pytest.approx(1.25, rel=1e-12)
+    assert _limit_hs([1.0], [1.2], 1.0) == 0.0
