@@ -233,15 +233,16 @@ def test_local_cluster_listens_on_loopback_only():
 
 @pytest.mark.slow
 def test_interrupted_sweep_keeps_finished_cases_and_a_rerun_finishes(tmp_path):
-    """Each case runs 12 s of the uprighting (about 2 s of wall time): with 3 s cases (under 1 s each) a loaded
-    machine finished all 8 before the interrupt reached the sweep."""
+    """Each case runs 120 s of the uprighting (about 1 s of wall time on a quiet machine, 5 s on a loaded one):
+    with 3 s cases a loaded machine, and with 12 s cases (0.15 s each) a quiet one, finished all 8 before the
+    interrupt reached the sweep."""
     import signal
     import subprocess
     import sys
     import time
 
     f = tmp_path / "i.toml"
-    f.write_text('[sweep]\nbase = "uprighting"\n[sweep.set]\n"simulation.t_end" = 12.0\n"simulation.dt" = 0.01\n'
+    f.write_text('[sweep]\nbase = "uprighting"\n[sweep.set]\n"simulation.t_end" = 120.0\n"simulation.dt" = 0.01\n'
                  '[[parameters]]\nkey = "tower.mass"\nvalues = [6.0, 6.5, 7.0, 7.5, 8.0, 8.5, 9.0, 9.5]\n')
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "cranes", "sweep", str(f), "--out", str(out), "--workers", "1"]
