@@ -26,3 +26,17 @@ def hoisting_run():
         res = m.simulate(20.0, 0.02, record_interval=0.1)
     return sc, res
 
+
+@pytest.fixture(scope="session")
+def quick_report(tmp_path_factory):
+    """(out folder, completed process) of ``python -m validation report --quick`` run once (about a minute),
+    shared by the report's tests in test_validation_cranes.py and test_validation_mooring.py."""
+    import subprocess
+    import sys
+
+    pytest.importorskip("moorpy")
+    cwd = tmp_path_factory.mktemp("quick_report")
+    out = cwd / "rep"
+    proc = subprocess.run([sys.executable, "-m", "validation", "report", "--quick", "--out", str(out)],
+                          capture_output=True, text=True, cwd=cwd, timeout=600)
+    return out, proc

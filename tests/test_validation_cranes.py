@@ -21,8 +21,6 @@ Tolerances, with their reasons (the measured values quoted were seen on this pro
 import json
 import math
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -248,11 +246,8 @@ def test_registry_lists_the_crane_studies():
     assert {"free_decay", "uprighting"} <= set(registry.names())
 
 
-def test_quick_report_writes_every_file_its_index_lists(tmp_path):
-    pytest.importorskip("moorpy")
-    out = tmp_path / "rep"
-    proc = subprocess.run([sys.executable, "-m", "validation", "report", "--quick", "--out", str(out)],
-                          capture_output=True, text=True, cwd=tmp_path, timeout=600)
+def test_quick_report_writes_every_file_its_index_lists(quick_report):
+    out, proc = quick_report
     assert proc.returncode == 0, proc.stderr
     page = (out / "index.html").read_text()
     linked = set(re.findall(r"(?:src|href)='([^'#]+)'", page))

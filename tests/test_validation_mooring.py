@@ -262,10 +262,8 @@ def _cli(*args, cwd):
                           cwd=cwd, timeout=300)
 
 
-def test_cli_report_quick_writes_the_index(tmp_path):
-    pytest.importorskip("moorpy")
-    out = tmp_path / "rep"
-    proc = _cli("report", "--quick", "--out", str(out), cwd=tmp_path)
+def test_cli_report_quick_writes_the_index(quick_report):
+    out, proc = quick_report                    # the same command as test_validation_cranes' (conftest.py)
     assert proc.returncode == 0, proc.stderr
     for name in registry.names():
         assert name in proc.stderr and (out / f"{name}.json").is_file()

@@ -55,7 +55,7 @@ def test_the_mean_wind_response_against_the_model_s_equilibrium_in_that_wind():
     """The lift held over the platform in a 15 m/s (1 h at 10 m, full scale) NPD wind beam on (towards +x): the
     screen's linear mean response (Z(0)^-1 of the mean drag on hull, boom, backstay and module) against the
     difference of the model's nonlinear equilibria with and without the wind (validation/planning.py): the
-    barge's sway, roll and yaw within 3 % (found: 0.8, 1.8, 0.2 %), the line tensions within 0.3 % of their
+    barge's sway, roll and yaw within 3 % (found: -0.8, -1.8, +0.2 %), the line tensions within 0.3 % of their
     static value, the hook load within 1e-4 of it."""
     got = wind_mean_check(15.0, 0.0)
     for n in ("crane_2000.sway", "crane_2000.roll", "crane_2000.yaw"):
