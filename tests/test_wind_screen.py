@@ -149,3 +149,24 @@ def test_the_td_limit_beyond_one_confirmed_sea_state_in_wind():
     assert _limit_hs([1.0], [0.8], 0.4) == pytest.approx(1.5, rel=1e-12)
     assert _limit_hs([1.0], [0.8]) == pytest.approx(1.25, rel=1e-12)
     assert _limit_hs([1.0], [1.2], 1.0) == 0.0
+
+
+def test_the_plan_screens_its_own_wind_or_the_scenario_s_not_both():
+    """The plan's [wind] wins; without one the scenario's own; both at once is an error naming the scenario; a
+    metocean wind limit above the screened wind is a warning naming both speeds."""
+    import dataclasses
+    import types
+
+    from cranes.errors import CraneInputError, CraneWarning
+    from cranes.sweep.plan import _plan_wind
+
+    spec = load_plan_file(PLAN)
+    own = Wind(speed=5.0)
+    calm, windy = types.SimpleNamespace(wind=None), types.SimpleNamespace(wind=own)
+    assert _plan_wind(spec, calm) is spec.wind
+    assert _plan_wind(dataclasses.replace(spec, wind=None), windy) is own
+    assert _plan_wind(dataclasses.replace(spec, wind=None), calm) is None
+    with pytest.raises(CraneInputError, match="has one too"):
+        _plan_wind(spec, windy)
+    with pytest.warns(CraneWarning, match=r"wind_limit 12 m/s lies above the screened wind 8 m/s"):
+        _plan_wind(dataclasses.replace(spec, wind_limit=12.0), calm)
