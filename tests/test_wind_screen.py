@@ -170,3 +170,13 @@ def test_the_plan_screens_its_own_wind_or_the_scenario_s_not_both():
         _plan_wind(spec, windy)
     with pytest.warns(CraneWarning, match=r"wind_limit 12 m/s lies above the screened wind 8 m/s"):
         _plan_wind(dataclasses.replace(spec, wind_limit=12.0), calm)
+
+
+def test_a_plan_s_wind_table_of_words_is_named(tmp_path):
+    text = PLAN.read_text(encoding="utf-8").replace('spectrum = "npd"', 'spectrum = "table"\ntable = { frequencies = '
+                                                    '["a", "b"], densities = [1.0, 2.0] }', 1)
+    p = tmp_path / "plan.toml"
+    p.write_text(text.replace('scenario = "lift_module_hanging.toml"',
+                              f'scenario = "{PLAN.parent / "lift_module_hanging.toml"}"'), encoding="utf-8")
+    with pytest.raises(PlanFileError, match=r"plan\.toml: wind: "):
+        load_plan_file(p)

@@ -189,7 +189,7 @@ def _wind(t, scale, problems):
         omega = _grid(t, "omega", "wind", problems, None, log=True)
     try:
         wind = Wind(scale=scale, **kw)
-    except (CraneInputError, TypeError) as exc:
+    except (ValueError, TypeError) as exc:               # CraneInputError, or a table that is not numbers
         problems.append(f"wind: {exc}")
         return None, None, None
     return wind, heading, omega
