@@ -170,6 +170,10 @@ def _wind(t, scale, problems):
             problems.append(f"wind.table: must be {{ frequencies = [...] (Hz), densities = [...] (m^2/s^2 per Hz) }}, "
                             f"full scale (got {tab!r})")
             return None, None, None
+        for key in ("frequencies", "densities"):
+            if not (isinstance(tab[key], list) and all(_num(v) for v in tab[key])):
+                problems.append(f"wind.table.{key}: must be an array of numbers (got {tab[key]!r})")
+                return None, None, None
         kw["table_frequencies"], kw["table_densities"] = tuple(tab["frequencies"]), tuple(tab["densities"])
     if "hull_drag" in t:
         kw["hull_drag"] = tuple(t["hull_drag"]) if isinstance(t["hull_drag"], list) else t["hull_drag"]
@@ -189,7 +193,7 @@ def _wind(t, scale, problems):
         omega = _grid(t, "omega", "wind", problems, None, log=True)
     try:
         wind = Wind(scale=scale, **kw)
-    except (ValueError, TypeError) as exc:               # CraneInputError, or a table that is not numbers
+    except CraneInputError as exc:
         problems.append(f"wind: {exc}")
         return None, None, None
     return wind, heading, omega
