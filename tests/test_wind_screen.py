@@ -178,5 +178,6 @@ def test_a_plan_s_wind_table_of_words_is_named(tmp_path):
     p = tmp_path / "plan.toml"
     p.write_text(text.replace('scenario = "lift_module_hanging.toml"',
                               f'scenario = "{PLAN.parent / "lift_module_hanging.toml"}"'), encoding="utf-8")
-    with pytest.raises(PlanFileError, match=r"wind\.table\.frequencies: must be an array of numbers \(got \['a', 'b'\]\)"):
+    words = r"wind\.table\.frequencies: must be an array of numbers \(got \['a', 'b'\]\)"
+    with pytest.raises(PlanFileError, match=words):
         load_plan_file(p)
