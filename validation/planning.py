@@ -131,12 +131,12 @@ def wind_mean_check(speed: float = 8.0, heading_deg: float = 0.0) -> dict:
     dR = H.T @ R1 @ R0.T @ H
     theirs = {"crane_2000.sway": (H.T @ (p1 - p0))[1], "crane_2000.roll": dR[2, 1], "crane_2000.yaw": dR[1, 0],
               "hook.load": eq1.hook_load[0] - eq0.hook_load[0]}
-    lines = [n for n in r.names if n.endswith(".tension") and n.startswith("DF")]
-    theirs.update({n: eq1.fairlead_tension[i] - eq0.fairlead_tension[i] for i, n in enumerate(lines)})
+    lines = {f"{n}.tension": i for i, n in enumerate(eq0.line_names) if f"{n}.tension" in r.names}
+    theirs.update({n: eq1.fairlead_tension[i] - eq0.fairlead_tension[i] for n, i in lines.items()})
     mean = dict(zip(r.names, r.wind.mean[0]))
     out = {n: (float(mean[n]), float(v)) for n, v in theirs.items()}
     out["static"] = {"hook.load": float(eq0.hook_load[0]),
-                     **{n: float(eq0.fairlead_tension[i]) for i, n in enumerate(lines)}}
+                     **{n: float(eq0.fairlead_tension[i]) for n, i in lines.items()}}
     return out
 
 

@@ -30,7 +30,7 @@ from .excitation_table import bilinear, interpolate, leading_edge, reference_poi
 
 __all__ = ["SHIPPED_BEM", "barge_database", "database_length", "barge_coefficients", "excitation_at",
            "excitation_amplitudes", "excitation_to_global", "Rao", "skew", "rigid_mass_matrix", "point_mass_matrix", "vessel_mass_matrix", "response",
-           "at_point", "model_rao", "RaoMatrices", "rao_matrices", "unit_components", "solve_rao", "heading_rotation", "NaturalPeriods", "natural_periods"]
+           "at_point", "model_rao", "table_radiation", "RaoMatrices", "rao_matrices", "unit_components", "solve_rao", "heading_rotation", "NaturalPeriods", "natural_periods"]
 
 # ------------------------------------------------------------------ the excitation X of a barge's database
 # (used by cranes.loads.wave and here)
@@ -403,15 +403,24 @@ def model_rao(model, barge: str, heading: float, omega, *, database=None, radiat
             dA, B = fitted(db.fit, w)
             A = db.added_mass_infinite + dA
         else:
-            c = db.coefs
-            sel = lambda arr: np.stack([np.interp(w, c.omega, arr[:, i, j]) for i in range(6) for j in range(6)],
-                                       axis=-1).reshape(w.size, 6, 6)
-            A, B = sel(c.added_mass), sel(c.damping)
-            A, B = 0.5 * (A + np.swapaxes(A, 1, 2)), 0.5 * (B + np.swapaxes(B, 1, 2))
+            A, B = table_radiation(db.coefs, w)
     comp = unit_components(sc, heading, w, coefs.water_depth)
     T = heading_rotation(mats.barge_heading)
     X = excitation_amplitudes(coefs, comp, position=mats.origin[:2], heading=mats.barge_heading) @ T   # -> hull axes
     return solve_rao(mats, w, heading, A, B, X)
+
+
+def table_radiation(coefs, omega) -> tuple:
+    """(A, B) (n_omega, 6, 6) of a database's radiation tables ``coefs`` (added mass, damping) interpolated
+    linearly at ``omega`` (rad/s) and symmetrised: what :func:`model_rao` takes with ``radiation = "table"``."""
+    w = np.asarray(omega, dtype=float)
+
+    def sel(arr):
+        return np.stack([np.interp(w, coefs.omega, arr[:, i, j]) for i in range(6) for j in range(6)],
+                        axis=-1).reshape(w.size, 6, 6)
+
+    A, B = sel(coefs.added_mass), sel(coefs.damping)
+    return 0.5 * (A + np.swapaxes(A, 1, 2)), 0.5 * (B + np.swapaxes(B, 1, 2))
 
 
 @dataclass(frozen=True)

@@ -32,7 +32,7 @@ import numpy as np
 
 from . import waves as wv
 from .drag import above_water
-from .rao import at_point, model_rao, point_mass_matrix, rigid_mass_matrix
+from .rao import at_point, model_rao, point_mass_matrix, rigid_mass_matrix, table_radiation
 from .wind_screen import WindResponse, gust_coverage, gust_density, hull_item, member_item, object_item, wind_forcing
 from ..errors import CraneInputError, CraneWarning, check_number
 
@@ -416,28 +416,29 @@ def _barge_origin(model, barge: str) -> np.ndarray:
     return origin + info.Rh @ np.array([0.0, 0.0, model.scenario.barge(barge).hull.draft])
 
 
-def _barge_impedance(model, barge: str, rao, mass) -> np.ndarray:
-    """Z (n_omega, 6, 6) of the barge alone with ``mass`` (6x6) and the added mass, damping, hydrostatic and
-    mooring restoring :func:`cranes.hydro.rao.model_rao` uses (radiation from the database's tables for a BEM
-    barge; the simple model's added mass is in ``mass``)."""
+def _barge_radiation(model, barge: str, omega) -> tuple:
+    """(A, B) (n_omega, 6, 6) the barge's radiation as :func:`cranes.hydro.rao.model_rao` takes it: none for a
+    simple barge (its constant added mass is in the mass, its damping the model's), the database's tables plus
+    the linear viscous damping for a BEM barge."""
     b = model.scenario.barge(barge)
-    w = rao.omega
+    w = np.asarray(omega, dtype=float)
     bi = model._asm.barge_index(barge)
     kind = getattr(getattr(b, "hydrodynamics", None), "model", "simple")
     if kind == "simple":
-        A = np.zeros((w.size, 6, 6))
-        B = np.broadcast_to(np.diag(model.hydrostatics(barge).damping), (w.size, 6, 6))
-    else:
-        db = next(p for p in model._loads if type(p).__name__ == "RadiationLoad").database(bi)
-        c = db.coefs
-        sel = lambda arr: np.stack([np.interp(w, c.omega, arr[:, i, j]) for i in range(6) for j in range(6)],
-                                   axis=-1).reshape(w.size, 6, 6)
-        A, B = sel(c.added_mass), sel(c.damping)
-        A, B = 0.5 * (A + np.swapaxes(A, 1, 2)), 0.5 * (B + np.swapaxes(B, 1, 2))
-        visc = next((p for p in model._loads if type(p).__name__ == "ViscousLoad"), None)
-        if visc is not None:
-            B = B + np.diag(visc.coefficients(bi)[0])
-    return -w[:, None, None] ** 2 * (mass + A) - 1j * w[:, None, None] * B + rao.restoring + rao.mooring
+        return np.zeros((w.size, 6, 6)), np.broadcast_to(np.diag(model.hydrostatics(barge).damping), (w.size, 6, 6))
+    db = next(p for p in model._loads if type(p).__name__ == "RadiationLoad").database(bi)
+    A, B = table_radiation(db.coefs, w)
+    visc = next((p for p in model._loads if type(p).__name__ == "ViscousLoad"), None)
+    if visc is not None:
+        B = B + np.diag(visc.coefficients(bi)[0])
+    return A, B
+
+
+def _impedance(omega, mass, radiation, stiffness) -> np.ndarray:
+    """Z (n_omega, 6, 6) = -omega^2 (mass + A) - i omega B + K of the barge alone, ``radiation`` (A, B)."""
+    w = np.asarray(omega, dtype=float)[:, None, None]
+    A, B = radiation
+    return -w ** 2 * (mass + A) - 1j * w * B + stiffness
 
 
 def _hanging(model, barge: str, equilibrium, objects):
@@ -561,8 +562,9 @@ def _wind_items(model, barge: str, sizes, index, wind) -> list:
     r_p = np.array([0.0, 0.0, z_p - hull.draft])
     items = [(f"{barge}.hull", G_of(0, r_p), float(o[2] + r_p[2]), hull_item(hull, wind))]
     for j in getattr(asm, "joints", ()):
-        member = next((m for m in sc.barge(j["barge"]).members if m.name == j["member"]), None)
-        if member is None or j["barge"] != barge:
+        member = next((m for m in sc.barge(barge).members if m.name == j["member"]), None) \
+            if j["barge"] == barge else None
+        if member is None:              # another barge's, or a slewing house's joint (no wind area of its own)
             continue
         p, R = asm.pose(j["body"])
         items.append((f"{barge}.{member.name}", G_of(0, H.T @ (p - o)), float(p[2]),
@@ -628,24 +630,28 @@ def model_responses(model, barge: str, headings, omega, equilibrium, *, points=N
     if wind is not None:
         wh = hd if wind_headings is None else _grid("wind_headings", wind_headings, positive=False)
         if wh.size != hd.size:
-            raise CraneInputError(f"wind_headings must give one wind heading per wave heading ({hd.size}), got {wh.size}")
+            raise CraneInputError(f"wind_headings must give one wind heading per wave heading ({hd.size}), "
+                                  f"got {wh.size}")
         ww = _grid("wind_omega", wind_omega)
         sizes = [6] + [np.asarray(m).shape[0] for m, _ in bodies]
         items = _wind_items(model, barge, sizes, index, wind)
         yaw = math.atan2(H[1, 0], H[0, 0])
-        r_w = model_rao(model, barge, float(hd[0]), ww, database=database)
-        z_w = _barge_impedance(model, barge, r_w, mass)
-        z_0 = (r_w.restoring + r_w.mooring)[None].astype(complex)
         w_spec, w_mean = [], []
     out = []
     for n_h, beta in enumerate(hd):
         r = model_rao(model, barge, float(beta), omega, database=database)
-        z_rao = _barge_impedance(model, barge, r, r.mass)                  # X = Z_rao xi_rao: model_rao's X
+        if n_h == 0:             # the impedances do not depend on the heading: once
+            stiffness = r.restoring + r.mooring
+            radiation = _barge_radiation(model, barge, r.omega)
+            z_rao = _impedance(r.omega, r.mass, radiation, stiffness)          # X = Z_rao xi_rao: model_rao's X
+            z = _impedance(r.omega, mass, radiation, stiffness)
+            if wind is not None:
+                z_w = _impedance(ww, mass, _barge_radiation(model, barge, ww), stiffness)
+                z_0 = stiffness[None].astype(complex)
         x = np.einsum("wij,wj->wi", z_rao, r.xi)
-        z = _barge_impedance(model, barge, r, mass)
         aero = None
         if wind is not None:
-            forcing = wind_forcing(items, wind, float(wh[n_h]) - yaw, sizes[0] + sum(sizes[1:]))
+            forcing = wind_forcing(items, wind, float(wh[n_h]) - yaw, sum(sizes))
             if n_h == 0:
                 gust_coverage(forcing, ww)
             aero = forcing.damping

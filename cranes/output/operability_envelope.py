@@ -95,7 +95,7 @@ def operability_envelope(screen, criteria) -> Envelope:
             raise CraneInputError(f"criterion {c.name!r}: no response {c.response!r} in the screen (it has "
                                   f"{', '.join(screen.names)})")
         r = screen.names.index(c.response)
-        if getattr(screen, "wind", None) is not None:
+        if screen.wind is not None:
             per[c.name] = _windy_limit(screen, r, c)
             continue
         unit = screen.mpm_per_unit_hs[r]
@@ -114,8 +114,7 @@ def utilisation(screen, criterion: Criterion) -> np.ndarray:
     """(n_headings, n_tp, n_hs) the criterion's utilisation in each sea state of ``screen``: (the adverse mean
     wind response + the MPM) / allowed (the MPM alone without wind)."""
     r = screen.names.index(criterion.response)
-    mean = criterion.adverse(screen.mean[r])[:, None, None] if getattr(screen, "wind", None) is not None else 0.0
-    return (mean + screen.mpm[r]) / criterion.allowed
+    return (criterion.adverse(screen.mean[r])[:, None, None] + screen.mpm[r]) / criterion.allowed
 
 
 def _windy_limit(screen, r: int, c: Criterion, iterations: int = 200) -> np.ndarray:

@@ -230,11 +230,10 @@ def run_confirmations(plan_model, barge, scenario_path, screen, criteria, spec: 
         no_waves = {} if screen.wind is not None else None
         for cr, _ in criteria:
             fd[cr.name] = float(utilisation(screen, cr)[i, j, k] * cr.allowed)
-            mean = float(cr.adverse(screen.mean[screen.names.index(cr.response), i])) if screen.wind is not None \
-                else 0.0
+            r = screen.names.index(cr.response)
+            mean = float(cr.adverse(screen.mean[r, i]))                     # 0 without wind
             allowed[cr.name] = cr.allowed
             if no_waves is not None:
-                r = screen.names.index(cr.response)
                 no_waves[cr.name] = float((mean + screen.mpm_at(r, 0.0)[i, j]) / cr.allowed)
             m = np.asarray(g["maxima"][cr.name])
             maxima[cr.name] = tuple(float(v) for v in m)
