@@ -223,7 +223,8 @@ class Mesh:
         object.__setattr__(self, "faces", tuple(faces))
         object.__setattr__(self, "_v", v)
         object.__setattr__(self, "_derived", dict(volume=abs(V), centroid=centroid, inertia=0.5 * (J + J.T),
-                                                  areas=areas, corners=_corners(v), bottom=_bottom(v, size)))
+                                                  areas=areas, corners=_corners(v), bottom=_bottom(v, size),
+                                                  triangles=tri))
 
     def vertex_array(self) -> np.ndarray:
         """(n, 3) vertices, m (a copy)."""
@@ -263,7 +264,7 @@ class Mesh:
         """Whether the point p (object frame, m) lies inside the closed surface and farther than ``margin`` from
         it (the winding number, sum of the triangles' solid angles / 4 pi, and the distance to the triangles)."""
         p = np.asarray(p, dtype=float)
-        tri = _triangles(self.faces)
+        tri = self._derived["triangles"]
         a, b, c = (self._v[tri[:, k]] - p for k in range(3))
         la, lb, lc = (np.linalg.norm(x, axis=1) for x in (a, b, c))
         num = np.einsum("ij,ij->i", a, np.cross(b, c))
