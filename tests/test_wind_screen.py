@@ -181,3 +181,38 @@ def test_a_plan_s_wind_table_of_words_is_named(tmp_path):
     words = r"wind\.table\.frequencies: must be an array of numbers \(got \['a', 'b'\]\)"
     with pytest.raises(PlanFileError, match=words):
         load_plan_file(p)
+
+
+def test_the_gust_grid_s_coverage_against_a_flat_band():
+    """A table spectrum flat from 0.01 to 0.11 Hz: a grid from 2 pi 0.06 rad/s holds half its variance (the
+    fraction above the grid's lowest frequency), warns below 99 %, and one from 0.001 rad/s all of it."""
+    from cranes.errors import CraneWarning
+    from cranes.hydro.wind_screen import gust_coverage
+
+    w = Wind(speed=10.0, spectrum="table", table_frequencies=(0.01, 0.11), table_densities=(2.0, 2.0),
+             profile="uniform")
+    f = wind_forcing([("item", np.eye(3), 5.0, lambda u: 0.5 * np.abs(u) * u)], w, 0.0, 3)
+    with pytest.warns(CraneWarning, match=r"50\.00 % of the gust variance at item lies below it"):
+        held = gust_coverage(f, np.linspace(2 * math.pi * 0.06, 2.0, 50))
+    assert held == pytest.approx(0.5, rel=1e-6)
+    assert gust_coverage(f, np.geomspace(1e-3, 2.0, 50)) == pytest.approx(1.0, rel=1e-9)
+
+
+def test_a_wind_written_into_a_case_file_reads_back_equal(tmp_path):
+    """The confirmations write the plan's wind into each case's scenario file (cranes.scenario._environment
+    .wind_table): read back, it is the same Wind (scale, heading and seed included)."""
+    import dataclasses
+    import tomllib
+
+    from cranes.scenario._environment import wind_table
+    from cranes.scenario._paths import absolute_paths
+    from cranes.scenario.file import load_scenario_document
+    from cranes.sweep.file import to_toml
+
+    scenario = PLAN.parent / "lift_module_hanging.toml"
+    raw = absolute_paths(tomllib.loads(scenario.read_text(encoding="utf-8")), scenario.parent)
+    wind = dataclasses.replace(load_plan_file(PLAN).wind, heading=0.7, seed=5)
+    raw["wind"] = wind_table(wind)
+    p = tmp_path / "case.toml"
+    p.write_text(to_toml(raw), encoding="utf-8")
+    assert load_scenario_document(p).scenario.wind == wind
