@@ -202,8 +202,11 @@ def test_a_wind_written_into_a_case_file_reads_back_equal(tmp_path):
     """The confirmations write the plan's wind into each case's scenario file (cranes.scenario._environment
     .wind_table): read back, it is the same Wind (scale, heading and seed included)."""
     import dataclasses
-    import tomllib
 
+    try:
+        import tomllib
+    except ImportError:      # Python 3.10
+        import tomli as tomllib
     from cranes.scenario._environment import wind_table
     from cranes.scenario._paths import absolute_paths
     from cranes.scenario.file import load_scenario_document
